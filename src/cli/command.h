@@ -1,0 +1,21 @@
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace roboflow::cli {
+
+// Where a subcommand reports the process exit code (core/exit_codes.h). A
+// subcommand's callback runs after parsing; main() returns the code.
+struct CommandContext {
+  int exit_code = 0;
+};
+
+// Each subcommand lives in its own file and adds itself to the app. Its
+// callback may throw core::InputError (exit 3) or anything else (exit 4);
+// main() turns those into messages on stderr.
+using AddCommand = void (*)(CLI::App& app, CommandContext& context);
+
+
+}  // namespace roboflow::cli

@@ -1,0 +1,108 @@
+#include "roboflow/core/mujoco.h"
+
+#include <array>
+#include <cstring>
+#include <mutex>
+
+#include <fmt/format.h>
+
+namespace roboflow::core {
+namespace {
+
+thread_local std::vector<std::string> t_warnings;
+
+void ThrowOnError(const char* message) { throw MujocoError(fmt::format("MuJoCo error: {}", message)); }
+
+// MuJoCo's VFS is a large fixed-size struct (~2 MB); keep it off the stack and
+// release its buffers however we leave.
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+using VfsPtr = std::unique_ptr<mjVFS, VfsDeleter>;
+
+void AddToVfs(mjVFS* vfs, std::string_view name, std::string_view contents) {
+  const std::string file_name(name);
+  const int status = mj_makeEmptyFileVFS(vfs, file_name.c_str(), static_cast<int>(contents.size()));
+  if (status == 1) throw MujocoError("MuJoCo VFS is full while adding " + file_name);
+  if (status == 2) throw MujocoError("file added twice to the MuJoCo VFS: " + file_name);
+  const int index = mj_findFileVFS(vfs, file_name.c_str());
+  std::memcpy(vfs->filedata[index], contents.data(), contents.size());
+}
+
+ModelPtr CheckedLoad(const char* file_name, const mjVFS* vfs, const std::string& what) {
+  std::array<char, 2048> error{};
+  mjModel* model = mj_loadXML(file_name, vfs, error.data(), static_cast<int>(error.size()));
+  if (model == nullptr) {
+    throw MujocoError(fmt::format("cannot compile {}: {}", what, error.data()));
+  }
+  return ModelPtr(model);
+}
+
+constexpr std::array<const char*, mjNWARNING> kWarningNames = {
+    "near-singular inertia", "contact buffer full", "constraint buffer full",
+    "visual geom buffer full", "bad qpos", "bad qvel", "bad qacc", "bad ctrl"};
+
+}  // namespace
+
+void InstallMujocoHandlers() {
+  static std::once_flag installed;
+  std::call_once(installed, [] {
+    mju_user_error = ThrowOnError;
+    mju_user_warning = RecordMujocoWarning;
+  });
+}
+
+void RecordMujocoWarning(const char* message) { t_warnings.emplace_back(message); }
+
+std::vector<std::string> TakeMujocoWarnings() {
+  std::vector<std::string> taken;
+  taken.swap(t_warnings);
+  return taken;
+}
+
+ModelPtr LoadModelFromXml(std::string_view xml, const std::vector<VirtualFile>& files,
+                          std::string_view main_file_name) {
+  InstallMujocoHandlers();
+  VfsPtr vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  AddToVfs(vfs.get(), main_file_name, xml);
+  for (const VirtualFile& file : files) AddToVfs(vfs.get(), file.name, file.contents);
+  return CheckedLoad(std::string(main_file_name).c_str(), vfs.get(), std::string(main_file_name));
+}
+
+ModelPtr LoadModelFromFile(const std::string& path) {
+  InstallMujocoHandlers();
+  return CheckedLoad(path.c_str(), nullptr, path);
+}
+
+DataPtr MakeData(const mjModel* model) {
+  InstallMujocoHandlers();
+  mjData* data = mj_makeData(model);
+  if (data == nullptr) throw MujocoError("mj_makeData failed (out of memory?)");
+  return DataPtr(data);
+}
+
+std::optional<std::string> DescribeDataWarnings(const mjData* data) {
+  std::string text;
+  for (int i = 0; i < mjNWARNING; ++i) {
+    const mjWarningStat& stat = data->warning[i];
+    if (stat.number == 0) continue;
+    if (!text.empty()) text += "; ";
+    text += fmt::format("{} (x{}, info {})", kWarningNames[static_cast<size_t>(i)], stat.number,
+                        stat.lastinfo);
+  }
+  if (text.empty()) return std::nullopt;
+  return text;
+}
+
+void ClearDataWarnings(mjData* data) {
+  for (int i = 0; i < mjNWARNING; ++i) {
+    data->warning[i].number = 0;
+    data->warning[i].lastinfo = 0;
+  }
+}
+
+}  // namespace roboflow::core

@@ -1,0 +1,3 @@
+roboflow_add_test(core_test
+  SOURCES diagnostics_test.cc mujoco_test.cc
+  DEPS roboflow::core)

@@ -1,0 +1,9 @@
+# Shared GoogleTest main: any MuJoCo warning inside a test fails that test.
+add_library(roboflow_test_support STATIC test_main.cc)
+add_library(roboflow::test_support ALIAS roboflow_test_support)
+target_include_directories(roboflow_test_support PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(roboflow_test_support PUBLIC roboflow::core GTest::gtest GTest::gmock
+  PRIVATE roboflow_warnings)
+target_compile_definitions(roboflow_test_support PUBLIC
+  ROBOFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ROBOFLOW_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
