@@ -17,5 +17,4 @@ struct CommandContext {
 // main() turns those into messages on stderr.
 using AddCommand = void (*)(CLI::App& app, CommandContext& context);
 
-
 }  // namespace roboflow::cli

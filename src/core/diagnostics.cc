@@ -20,8 +20,7 @@ void DiagnosticSink::Error(std::string rule, std::string message, SourceLocation
 }
 
 void DiagnosticSink::Warning(std::string rule, std::string message, SourceLocation location) {
-  diagnostics_.push_back(
-      {Severity::kWarning, std::move(rule), std::move(message), std::move(location)});
+  diagnostics_.push_back({Severity::kWarning, std::move(rule), std::move(message), std::move(location)});
 }
 
 void DiagnosticSink::Add(Diagnostic diagnostic) { diagnostics_.push_back(std::move(diagnostic)); }
@@ -33,14 +32,11 @@ void DiagnosticSink::Append(const DiagnosticSink& other) {
 bool DiagnosticSink::has_errors() const { return error_count() > 0; }
 
 int DiagnosticSink::error_count() const {
-  return static_cast<int>(std::count_if(diagnostics_.begin(), diagnostics_.end(), [](const Diagnostic& d) {
-    return d.severity == Severity::kError;
-  }));
+  return static_cast<int>(std::count_if(diagnostics_.begin(), diagnostics_.end(),
+                                        [](const Diagnostic& d) { return d.severity == Severity::kError; }));
 }
 
-int DiagnosticSink::warning_count() const {
-  return static_cast<int>(diagnostics_.size()) - error_count();
-}
+int DiagnosticSink::warning_count() const { return static_cast<int>(diagnostics_.size()) - error_count(); }
 
 std::string DiagnosticSink::FormatAll() const {
   std::string text;

@@ -41,9 +41,14 @@ ModelPtr CheckedLoad(const char* file_name, const mjVFS* vfs, const std::string&
   return ModelPtr(model);
 }
 
-constexpr std::array<const char*, mjNWARNING> kWarningNames = {
-    "near-singular inertia", "contact buffer full", "constraint buffer full",
-    "visual geom buffer full", "bad qpos", "bad qvel", "bad qacc", "bad ctrl"};
+constexpr std::array<const char*, mjNWARNING> kWarningNames = {"near-singular inertia",
+                                                               "contact buffer full",
+                                                               "constraint buffer full",
+                                                               "visual geom buffer full",
+                                                               "bad qpos",
+                                                               "bad qvel",
+                                                               "bad qacc",
+                                                               "bad ctrl"};
 
 }  // namespace
 
@@ -91,8 +96,8 @@ std::optional<std::string> DescribeDataWarnings(const mjData* data) {
     const mjWarningStat& stat = data->warning[i];
     if (stat.number == 0) continue;
     if (!text.empty()) text += "; ";
-    text += fmt::format("{} (x{}, info {})", kWarningNames[static_cast<size_t>(i)], stat.number,
-                        stat.lastinfo);
+    text +=
+        fmt::format("{} (x{}, info {})", kWarningNames[static_cast<size_t>(i)], stat.number, stat.lastinfo);
   }
   if (text.empty()) return std::nullopt;
   return text;

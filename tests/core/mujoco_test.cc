@@ -29,7 +29,8 @@ TEST(MujocoTest, LoadsFromMemoryAndSteps) {
 TEST(MujocoTest, InMemoryIncludesResolve) {
   const std::string main_xml =
       R"(<mujoco><include file="part.xml"/><worldbody><geom type="plane" size="1 1 0.1"/></worldbody></mujoco>)";
-  const std::string part_xml = R"(<mujoco><worldbody><body name="ball" pos="0 0 1"><freejoint/><geom type="sphere" size="0.1"/></body></worldbody></mujoco>)";
+  const std::string part_xml =
+      R"(<mujoco><worldbody><body name="ball" pos="0 0 1"><freejoint/><geom type="sphere" size="0.1"/></body></worldbody></mujoco>)";
   ModelPtr model = LoadModelFromXml(main_xml, {{"part.xml", part_xml}});
   EXPECT_GE(mj_name2id(model.get(), mjOBJ_BODY, "ball"), 0);
 }
@@ -44,9 +45,7 @@ TEST(MujocoTest, CompileErrorsThrowWithTheCompilerMessage) {
   }
 }
 
-TEST(MujocoTest, MujocoErrorsThrowInsteadOfExiting) {
-  EXPECT_THROW(mju_error("deliberate"), MujocoError);
-}
+TEST(MujocoTest, MujocoErrorsThrowInsteadOfExiting) { EXPECT_THROW(mju_error("deliberate"), MujocoError); }
 
 TEST(MujocoTest, BadStateRaisesADataWarning) {
   ModelPtr model = LoadModelFromXml(kFallingBox);

@@ -32,14 +32,14 @@ struct LookAtParams {
 
 struct NavigateParams {
   // Exactly one of the two is set.
-  std::optional<std::string> location;           // a scenario location name
-  std::optional<std::array<double, 3>> pose;     // x, y, yaw in the map frame
+  std::optional<std::string> location;        // a scenario location name
+  std::optional<std::array<double, 3>> pose;  // x, y, yaw in the map frame
 };
 
 struct ManipulateParams {
-  std::string action;                      // action name as written
-  std::filesystem::path action_file;       // resolved <actions dir>/<action>.action.yaml
-  std::optional<double> similarity;        // overrides the action's threshold, m
+  std::string action;                 // action name as written
+  std::filesystem::path action_file;  // resolved <actions dir>/<action>.action.yaml
+  std::optional<double> similarity;   // overrides the action's threshold, m
 };
 
 struct CallParams {
@@ -72,10 +72,10 @@ struct Graph {
   // Qualified name, unique in the program: the root file's graphs keep their
   // own names ("main"); an imported file's graphs are "<file name>.<graph>".
   std::string name;
-  std::string local_name;      // the name inside its own file
-  std::string file_name;       // the `name` of the file it came from
-  std::string start;           // the start terminal's one output: a node name
-  std::vector<Node> nodes;     // in file order
+  std::string local_name;   // the name inside its own file
+  std::string file_name;    // the `name` of the file it came from
+  std::string start;        // the start terminal's one output: a node name
+  std::vector<Node> nodes;  // in file order
   SourceLocation location;
 
   const Node* FindNode(std::string_view node_name) const;
@@ -86,9 +86,9 @@ struct Graph {
 struct Program {
   std::string name;
   std::string description;
-  std::filesystem::path file;         // the root file
-  std::string main_graph;             // qualified name of the entry graph
-  std::vector<Graph> graphs;          // root file's graphs first, in file order, then imports'
+  std::filesystem::path file;  // the root file
+  std::string main_graph;      // qualified name of the entry graph
+  std::vector<Graph> graphs;   // root file's graphs first, in file order, then imports'
   std::vector<std::filesystem::path> imported_files;
 
   const Graph* FindGraph(std::string_view qualified_name) const;
