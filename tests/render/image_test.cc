@@ -1,0 +1,106 @@
+#include "roboflow/render/image.h"
+
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "roboflow/render/render_error.h"
+
+namespace roboflow::render {
+namespace {
+
+using ::testing::HasSubstr;
+
+RgbImage TwoByTwo() {
+  RgbImage image;
+  image.width = 2;
+  image.height = 2;
+  // Top-left red, top-right green, bottom-left blue, bottom-right white.
+  image.pixels = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255};
+  return image;
+}
+
+TEST(RgbImageTest, AtIndexesColumnThenRowFromTheTop) {
+  const RgbImage image = TwoByTwo();
+  EXPECT_EQ(image.At(0, 0), (std::array<std::uint8_t, 3>{255, 0, 0}));
+  EXPECT_EQ(image.At(1, 0), (std::array<std::uint8_t, 3>{0, 255, 0}));
+  EXPECT_EQ(image.At(0, 1), (std::array<std::uint8_t, 3>{0, 0, 255}));
+}
+
+TEST(RgbImageTest, AsMatIsAViewOfThePixels) {
+  RgbImage image = TwoByTwo();
+  cv::Mat view = image.AsMat();
+  EXPECT_EQ(view.rows, 2);
+  EXPECT_EQ(view.cols, 2);
+  EXPECT_EQ(view.type(), CV_8UC3);
+  EXPECT_EQ(view.data, image.pixels.data());
+  view.at<cv::Vec3b>(1, 0) = cv::Vec3b(1, 2, 3);
+  EXPECT_EQ(image.At(0, 1), (std::array<std::uint8_t, 3>{1, 2, 3}));
+  const RgbImage& const_image = image;
+  EXPECT_EQ(const_image.AsMat().data, image.pixels.data());
+}
+
+TEST(DepthImageTest, AsMatIsAViewOfTheMetres) {
+  DepthImage depth;
+  depth.width = 3;
+  depth.height = 1;
+  depth.metres = {0.5f, DepthImage::kNoSurface, 2.0f};
+  const cv::Mat view = depth.AsMat();
+  EXPECT_EQ(view.type(), CV_32FC1);
+  EXPECT_EQ(view.at<float>(0, 2), 2.0f);
+  EXPECT_TRUE(depth.HasSurface(0, 0));
+  EXPECT_FALSE(depth.HasSurface(1, 0));
+}
+
+TEST(ColorizeDepthTest, NearIsWarmFarIsColdNoSurfaceIsBlack) {
+  DepthImage depth;
+  depth.width = 3;
+  depth.height = 1;
+  depth.metres = {0.5f, 2.0f, DepthImage::kNoSurface};
+  const RgbImage colour = ColorizeDepth(depth);
+  ASSERT_EQ(colour.width, 3);
+  const auto near = colour.At(0, 0);
+  const auto far = colour.At(1, 0);
+  EXPECT_GT(near[0], near[2]);
+  EXPECT_GT(far[2], far[0]);
+  EXPECT_EQ(colour.At(2, 0), (std::array<std::uint8_t, 3>{0, 0, 0}));
+  // A fixed range clamps: both are beyond 0.4 m, so both are the far colour.
+  const RgbImage clamped = ColorizeDepth(depth, 0.1f, 0.4f);
+  EXPECT_EQ(clamped.At(0, 0), clamped.At(1, 0));
+}
+
+TEST(WritePngTest, WritesRgbInTheRightChannelOrder) {
+  const std::filesystem::path path = std::filesystem::path(testing::TempDir()) / "render_image_test.png";
+  WritePng(TwoByTwo(), path);
+  const cv::Mat bgr = cv::imread(path.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(bgr.empty());
+  EXPECT_EQ(bgr.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255)) << "top-left must be red";
+  EXPECT_EQ(bgr.at<cv::Vec3b>(1, 0), cv::Vec3b(255, 0, 0)) << "bottom-left must be blue";
+  std::filesystem::remove(path);
+}
+
+TEST(WritePngTest, BadTargetsAreClearErrors) {
+  try {
+    WritePng(TwoByTwo(), "/nonexistent-dir/x.png");
+    FAIL() << "expected RenderError";
+  } catch (const RenderError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("cannot write /nonexistent-dir/x.png"));
+  }
+  try {
+    WritePng(TwoByTwo(), std::filesystem::path(testing::TempDir()) / "x.jpg");
+    FAIL() << "expected RenderError";
+  } catch (const RenderError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("the file name must end in .png"));
+  }
+  try {
+    WritePng(RgbImage{}, std::filesystem::path(testing::TempDir()) / "empty.png");
+    FAIL() << "expected RenderError";
+  } catch (const RenderError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("the image is empty"));
+  }
+}
+
+}  // namespace
+}  // namespace roboflow::render
