@@ -4,4 +4,4 @@ file(GLOB roboflow_lang_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 roboflow_add_module(lang
   SOURCES ${roboflow_lang_sources}
   PUBLIC_DEPS roboflow::core
-  PRIVATE_DEPS yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS roboflow::yaml yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)

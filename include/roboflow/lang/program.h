@@ -64,6 +64,9 @@ struct Node {
   NodeParams params;
   std::vector<Edge> edges;  // one per output, in OutputsOf(kind) order
   SourceLocation location;  // of the node's key
+  // Of the node's parameters: the called graph's name for `call`, the action
+  // name for `manipulate`, the parameter mapping otherwise (none for terminals).
+  SourceLocation param_location;
 
   const Edge* FindEdge(std::string_view output) const;
 };
@@ -72,11 +75,12 @@ struct Graph {
   // Qualified name, unique in the program: the root file's graphs keep their
   // own names ("main"); an imported file's graphs are "<file name>.<graph>".
   std::string name;
-  std::string local_name;   // the name inside its own file
-  std::string file_name;    // the `name` of the file it came from
-  std::string start;        // the start terminal's one output: a node name
-  std::vector<Node> nodes;  // in file order
-  SourceLocation location;
+  std::string local_name;      // the name inside its own file
+  std::string file_name;       // the `name` of the file it came from
+  std::string start;           // the start terminal's one output: a node name
+  std::vector<Node> nodes;     // in file order
+  SourceLocation location;     // of the graph's key
+  std::filesystem::path file;  // the file it was read from
 
   const Node* FindNode(std::string_view node_name) const;
 };
