@@ -1,0 +1,307 @@
+// Reading and validating *.demo.yaml files (shared/spec/scenarios.md §2).
+
+#include "roboflow/scenario/demo.h"
+
+#include <map>
+
+#include <fmt/format.h>
+
+#include "parse_util.h"
+#include "roboflow/scenario/scenario.h"
+#include "roboflow/yaml/reader.h"
+
+namespace roboflow::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+using yaml::Context;
+using yaml::MapReader;
+
+constexpr double kPanLimit = 3.007;
+constexpr double kTiltMin = -0.471238;
+constexpr double kTiltMax = 1.39626;
+
+class DemoParser {
+ public:
+  DemoParser(const fs::path& file, core::DiagnosticSink& sink)
+      : file_(file), context_{file.string(), &sink, "demo"}, sink_(sink) {}
+
+  std::optional<Demo> Parse(const YAML::Node& root) {
+    if (!detail::CheckKindAndVersion(root, context_, "roboflow_demo", "demonstration")) return std::nullopt;
+    demo_.file = file_;
+    MapReader top(root, context_, "the demonstration");
+    top.Optional("roboflow_demo");
+    if (auto node = top.Required("name")) {
+      if (auto name = detail::ReadName(*node, context_, "demonstration name")) demo_.name = *name;
+    }
+    if (auto node = top.Required("scenario")) ReadScenario(*node);
+    if (auto node = top.Required("steps")) {
+      if (!node->IsSequence() || node->size() == 0) {
+        context_.Error(*node, "steps must be a non-empty list");
+      } else {
+        for (const YAML::Node& item : *node) {
+          if (auto step = ReadStep(item)) demo_.steps.push_back(std::move(*step));
+        }
+      }
+    }
+    top.Finish();
+    if (sink_.has_errors()) return std::nullopt;
+    return std::move(demo_);
+  }
+
+ private:
+  void ReadScenario(const YAML::Node& node) {
+    std::optional<std::string> written = yaml::ReadString(node, context_, "scenario");
+    if (!written) return;
+    demo_.scenario = *written;
+    demo_.scenario_path = detail::ResolveBeside(file_, *written);
+    std::error_code error;
+    if (!fs::is_regular_file(demo_.scenario_path, error)) {
+      context_.Error(node, fmt::format("scenario file '{}' not found (looked for {})", *written,
+                                       demo_.scenario_path.string()));
+      return;
+    }
+    ScenarioLoadResult loaded = LoadScenario(demo_.scenario_path);
+    if (!loaded.scenario) {
+      context_.Error(node, fmt::format("scenario '{}' is not valid:", *written));
+    }
+    sink_.Append(loaded.diagnostics);
+    scenario_ = std::move(loaded.scenario);
+  }
+
+  std::optional<DemoStep> ReadStep(const YAML::Node& node) {
+    MapReader reader(node, context_, "step");
+    if (!reader.ok()) return std::nullopt;
+    constexpr std::array<std::string_view, 4> kKinds{"look_at", "navigate", "call", "demonstrate"};
+    std::vector<std::string_view> given;
+    for (std::string_view kind : kKinds) {
+      if (reader.Has(kind)) given.push_back(kind);
+    }
+    DemoStep step;
+    step.location = context_.Where(node);
+    bool ok = true;
+    if (auto value = reader.Optional("node")) {
+      if (auto name = detail::ReadName(*value, context_, "node name")) {
+        if (auto [it, inserted] = node_names_.emplace(*name, context_.Where(*value)); !inserted) {
+          context_.Error(*value, fmt::format("duplicate node name '{}': already used at {}", *name,
+                                             detail::LineColumn(it->second)));
+          ok = false;
+        }
+        step.node = *name;
+      } else {
+        ok = false;
+      }
+    }
+    if (given.size() > 1) {
+      context_.Error(*reader.KeyNode(given[1]),
+                     fmt::format("a step does one thing; write {} and {} as two steps", given[0], given[1]));
+      return std::nullopt;
+    }
+    if (given.empty()) {
+      for (std::string_view kind : kKinds) reader.Optional(kind);
+      const int errors = sink_.error_count();
+      reader.Finish();
+      if (sink_.error_count() == errors)
+        context_.Error(node, "a step needs one of: look_at, navigate, call, demonstrate");
+      return std::nullopt;
+    }
+    const YAML::Node value = *reader.Optional(given[0]);
+    std::optional<DemoStepSpec> spec;
+    if (given[0] == "look_at") spec = ReadLookAt(value);
+    if (given[0] == "navigate") spec = ReadNavigate(value);
+    if (given[0] == "call") spec = ReadCall(value);
+    if (given[0] == "demonstrate") spec = ReadDemonstrate(value);
+    reader.Finish();
+    if (!spec || !ok) return std::nullopt;
+    step.spec = std::move(*spec);
+    return step;
+  }
+
+  std::optional<DemoStepSpec> ReadLookAt(const YAML::Node& node) {
+    MapReader reader(node, context_, "look_at");
+    if (!reader.ok()) return std::nullopt;
+    DemoLookAt look;
+    bool ok = true;
+    if (auto value = reader.Optional("pan")) {
+      auto pan = detail::ReadInRange(*value, context_, "pan", -kPanLimit, kPanLimit, " rad");
+      ok = ok && pan.has_value();
+      look.pan = pan.value_or(0.0);
+    }
+    if (auto value = reader.Optional("tilt")) {
+      auto tilt = detail::ReadInRange(*value, context_, "tilt", kTiltMin, kTiltMax, " rad");
+      ok = ok && tilt.has_value();
+      look.tilt = tilt.value_or(0.0);
+    }
+    reader.Finish();
+    if (!ok) return std::nullopt;
+    return look;
+  }
+
+  std::optional<DemoStepSpec> ReadNavigate(const YAML::Node& node) {
+    MapReader reader(node, context_, "navigate");
+    if (!reader.ok()) return std::nullopt;
+    DemoNavigate navigate;
+    std::optional<YAML::Node> to = reader.Optional("to");
+    std::optional<YAML::Node> pose = reader.Optional("pose");
+    reader.Finish();
+    if (to && pose) {
+      context_.Error(*reader.KeyNode("pose"), "navigate takes to or pose, not both");
+      return std::nullopt;
+    }
+    if (!to && !pose) {
+      context_.Error(node, "navigate needs to: <location> or pose: [x, y, yaw]");
+      return std::nullopt;
+    }
+    if (to) {
+      std::optional<std::string> name = detail::ReadName(*to, context_, "navigate.to");
+      if (!name) return std::nullopt;
+      if (scenario_ && FindLocation(*scenario_, *name) == nullptr) {
+        context_.Error(*to, fmt::format("navigate.to names '{}', which is not a location of scenario '{}'",
+                                        *name, scenario_->name));
+        return std::nullopt;
+      }
+      navigate.to = *name;
+    } else {
+      std::optional<std::array<double, 3>> read = yaml::ReadArray<3>(*pose, context_, "navigate.pose");
+      if (!read) return std::nullopt;
+      navigate.pose = *read;
+    }
+    return navigate;
+  }
+
+  std::optional<DemoStepSpec> ReadCall(const YAML::Node& node) {
+    MapReader reader(node, context_, "call");
+    if (!reader.ok()) return std::nullopt;
+    DemoCall call;
+    bool ok = false;
+    if (auto value = reader.Required("program")) {
+      if (auto written = yaml::ReadString(*value, context_, "program")) {
+        call.program = *written;
+        call.program_path = detail::ResolveBeside(file_, *written);
+        std::error_code error;
+        if (fs::is_regular_file(call.program_path, error)) {
+          ok = true;
+        } else {
+          context_.Error(*value, fmt::format("program file '{}' not found (looked for {})", *written,
+                                             call.program_path.string()));
+        }
+      }
+    }
+    reader.Finish();
+    if (!ok) return std::nullopt;
+    return call;
+  }
+
+  std::optional<DemoStepSpec> ReadDemonstrate(const YAML::Node& node) {
+    MapReader reader(node, context_, "demonstrate");
+    if (!reader.ok()) return std::nullopt;
+    DemoDemonstrate demonstrate;
+    bool ok = true;
+    if (auto value = reader.Required("action")) {
+      auto action = detail::ReadName(*value, context_, "action name");
+      ok = ok && action.has_value();
+      demonstrate.action = action.value_or("");
+    } else {
+      ok = false;
+    }
+    if (auto value = reader.Optional("arm")) {
+      auto arm = detail::ReadChoice(*value, context_, "arm", {"right", "left"});
+      ok = ok && arm.has_value();
+      demonstrate.arm = arm == "left" ? Arm::kLeft : Arm::kRight;
+    }
+    if (auto value = reader.Required("poses")) {
+      if (!value->IsSequence() || value->size() == 0) {
+        context_.Error(*value, "poses must be a non-empty list");
+        ok = false;
+      } else {
+        for (const YAML::Node& item : *value) {
+          if (auto pose = ReadPose(item)) {
+            demonstrate.poses.push_back(*pose);
+          } else {
+            ok = false;
+          }
+        }
+      }
+    } else {
+      ok = false;
+    }
+    reader.Finish();
+    if (!ok) return std::nullopt;
+    return demonstrate;
+  }
+
+  std::optional<DemoPose> ReadPose(const YAML::Node& node) {
+    MapReader reader(node, context_, "pose");
+    if (!reader.ok()) return std::nullopt;
+    DemoPose pose;
+    pose.location = context_.Where(node);
+    bool ok = true;
+    if (auto value = reader.Required("relative_to")) {
+      if (auto name = detail::ReadName(*value, context_, "relative_to")) {
+        pose.relative_to = *name;
+        if (scenario_ && FindObject(*scenario_, *name) == nullptr) {
+          context_.Error(*value,
+                         fmt::format("relative_to names '{}', which is not an object of scenario '{}'", *name,
+                                     scenario_->name));
+          ok = false;
+        }
+      } else {
+        ok = false;
+      }
+    } else {
+      ok = false;
+    }
+    auto read3 = [&](std::string_view key, std::array<double, 3>& out) {
+      if (auto value = reader.Required(key)) {
+        if (auto read = yaml::ReadArray<3>(*value, context_, key)) {
+          out = *read;
+          return;
+        }
+      }
+      ok = false;
+    };
+    read3("position", pose.position);
+    read3("rpy", pose.rpy);
+    if (auto value = reader.Required("gripper")) {
+      auto state = detail::ReadChoice(*value, context_, "gripper", {"open", "closed"});
+      ok = ok && state.has_value();
+      pose.gripper = state == "closed" ? GripperState::kClosed : GripperState::kOpen;
+    } else {
+      ok = false;
+    }
+    reader.Finish();
+    if (!ok) return std::nullopt;
+    return pose;
+  }
+
+  fs::path file_;
+  Context context_;
+  core::DiagnosticSink& sink_;
+  Demo demo_;
+  std::optional<Scenario> scenario_;
+  std::map<std::string, core::SourceLocation> node_names_;
+};
+
+}  // namespace
+
+DemoLoadResult ParseDemo(std::string_view text, const std::filesystem::path& file) {
+  DemoLoadResult result;
+  if (std::optional<YAML::Node> root = yaml::ParseText(text, file.string(), result.diagnostics, "demo")) {
+    DemoParser parser(file, result.diagnostics);
+    result.demo = parser.Parse(*root);
+  }
+  if (result.diagnostics.has_errors()) result.demo.reset();
+  return result;
+}
+
+DemoLoadResult LoadDemo(const std::filesystem::path& file) {
+  std::optional<std::string> text = detail::ReadFileText(file);
+  if (!text) {
+    DemoLoadResult result;
+    result.diagnostics.Error("demo", "cannot read file", {file.string(), 0, 0});
+    return result;
+  }
+  return ParseDemo(*text, file);
+}
+
+}  // namespace roboflow::scenario

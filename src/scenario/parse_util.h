@@ -1,0 +1,50 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <yaml-cpp/yaml.h>
+
+#include "roboflow/core/diagnostics.h"
+#include "roboflow/yaml/reader.h"
+
+// Reading helpers shared by the scenario, demo and suite parsers (internal to
+// the module).
+namespace roboflow::scenario::detail {
+
+// Checks that `root` is a mapping whose first key is `kind_key` with the
+// supported version 1. Problems are reported under rule `version` (or the
+// context's rule when the file is not a mapping). Returns false if parsing
+// should stop.
+bool CheckKindAndVersion(const YAML::Node& root, const yaml::Context& context, std::string_view kind_key,
+                         std::string_view noun);
+
+// "12:5", for messages that point back at another place in the same file.
+std::string LineColumn(const core::SourceLocation& location);
+
+// A string matching [a-z][a-z0-9_]*.
+std::optional<std::string> ReadName(const YAML::Node& node, const yaml::Context& context,
+                                    std::string_view what);
+// A number > 0.
+std::optional<double> ReadPositive(const YAML::Node& node, const yaml::Context& context,
+                                   std::string_view what);
+// A number in [low, high]; `unit` is appended to the range in the message.
+std::optional<double> ReadInRange(const YAML::Node& node, const yaml::Context& context, std::string_view what,
+                                  double low, double high, std::string_view unit);
+// A scalar that must be one of `choices` (listed in the message otherwise).
+std::optional<std::string> ReadChoice(const YAML::Node& node, const yaml::Context& context,
+                                      std::string_view what, std::initializer_list<std::string_view> choices);
+
+// The value of `name` in a mapping if it is a scalar, for naming an item in
+// messages before it is read ("object 'b1'"); empty otherwise.
+std::string PeekScalar(const YAML::Node& map, std::string_view key);
+
+// `written` relative to the folder of `file`, made absolute and normal.
+std::filesystem::path ResolveBeside(const std::filesystem::path& file, const std::string& written);
+
+// Reads a whole file; nullopt if it cannot be read.
+std::optional<std::string> ReadFileText(const std::filesystem::path& file);
+
+}  // namespace roboflow::scenario::detail

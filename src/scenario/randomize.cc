@@ -1,0 +1,79 @@
+// Seeded per-object perturbation of a scenario's layout (scenarios.md §1,
+// `randomize`). The scheme is part of the file format's meaning: changing it
+// changes every recorded layout, so it is documented in docs/scenarios.md.
+
+#include <random>
+
+#include "roboflow/scenario/scenario.h"
+
+namespace roboflow::scenario {
+namespace {
+
+// SplitMix64 finaliser: spreads nearby seeds (0, 1, 2, ...) over the whole
+// 64-bit state space before they seed a generator.
+std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// FNV-1a: a fixed, platform-independent string hash (std::hash is neither).
+std::uint64_t HashName(std::string_view name) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (unsigned char c : name) {
+    hash ^= c;
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+// Uniform in [-range, range). Built from the raw 64-bit output because the
+// standard distributions' algorithms differ between library implementations,
+// while std::mt19937_64's output sequence is fixed by the standard.
+double Symmetric(std::mt19937_64& generator, double range) {
+  const double unit = static_cast<double>(generator() >> 11) * 0x1.0p-53;  // [0, 1)
+  return (2.0 * unit - 1.0) * range;
+}
+
+void Perturb(Object& object, const Randomization& entry, std::uint64_t base_seed) {
+  std::mt19937_64 generator(Mix(base_seed ^ HashName(entry.object)));
+  // Always three draws in this order, whatever the ranges, so that a range of
+  // zero does not shift the other draws.
+  const double dx = Symmetric(generator, entry.at[0]);
+  const double dy = Symmetric(generator, entry.at[1]);
+  const double dyaw = Symmetric(generator, entry.yaw);
+  if (auto* on = std::get_if<OnSurface>(&object.placement)) {
+    on->at[0] += dx;
+    on->at[1] += dy;
+  } else if (auto* at = std::get_if<AtPosition>(&object.placement)) {
+    at->pos[0] += dx;
+    at->pos[1] += dy;
+  }
+  object.yaw += dyaw;
+}
+
+}  // namespace
+
+Scenario ApplyRandomization(const Scenario& scenario, std::uint64_t job_seed) {
+  Scenario result = scenario;
+  const std::uint64_t base_seed = scenario.seed + job_seed;  // wraps modulo 2^64
+  for (const Randomization& entry : scenario.randomize) {
+    for (Object& object : result.objects) {
+      if (object.name == entry.object) Perturb(object, entry, base_seed);
+    }
+    for (Event& event : result.events) {
+      if (auto* place = std::get_if<PlaceAction>(&event.action)) {
+        if (auto* object = std::get_if<Object>(&place->item); object && object->name == entry.object) {
+          Perturb(*object, entry, base_seed);
+        }
+      }
+    }
+  }
+  // The result is the concrete layout that runs: written back out, it must
+  // not be perturbed a second time.
+  result.randomize.clear();
+  return result;
+}
+
+}  // namespace roboflow::scenario

@@ -1,0 +1,3 @@
+roboflow_scenario: 1
+name: broken
+robot: {torso: 0.5}
