@@ -17,4 +17,6 @@ struct CommandContext {
 // main() turns those into messages on stderr.
 using AddCommand = void (*)(CLI::App& app, CommandContext& context);
 
+void AddValidateCommand(CLI::App& app, CommandContext& context);  // validate.cc
+
 }  // namespace roboflow::cli

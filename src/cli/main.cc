@@ -12,8 +12,10 @@
 
 namespace {
 
-// The subcommands in the order `roboflow --help` lists them.
-constexpr std::array<roboflow::cli::AddCommand, 0> kCommands = {};
+// The subcommands in the order `roboflow --help` lists them, one line each.
+constexpr roboflow::cli::AddCommand kCommands[] = {
+    roboflow::cli::AddValidateCommand,
+};
 
 }  // namespace
 

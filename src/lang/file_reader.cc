@@ -118,6 +118,10 @@ std::optional<std::string> Reader::ReadName(const YAML::Node& node, std::string_
 
 FileUnit Reader::Read(const YAML::Node& root) {
   FileUnit unit;
+  if (root.IsNull() || !root.IsDefined()) {
+    sink().Error("syntax", "the file is empty; a program file starts with 'roboflow: 1'", {syntax_.file, 1, 1});
+    return unit;
+  }
   yaml::MapReader top(root, syntax_, "a program file");
   if (!top.ok()) return unit;
 
@@ -179,12 +183,14 @@ FileUnit Reader::Read(const YAML::Node& root) {
   } else if (graphs) {
     for (auto it = graphs->begin(); it != graphs->end(); ++it) {
       if (it->first.IsScalar()) unit.graph_names.push_back(it->first.Scalar());
-      std::optional<std::string> name = ReadName(it->first, "graph name");
-      if (!name) {
-        graph_names_known = graph_names_known && it->first.IsScalar();
+      // A badly spelt graph name is reported, and the graph is still read so
+      // that its own mistakes are found in the same pass.
+      ReadName(it->first, "graph name");
+      if (!it->first.IsScalar()) {
+        graph_names_known = false;
         continue;
       }
-      ReadGraph(*name, it->first, it->second, unit);
+      ReadGraph(it->first.Scalar(), it->first, it->second, unit);
     }
   }
 
@@ -415,8 +421,8 @@ void Reader::ReadParams(NodeKind kind, const YAML::Node& value, RawNode& node) {
     }
     case NodeKind::kCall: {
       CallParams params;
-      node.params_ok = value.IsScalar();
-      if (value.IsScalar()) {
+      node.params_ok = value.IsScalar() && !value.Scalar().empty();
+      if (node.params_ok) {
         params.target = value.Scalar();
       } else {
         Error(value, "param",
@@ -438,6 +444,7 @@ void Reader::ReadEdges(yaml::MapReader& map, RawNode& node) {
   const std::span<const std::string_view> expected =
       node.kind ? OutputsOf(*node.kind) : std::span<const std::string_view>();
   const std::string kind_name = node.kind ? std::string(NodeKindName(*node.kind)) : std::string();
+  bool misused_next = false;
 
   if (next && outputs) {
     Error(*map.KeyNode("next"), "R4-outputs",
@@ -452,6 +459,8 @@ void Reader::ReadEdges(yaml::MapReader& map, RawNode& node) {
             fmt::format("'next' is only for kinds with one output; {} has outputs {}: use outputs: {{...}}",
                         kind_name, Join(expected)));
       output.clear();
+      // The outputs this node lacks are what that error is about.
+      misused_next = !outputs;
     }
     if (!next->IsScalar()) {
       Error(*next, "syntax", fmt::format("next must be a node name, not {}", Describe(*next)));
@@ -501,7 +510,7 @@ void Reader::ReadEdges(yaml::MapReader& map, RawNode& node) {
                  node.location);
     return;
   }
-  if (!node.edges_known) return;
+  if (!node.edges_known || misused_next) return;
   const YAML::Node& where = outputs ? *outputs : *next;
   for (std::string_view output : expected) {
     const bool wired = std::any_of(node.edges.begin(), node.edges.end(),

@@ -212,7 +212,7 @@ void Loader::ResolveCalls(size_t unit) {
   for (Graph& graph : units_[unit].content.graphs) {
     for (Node& node : graph.nodes) {
       auto* call = std::get_if<CallParams>(&node.params);
-      if (call == nullptr) continue;
+      if (call == nullptr || call->target.empty()) continue;  // empty: its parameter error is reported
       auto error = [&](std::string message) { sink_.Error("call", std::move(message), node.param_location); };
       const std::string& target = call->target;
       const size_t dot = target.find('.');

@@ -1,0 +1,3 @@
+# not an action: the kind key is missing
+name: bad_header
+arm: right

@@ -1,0 +1,8 @@
+roboflow: 1
+name: no_procedure
+main: main
+graphs:
+  main:
+    start: ok
+    nodes:
+      ok: success

@@ -1,0 +1,2 @@
+- roboflow: 1
+- name: not_a_mapping

@@ -1,0 +1,4 @@
+roboflow: 1
+name: not_yaml
+main: main
+graphs: [main, {start: go

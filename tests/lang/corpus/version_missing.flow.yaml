@@ -1,0 +1,3 @@
+name: version_missing
+main: main
+graphs: {}

@@ -1,0 +1,4 @@
+roboflow: 2
+name: version_unsupported
+main: main
+future_key: everything else is not judged
