@@ -6,15 +6,14 @@
 //
 //   LP_NUM_THREADS=1 build-render/bench/render_bench
 //
-// Counters: fps = frames per wall-clock second; x_baseline = fps over the
-// bare MuJoCo baseline's fps at the same resolution (benchmarks run in
-// registration order, so the baseline is measured first).
+// Counters: fps = frames per wall-clock second of the measured call;
+// baseline_fps = the same for the bare MuJoCo frame, timed in the same loop
+// (one of each, alternating); x_baseline = fps / baseline_fps.
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdlib>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -79,80 +78,103 @@ Scene MakeScene() {
   return scene;
 }
 
-// Baseline fps per resolution, filled by the baseline benchmarks.
-using BaselineFps = std::map<std::pair<int, int>, double>;
-
-template <typename Frame>
-void MeasureFrames(benchmark::State& state, ImageSize size, BaselineFps& baseline, bool is_baseline,
-                   Frame&& frame) {
-  frame();  // warm-up: first-use costs (shader compilation, buffer growth)
-  const auto start = std::chrono::steady_clock::now();
-  std::int64_t frames = 0;
-  for (auto _ : state) {
-    frame();
-    ++frames;
-  }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double fps = frames / seconds;
-  state.counters["fps"] = fps;
-  const auto key = std::make_pair(size.width, size.height);
-  if (is_baseline) baseline[key] = fps;
-  if (baseline.contains(key)) state.counters["x_baseline"] = fps / baseline[key];
-}
-
 // Bare MuJoCo: its own mjrContext from the unmodified model (4x multisampling,
-// 4096^2 shadow map) and default mjvOption and scene flags.
-void BareMujoco(benchmark::State& state, ImageSize size, BaselineFps& baseline) {
-  roboflow::render::GlContext::Acquire();
-  Scene scene = MakeScene();
-  mjvScene mj_scene;
-  mjvOption option;
-  mjvCamera camera;
-  mjvPerturb perturb;
-  mjrContext context;
-  mjv_defaultScene(&mj_scene);
-  mjv_defaultOption(&option);
-  mjv_defaultCamera(&camera);
-  mjv_defaultPerturb(&perturb);
-  mjr_defaultContext(&context);
-  mjv_makeScene(scene.model.get(), &mj_scene, 2000);
-  mjr_makeContext(scene.model.get(), &context, mjFONTSCALE_100);
-  camera.type = mjCAMERA_FIXED;
-  camera.fixedcamid = mj_name2id(scene.model.get(), mjOBJ_CAMERA, "head");
-  std::vector<unsigned char> rgb(static_cast<std::size_t>(size.width) * size.height * 3);
-  std::vector<float> depth(static_cast<std::size_t>(size.width) * size.height);
-  const mjrRect viewport{0, 0, size.width, size.height};
-  mjr_setBuffer(mjFB_OFFSCREEN, &context);
-  MeasureFrames(state, size, baseline, /*is_baseline=*/true, [&] {
-    mjv_updateScene(scene.model.get(), scene.data.get(), &option, &perturb, &camera, mjCAT_ALL, &mj_scene);
-    mjr_render(viewport, &mj_scene, &context);
-    mjr_readPixels(rgb.data(), depth.data(), viewport, &context);
-    benchmark::DoNotOptimize(rgb.data());
-    benchmark::DoNotOptimize(depth.data());
+// 4096^2 shadow map) and default mjvOption and scene flags, drawing and
+// reading back RGB and depth of the same camera.
+class BareMujoco {
+ public:
+  BareMujoco(const Scene& scene, ImageSize size)
+      : scene_(scene),
+        viewport_{0, 0, size.width, size.height},
+        rgb_(static_cast<std::size_t>(size.width) * size.height * 3),
+        depth_(static_cast<std::size_t>(size.width) * size.height) {
+    roboflow::render::GlContext::Acquire();
+    mjv_defaultScene(&mj_scene_);
+    mjv_defaultOption(&option_);
+    mjv_defaultCamera(&camera_);
+    mjv_defaultPerturb(&perturb_);
+    mjr_defaultContext(&context_);
+    mjv_makeScene(scene.model.get(), &mj_scene_, 2000);
+    mjr_makeContext(scene.model.get(), &context_, mjFONTSCALE_100);
+    camera_.type = mjCAMERA_FIXED;
+    camera_.fixedcamid = mj_name2id(scene.model.get(), mjOBJ_CAMERA, "head");
+  }
+  ~BareMujoco() {
+    mjr_freeContext(&context_);
+    mjv_freeScene(&mj_scene_);
+  }
+  BareMujoco(const BareMujoco&) = delete;
+  BareMujoco& operator=(const BareMujoco&) = delete;
+
+  void Frame() {
+    mjv_updateScene(scene_.model.get(), scene_.data.get(), &option_, &perturb_, &camera_, mjCAT_ALL,
+                    &mj_scene_);
+    mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+    mjr_render(viewport_, &mj_scene_, &context_);
+    mjr_readPixels(rgb_.data(), depth_.data(), viewport_, &context_);
+    benchmark::DoNotOptimize(rgb_.data());
+    benchmark::DoNotOptimize(depth_.data());
+  }
+
+ private:
+  const Scene& scene_;
+  mjrRect viewport_;
+  std::vector<unsigned char> rgb_;
+  std::vector<float> depth_;
+  mjvScene mj_scene_;
+  mjvOption option_;
+  mjvCamera camera_;
+  mjvPerturb perturb_;
+  mjrContext context_;
+};
+
+// Times `frame` against the bare MuJoCo baseline, alternating one frame of
+// each so that both see the same machine load (the machine is shared). The
+// benchmark's time is that of `frame` alone (manual time).
+template <typename Frame>
+void MeasureAgainstBaseline(benchmark::State& state, const Scene& scene, ImageSize size, Frame&& frame) {
+  BareMujoco baseline(scene, size);
+  baseline.Frame();  // warm-up: first-use costs (shader compilation, buffer growth)
+  frame();
+  double baseline_seconds = 0.0;
+  double frame_seconds = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    baseline.Frame();
+    const auto t1 = std::chrono::steady_clock::now();
+    frame();
+    const auto t2 = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(t2 - t1).count();
+    state.SetIterationTime(seconds);
+    frame_seconds += seconds;
+    baseline_seconds += std::chrono::duration<double>(t1 - t0).count();
+  }
+  const auto frames = static_cast<double>(state.iterations());
+  state.counters["fps"] = frames / frame_seconds;
+  state.counters["baseline_fps"] = frames / baseline_seconds;
+  state.counters["x_baseline"] = baseline_seconds / frame_seconds;
+}
+
+void RenderRgbd(benchmark::State& state, RenderPreset preset, ImageSize size) {
+  const Scene scene = MakeScene();
+  OffscreenRenderer renderer(*scene.model, preset);
+  MeasureAgainstBaseline(state, scene, size, [&] {
+    benchmark::DoNotOptimize(renderer.Render(*scene.data, NamedCamera{"head"}, size));
   });
-  mjr_freeContext(&context);
-  mjv_freeScene(&mj_scene);
 }
 
-void RenderRgbd(benchmark::State& state, RenderPreset preset, ImageSize size, BaselineFps& baseline) {
-  Scene scene = MakeScene();
-  OffscreenRenderer renderer(*scene.model, preset);
-  MeasureFrames(state, size, baseline, /*is_baseline=*/false,
-                [&] { benchmark::DoNotOptimize(renderer.Render(*scene.data, NamedCamera{"head"}, size)); });
-}
-
-void RenderRgbOnly(benchmark::State& state, RenderPreset preset, ImageSize size, BaselineFps& baseline) {
-  Scene scene = MakeScene();
-  OffscreenRenderer renderer(*scene.model, preset);
-  MeasureFrames(state, size, baseline, /*is_baseline=*/false, [&] {
+void RenderRgbOnly(benchmark::State& state, ImageSize size) {
+  const Scene scene = MakeScene();
+  OffscreenRenderer renderer(*scene.model, RenderPreset::kPerception);
+  MeasureAgainstBaseline(state, scene, size, [&] {
     benchmark::DoNotOptimize(renderer.RenderRgb(*scene.data, NamedCamera{"head"}, size));
   });
 }
 
-void RenderSegmentation(benchmark::State& state, ImageSize size, BaselineFps& baseline) {
-  Scene scene = MakeScene();
+void RenderSegmentation(benchmark::State& state, ImageSize size) {
+  const Scene scene = MakeScene();
   OffscreenRenderer renderer(*scene.model, RenderPreset::kPerception);
-  MeasureFrames(state, size, baseline, /*is_baseline=*/false, [&] {
+  MeasureAgainstBaseline(state, scene, size, [&] {
     benchmark::DoNotOptimize(renderer.RenderSegmentation(*scene.data, NamedCamera{"head"}, size));
   });
 }
@@ -171,38 +193,27 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("LP_NUM_THREADS", std::getenv("LP_NUM_THREADS"));
   benchmark::AddCustomContext("mujoco", mj_versionString());
 
-  BaselineFps baseline;
   const std::vector<ImageSize> sizes = {{640, 480}, {320, 240}};
-  auto name = [](const char* what, ImageSize size) {
+  auto name = [](const std::string& what, ImageSize size) {
     return fmt::format("{}/{}x{}", what, size.width, size.height);
   };
-  for (ImageSize size : sizes) {
-    benchmark::RegisterBenchmark(
-        name("BareMujocoDefaults", size).c_str(),
-        [size, &baseline](benchmark::State& state) { BareMujoco(state, size, baseline); })
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
-  }
   for (ImageSize size : sizes) {
     for (auto [label, preset] :
          {std::pair{"Perception", RenderPreset::kPerception}, std::pair{"Report", RenderPreset::kReport}}) {
       benchmark::RegisterBenchmark(
-          name(fmt::format("Rgbd{}", label).c_str(), size).c_str(),
-          [size, preset, &baseline](benchmark::State& state) { RenderRgbd(state, preset, size, baseline); })
+          name(fmt::format("Rgbd{}", label), size).c_str(),
+          [size, preset](benchmark::State& state) { RenderRgbd(state, preset, size); })
           ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
+          ->UseManualTime();
     }
     benchmark::RegisterBenchmark(name("RgbOnlyPerception", size).c_str(),
-                                 [size, &baseline](benchmark::State& state) {
-                                   RenderRgbOnly(state, RenderPreset::kPerception, size, baseline);
-                                 })
+                                 [size](benchmark::State& state) { RenderRgbOnly(state, size); })
         ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
-    benchmark::RegisterBenchmark(
-        name("Segmentation", size).c_str(),
-        [size, &baseline](benchmark::State& state) { RenderSegmentation(state, size, baseline); })
+        ->UseManualTime();
+    benchmark::RegisterBenchmark(name("Segmentation", size).c_str(),
+                                 [size](benchmark::State& state) { RenderSegmentation(state, size); })
         ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+        ->UseManualTime();
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <numbers>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -377,6 +378,65 @@ TEST_F(OffscreenRendererTest, FollowsTheSimulationState) {
   EXPECT_FALSE(before[0] > before[1] + 80) << "the box is still up in the air";
   for (int i = 0; i < 1000; ++i) mj_step(model.get(), data.get());
   ExpectDominantChannel(renderer.RenderRgb(*data, NamedCamera{"front"}, {320, 240}), u, v, 0);
+}
+
+TEST_F(OffscreenRendererTest, CameraOnAMovingBodyFollowsIt) {
+  // A pan joint carrying the camera, as the robot's head carries head_camera.
+  const char* xml = R"(
+<mujoco>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <geom type="box" pos="1 0 0.5" size="0.1 0.1 0.1" rgba="0.9 0.1 0.1 1"/>
+    <geom type="box" pos="0 1 0.5" size="0.1 0.1 0.1" rgba="0.1 0.9 0.1 1"/>
+    <body name="head" pos="0 0 0.5">
+      <joint name="pan" type="hinge" axis="0 0 1"/>
+      <geom type="sphere" size="0.01" group="3"/>
+      <camera name="eye" pos="0 0 0" xyaxes="0 -1 0 0 0 1"/>
+    </body>
+  </worldbody>
+</mujoco>)";
+  core::ModelPtr model = core::LoadModelFromXml(xml);
+  core::DataPtr data = core::MakeData(model.get());
+  mj_forward(model.get(), data.get());
+  OffscreenRenderer renderer(*model);
+  RgbdFrame frame = renderer.Render(*data, NamedCamera{"eye"}, {160, 120});
+  ExpectDominantChannel(frame.rgb, 80, 60, 0);
+  EXPECT_NEAR(frame.depth.At(80, 60), 0.9, 0.002);
+  data->qpos[0] = std::numbers::pi / 2;
+  mj_forward(model.get(), data.get());
+  frame = renderer.Render(*data, NamedCamera{"eye"}, {160, 120});
+  ExpectDominantChannel(frame.rgb, 80, 60, 1);
+  EXPECT_NEAR(frame.depth.At(80, 60), 0.9, 0.002);
+  EXPECT_LT((-frame.camera.X_WC.linear().col(2) - Eigen::Vector3d::UnitY()).norm(), 1e-6);
+  const CameraView view = renderer.View(*data, NamedCamera{"eye"}, {160, 120});
+  EXPECT_TRUE(view.X_WC.isApprox(frame.camera.X_WC, 1e-12));
+  EXPECT_EQ(view.intrinsics.fy, frame.camera.intrinsics.fy);
+}
+
+TEST_F(OffscreenRendererTest, SitesAreHiddenUnlessAsked) {
+  // A marker site right in front of the lens, as the robot has at its camera.
+  const char* xml = R"(
+<mujoco>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <geom type="box" pos="1 0 0.1" size="0.1 0.1 0.1" rgba="0.9 0.1 0.1 1"/>
+    <site name="marker" pos="0.3 0 0.1" size="0.05" rgba="0.1 0.1 0.9 1"/>
+    <camera name="front" pos="0 0 0.1" xyaxes="0 -1 0 0 0 1"/>
+  </worldbody>
+</mujoco>)";
+  core::ModelPtr model = core::LoadModelFromXml(xml);
+  core::DataPtr data = core::MakeData(model.get());
+  mj_forward(model.get(), data.get());
+  OffscreenRenderer perception(*model);
+  const RgbdFrame frame = perception.Render(*data, NamedCamera{"front"}, {160, 120});
+  ExpectDominantChannel(frame.rgb, 80, 60, 0);
+  EXPECT_NEAR(frame.depth.At(80, 60), 0.9, 0.002);
+  RenderSettings with_sites = RenderSettings::For(RenderPreset::kPerception);
+  with_sites.site_groups[0] = true;
+  OffscreenRenderer markers(*model, with_sites);
+  const RgbdFrame marked = markers.Render(*data, NamedCamera{"front"}, {160, 120});
+  ExpectDominantChannel(marked.rgb, 80, 60, 2);
+  EXPECT_NEAR(marked.depth.At(80, 60), 0.25, 0.002);
 }
 
 }  // namespace
