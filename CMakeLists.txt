@@ -47,7 +47,10 @@ if(ROBOFLOW_BUILD_TESTS)
   file(GLOB roboflow_test_lists CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*/CMakeLists.txt)
   foreach(test_list IN LISTS roboflow_test_lists)
     get_filename_component(test_dir ${test_list} DIRECTORY)
-    add_subdirectory(${test_dir})
+    # Fuzz targets need clang's libFuzzer: only with ROBOFLOW_FUZZ (below).
+    if(NOT test_dir MATCHES "/tests/fuzz$")
+      add_subdirectory(${test_dir})
+    endif()
   endforeach()
 endif()
 
