@@ -119,7 +119,8 @@ std::optional<std::string> Reader::ReadName(const YAML::Node& node, std::string_
 FileUnit Reader::Read(const YAML::Node& root) {
   FileUnit unit;
   if (root.IsNull() || !root.IsDefined()) {
-    sink().Error("syntax", "the file is empty; a program file starts with 'roboflow: 1'", {syntax_.file, 1, 1});
+    sink().Error("syntax", "the file is empty; a program file starts with 'roboflow: 1'",
+                 {syntax_.file, 1, 1});
     return unit;
   }
   yaml::MapReader top(root, syntax_, "a program file");

@@ -41,6 +41,9 @@ bool ExpandsBeyond(const YAML::Node& node, long& budget) {
 // Strict parse (yaml::ParseText) guarded against alias expansion.
 std::optional<YAML::Node> ParseDocument(std::string_view text, const std::string& file,
                                         core::DiagnosticSink& sink, std::string_view rule) {
+  // Without a '*' there is no alias, and the extra parse (yaml-cpp takes
+  // about a millisecond for a page of YAML) is skipped.
+  if (text.find('*') == std::string_view::npos) return yaml::ParseText(text, file, sink, rule);
   try {
     long budget = kMaxExpandedNodes;
     if (ExpandsBeyond(YAML::Load(std::string(text)), budget)) {

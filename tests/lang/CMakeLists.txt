@@ -1,5 +1,5 @@
 roboflow_add_test(lang_test
-  SOURCES parser_test.cc corpus_test.cc
+  SOURCES file_reader_test.cc parser_test.cc analysis_test.cc corpus_test.cc
   DEPS roboflow::lang
   TIMEOUT 120)
 target_compile_definitions(lang_test PRIVATE
