@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace roboflow::control {
@@ -24,15 +25,34 @@ ArmJoints JointTrajectory::At(double time) const {
 
 ArmController::ArmController(const mjModel* model, ArmLayout arm, MotionOptions options)
     : arm_(std::move(arm)), options_(options) {
-  for (const JointInfo& joint : arm_.joints) {
+  for (size_t i = 0; i < arm_.joints.size(); ++i) {
+    const JointInfo& joint = arm_.joints[i];
     if (joint.actuator < 0 || joint.actuator >= model->nu) {
       throw RobotModelError("arm joint '" + joint.name + "' has no position actuator");
     }
+    // Terminal speed: the servo's largest force against the joint damping.
+    const double damping = model->dof_damping[joint.dof];
+    const bool force_limited = model->actuator_forcelimited[joint.actuator] != 0;
+    const double force = force_limited
+                             ? std::min(std::abs(model->actuator_forcerange[2 * joint.actuator]),
+                                        std::abs(model->actuator_forcerange[2 * joint.actuator + 1]))
+                             : 0.0;
+    top_speed_[i] = force_limited && damping > 0.0 ? options_.speed_fraction * force / damping
+                                                   : std::numeric_limits<double>::infinity();
   }
   stall_since_.fill(-1.0);
 }
 
-void ArmController::MoveTo(const mjData* data, const ArmJoints& goal, double duration) {
+double ArmController::FeasibleDuration(const ArmJoints& start, const ArmJoints& goal) const {
+  // The cubic ease peaks at 1.5x the mean speed.
+  double duration = 0.0;
+  for (size_t i = 0; i < start.size(); ++i) {
+    duration = std::max(duration, 1.5 * std::abs(goal[i] - start[i]) / top_speed_[i]);
+  }
+  return duration;
+}
+
+double ArmController::MoveTo(const mjData* data, const ArmJoints& goal, double duration) {
   trajectory_.start = ReadArmJoints(data, arm_);
   for (size_t i = 0; i < goal.size(); ++i) {
     const JointInfo& joint = arm_.joints[i];
@@ -42,12 +62,14 @@ void ArmController::MoveTo(const mjData* data, const ArmJoints& goal, double dur
             : trajectory_.start[i] + std::remainder(goal[i] - trajectory_.start[i], 2.0 * std::numbers::pi);
   }
   trajectory_.start_time = data->time;
-  trajectory_.duration = std::max(0.0, duration);
+  requested_duration_ = std::max(0.0, duration);
+  trajectory_.duration = std::max(requested_duration_, FeasibleDuration(trajectory_.start, trajectory_.goal));
   command_ = trajectory_.start;
   has_command_ = true;
   phase_ = Phase::kMoving;
   stall_since_.fill(-1.0);
   report_.reset();
+  return trajectory_.duration;
 }
 
 void ArmController::Hold(const mjData* data) {
@@ -63,6 +85,7 @@ void ArmController::Command(mjData* data) const {
 void ArmController::Finish(const mjData* data, MotionOutcome outcome, int worst, double error) {
   MotionReport report;
   report.outcome = outcome;
+  report.requested_duration = requested_duration_;
   report.planned_duration = trajectory_.duration;
   report.time_taken = data->time - trajectory_.start_time;
   report.worst_joint = worst;

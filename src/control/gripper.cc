@@ -20,8 +20,8 @@ std::string_view SlipReasonName(SlipReason reason) {
       return "contact_lost";
     case SlipReason::kGapClosed:
       return "gap_closed";
-    case SlipReason::kContactSlid:
-      return "contact_slid";
+    case SlipReason::kObjectChanged:
+      return "object_changed";
   }
   return "contact_lost";
 }
@@ -71,7 +71,9 @@ PadContacts GripperController::ReadPadContacts(const mjModel* model, const mjDat
       if (other < 0 || Contains(gripper_.pad_geoms[0], other) || Contains(gripper_.pad_geoms[1], other))
         continue;
       contacts.touching[i] = true;
-      if (contacts.other_geom[i] < 0) contacts.other_geom[i] = other;
+      std::vector<int>& touched = contacts.touched_geoms[i];
+      if (!Contains(touched, other))
+        touched.insert(std::upper_bound(touched.begin(), touched.end(), other), other);
       // Where on the pad it touches: the contact point in the finger's frame.
       const int body = model->jnt_bodyid[gripper_.fingers[i].joint];
       const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WF(data->xmat + 9 * body);
@@ -172,9 +174,12 @@ void GripperController::CheckSlip(const mjModel* model, const mjData* data) {
       continue;
     }
     contact_lost_since_[i] = -1.0;
-    const double travel = (contacts.p_FingerContact[i] - grasp_->contacts.p_FingerContact[i]).norm();
-    if (travel > options_.slip_contact_travel) {
-      slip_ = SlipReport{SlipReason::kContactSlid, now, static_cast<int>(i), travel};
+    const std::vector<int>& grasped = grasp_->contacts.touched_geoms[i];
+    const bool still_on_grasped =
+        std::any_of(contacts.touched_geoms[i].begin(), contacts.touched_geoms[i].end(),
+                    [&](int geom) { return Contains(grasped, geom); });
+    if (!still_on_grasped) {
+      slip_ = SlipReport{SlipReason::kObjectChanged, now, static_cast<int>(i), 0.0};
       return;
     }
   }

@@ -5,8 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "roboflow/core/mujoco.h"
-
 namespace roboflow::control {
 namespace {
 
@@ -77,26 +75,31 @@ bool InSubtree(const mjModel* model, int body, int root) {
   return root == 0;
 }
 
-// The joints an actuator moves: its own joint and those tied to it by joint
-// equalities, or the joints of its fixed tendon.
-std::vector<int> ActuatedJoints(const mjModel* model, int actuator) {
-  std::vector<int> joints;
+// The joints an actuator moves and the sign of its moment arm on each: its
+// own joint (gear) and those tied to it by joint equalities (gear times the
+// equality's slope), or the joints of its fixed tendon (gear times coef).
+std::vector<std::pair<int, double>> ActuatedJoints(const mjModel* model, int actuator) {
+  std::vector<std::pair<int, double>> joints;
   const int id = model->actuator_trnid[2 * actuator];
+  const double gear = model->actuator_gear[6 * actuator];  // 6 gear entries per actuator
   switch (model->actuator_trntype[actuator]) {
     case mjTRN_JOINT:
-      joints.push_back(id);
+      joints.emplace_back(id, gear);
       for (int eq = 0; eq < model->neq; ++eq) {
         if (model->eq_type[eq] != mjEQ_JOINT) continue;
-        const int a = model->eq_obj1id[eq];
-        const int b = model->eq_obj2id[eq];
-        if (a == id && b >= 0) joints.push_back(b);
-        if (b == id && a >= 0) joints.push_back(a);
+        // joint1 = polycoef[0] + polycoef[1] joint2 + ...
+        const int joint1 = model->eq_obj1id[eq];
+        const int joint2 = model->eq_obj2id[eq];
+        const double slope = model->eq_data[mjNEQDATA * eq + 1];
+        if (joint1 == id && joint2 >= 0 && slope != 0.0) joints.emplace_back(joint2, gear / slope);
+        if (joint2 == id && joint1 >= 0) joints.emplace_back(joint1, gear * slope);
       }
       break;
     case mjTRN_TENDON: {
       const int first = model->tendon_adr[id];
       for (int w = first; w < first + model->tendon_num[id]; ++w) {
-        if (model->wrap_type[w] == mjWRAP_JOINT) joints.push_back(model->wrap_objid[w]);
+        if (model->wrap_type[w] == mjWRAP_JOINT)
+          joints.emplace_back(model->wrap_objid[w], gear * model->wrap_prm[w]);
       }
       break;
     }
@@ -110,7 +113,7 @@ std::optional<GripperLayout> ResolveGripper(const mjModel* model, Arm which) {
   const std::string name = std::string(ArmPrefix(which)) + "gripper";
   const int actuator = Find(model, mjOBJ_ACTUATOR, name);
   if (actuator < 0) return std::nullopt;
-  const std::vector<int> joints = ActuatedJoints(model, actuator);
+  const std::vector<std::pair<int, double>> joints = ActuatedJoints(model, actuator);
   if (joints.size() != 2) {
     throw RobotModelError(fmt::format("gripper actuator '{}' must move exactly two finger joints (moves {})",
                                       name, joints.size()));
@@ -118,14 +121,8 @@ std::optional<GripperLayout> ResolveGripper(const mjModel* model, Arm which) {
   GripperLayout gripper;
   gripper.arm = which;
   gripper.actuator = actuator;
-  // Which way each finger opens: the actuator's length grows with the
-  // opening (ctrlrange upper end = open), so the sign of its moment arm on a
-  // finger tells the finger's opening direction. Evaluated at qpos0.
-  const core::DataPtr owned_data = core::MakeData(model);
-  mjData* data = owned_data.get();
-  mj_forward(model, data);
   for (size_t i = 0; i < 2; ++i) {
-    const int joint = joints[i];
+    const auto [joint, moment] = joints[i];
     if (model->jnt_type[joint] != mjJNT_SLIDE || model->jnt_limited[joint] == 0) {
       throw RobotModelError(fmt::format("finger joint '{}' of '{}' must be a limited slide",
                                         mj_id2name(model, mjOBJ_JOINT, joint), name));
@@ -138,7 +135,8 @@ std::optional<GripperLayout> ResolveGripper(const mjModel* model, Arm which) {
     finger.limited = true;
     finger.lower = model->jnt_range[2 * joint];
     finger.upper = model->jnt_range[2 * joint + 1];
-    const double moment = data->actuator_moment[actuator * model->nv + finger.dof];
+    // Which way the finger opens: the actuator's length (ctrl) grows with
+    // the gap, so the sign of its moment arm on the finger says.
     if (moment == 0.0) {
       throw RobotModelError(
           fmt::format("gripper actuator '{}' does not move finger '{}'", name, finger.name));

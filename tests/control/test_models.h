@@ -3,7 +3,7 @@
 #include <string>
 #include <string_view>
 
-namespace roboflow::control::testing {
+namespace roboflow::control::fixtures {
 
 // A small stand-in for the PR2: a planar base, a torso lift and one right
 // arm with the PR2's joint names, axes, limits and link lengths, position
@@ -20,10 +20,14 @@ inline std::string SevenDofArmXml(std::string_view world_extra = "") {
     <joint damping="5" armature="0.05"/>
     <geom contype="1" conaffinity="1" friction="1 0.005 0.0001"/>
     <position kp="600" ctrllimited="false"/>
+    <!-- Robot geoms touch the world, never each other. -->
+    <default class="robot">
+      <geom contype="2" conaffinity="1"/>
+    </default>
   </default>
   <worldbody>
     <geom name="floor" type="plane" size="5 5 0.1"/>
-    <body name="base_footprint" pos="0 0 0">
+    <body name="base_footprint" pos="0 0 0" childclass="robot">
       <joint name="base_x" type="slide" axis="1 0 0" damping="1000"/>
       <joint name="base_y" type="slide" axis="0 1 0" damping="1000"/>
       <joint name="base_yaw" type="hinge" axis="0 0 1" damping="1000"/>
@@ -78,12 +82,6 @@ inline std::string SevenDofArmXml(std::string_view world_extra = "") {
   xml += world_extra;
   xml += R"(
   </worldbody>
-  <contact>
-    <exclude body1="base_footprint" body2="torso_lift_link"/>
-    <exclude body1="r_wrist_roll_link" body2="r_gripper_l_finger_link"/>
-    <exclude body1="r_wrist_roll_link" body2="r_gripper_r_finger_link"/>
-    <exclude body1="r_gripper_l_finger_link" body2="r_gripper_r_finger_link"/>
-  </contact>
   <tendon>
     <fixed name="r_gripper_opening">
       <joint joint="r_gripper_l_finger_joint" coef="1"/>
@@ -109,4 +107,4 @@ inline std::string SevenDofArmXml(std::string_view world_extra = "") {
   return xml;
 }
 
-}  // namespace roboflow::control::testing
+}  // namespace roboflow::control::fixtures

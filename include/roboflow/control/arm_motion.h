@@ -40,14 +40,19 @@ struct MotionOptions {
   double stall_error = 0.12;
   double stall_velocity = 0.05;
   double stall_time = 0.25;
+  // A joint's top speed is what its servo's force limit can hold against the
+  // joint's damping (forcerange / damping); a move is planned to ask at most
+  // this fraction of it, so the arm can follow its trajectory.
+  double speed_fraction = 0.8;
 };
 
 enum class MotionOutcome { kReached, kObstructed };
 
 struct MotionReport {
   MotionOutcome outcome = MotionOutcome::kReached;
-  double planned_duration = 0.0;  // s, the trajectory's length
-  double time_taken = 0.0;        // s from the start until reached / obstructed
+  double requested_duration = 0.0;  // s, as asked by MoveTo (actions.md §3 timing)
+  double planned_duration = 0.0;    // s, the trajectory's length (longer when the joints could not go faster)
+  double time_taken = 0.0;          // s from the start until reached / obstructed
   // The joint with the largest error when the move ended (or was stopped).
   int worst_joint = 0;  // 0..6, from the shoulder
   std::string worst_joint_name;
@@ -64,9 +69,15 @@ class ArmController : public Controller {
  public:
   ArmController(const mjModel* model, ArmLayout arm, MotionOptions options = {});
 
-  // Starts a move from the arm's current joints to `goal`, now (data->time).
-  // Continuous joints take the short way round. Replaces any current move.
-  void MoveTo(const mjData* data, const ArmJoints& goal, double duration);
+  // Starts a move from the arm's current joints to `goal`, now (data->time),
+  // lasting `duration` s, or longer when a joint would have to move faster
+  // than its servo can drive it (see MotionOptions::speed_fraction): a tool
+  // move of a few centimetres can need a large joint move. Continuous joints
+  // take the short way round. Replaces any current move. Returns the planned
+  // duration.
+  double MoveTo(const mjData* data, const ArmJoints& goal, double duration);
+  // The shortest duration the arm can follow from `start` to `goal`.
+  double FeasibleDuration(const ArmJoints& start, const ArmJoints& goal) const;
   // Holds the arm at its current joints (no move in progress).
   void Hold(const mjData* data);
 
@@ -89,6 +100,8 @@ class ArmController : public Controller {
   MotionOptions options_;
   Phase phase_ = Phase::kIdle;
   JointTrajectory trajectory_;
+  double requested_duration_ = 0.0;
+  std::array<double, kArmDofs> top_speed_{};  // rad/s, infinity when unbounded
   ArmJoints command_{};
   bool has_command_ = false;
   std::array<double, kArmDofs> stall_since_{};

@@ -3,6 +3,8 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 #include <Eigen/Core>
@@ -24,16 +26,16 @@ struct GripperOptions {
   // Closed on nothing: the gap ended within this of fully closed.
   double closed_gap = 0.004;  // m
   // Slip while holding (any of):
-  double slip_gap_closing = 0.005;     // m the gap closed further than at the grasp
-  double slip_contact_loss = 0.05;     // s a pad went without contact
-  double slip_contact_travel = 0.015;  // m the contact point slid along a pad
+  double slip_gap_closing = 0.005;  // m the gap closed further than at the grasp
+  double slip_contact_loss = 0.05;  // s a pad went without contact
 };
 
 // What each finger pad touches now: the gripper's touch sensing, read from
 // d->contact (contacts of the pad geoms with anything but this gripper).
 struct PadContacts {
   std::array<bool, 2> touching = {false, false};
-  std::array<int, 2> other_geom = {-1, -1};         // one touched geom per pad, -1 when none
+  // Every geom each pad touches (sorted, no repeats).
+  std::array<std::vector<int>, 2> touched_geoms;
   std::array<double, 2> normal_force = {0.0, 0.0};  // N, summed over the pad's contacts
   // Mean contact point in the finger body's frame (valid when touching).
   std::array<Eigen::Vector3d, 2> p_FingerContact = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
@@ -55,14 +57,20 @@ struct GraspReport {
   bool timed_out = false;   // settled by the timeout rather than by stopping
 };
 
-enum class SlipReason { kContactLost, kGapClosed, kContactSlid };
+// kContactLost: a pad touched nothing for GripperOptions::slip_contact_loss;
+// kGapClosed: the fingers closed further than at the grasp (the object slid
+// out from between them or was squeezed through); kObjectChanged: a pad now
+// touches only other things than it grasped (the object slid off the pad onto,
+// say, the table). The contact point itself is no slip signal: on pads smaller
+// than the object's face it jumps about as the contact set changes.
+enum class SlipReason { kContactLost, kGapClosed, kObjectChanged };
 std::string_view SlipReasonName(SlipReason reason);
 
 struct SlipReport {
   SlipReason reason = SlipReason::kContactLost;
   double time = 0.0;   // d->time when detected
   int pad = 0;         // the finger (0 or 1, as in GripperLayout::fingers) that noticed
-  double value = 0.0;  // the measured quantity: s without contact, m closed, m slid
+  double value = 0.0;  // s without contact (kContactLost), m closed (kGapClosed), 0 otherwise
 };
 
 // Opens and closes one gripper and judges grasps from its own sensing
