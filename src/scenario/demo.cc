@@ -37,7 +37,8 @@ class DemoParser {
     if (auto node = top.Required("scenario")) ReadScenario(*node);
     if (auto node = top.Required("steps")) {
       if (!node->IsSequence() || node->size() == 0) {
-        context_.Error(*node, "steps must be a non-empty list");
+        // An empty value has no place of its own: point at its key.
+        context_.Error(node->IsNull() ? *top.KeyNode("steps") : *node, "steps must be a non-empty list");
       } else {
         for (const YAML::Node& item : *node) {
           if (auto step = ReadStep(item)) demo_.steps.push_back(std::move(*step));

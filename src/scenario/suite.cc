@@ -59,7 +59,8 @@ class SuiteParser {
     }
     if (auto node = top.Required("entries")) {
       if (!node->IsSequence() || node->size() == 0) {
-        context_.Error(*node, "entries must be a non-empty list");
+        // An empty value has no place of its own: point at its key.
+        context_.Error(node->IsNull() ? *top.KeyNode("entries") : *node, "entries must be a non-empty list");
       } else {
         for (const YAML::Node& item : *node) {
           if (auto entry = ReadEntry(item)) suite_.entries.push_back(std::move(*entry));
