@@ -204,10 +204,10 @@ void Loader::ResolveCalls(size_t unit) {
   std::vector<std::string> import_names;
   bool unknown_imports = false;  // an import could not be read: its name is unknown
   for (const Import& import : units_[unit].imports) {
-    unknown_imports = unknown_imports || !import.unit;
-    if (!import.unit) continue;
+    const bool named = import.unit && !units_[*import.unit].content.name.empty();
+    unknown_imports = unknown_imports || !named;
+    if (!named) continue;
     const std::string& name = units_[*import.unit].content.name;
-    if (name.empty()) continue;
     imports.emplace(name, &import);
     import_names.push_back(name);
   }

@@ -131,5 +131,276 @@ graphs:
   EXPECT_EQ(program.FindGraph("tools.rest")->file, std::filesystem::path("lib/tools.flow.yaml"));
 }
 
+
+// A one-graph program whose main calls `target`, importing `imports`.
+std::string Caller(const std::string& name, const std::string& imports, const std::string& target) {
+  return "roboflow: 1\nname: " + name + "\nmain: main\nimports: [" + imports +
+         "]\ngraphs:\n  main:\n    start: go\n    nodes:\n      go: {call: " + target +
+         ", outputs: {success: ok, failure: ok}}\n      ok: success\n";
+}
+
+// A one-graph program that only navigates.
+std::string Leaf(const std::string& name) {
+  return "roboflow: 1\nname: " + name +
+         "\nmain: main\ngraphs:\n  main:\n    start: go\n    nodes:\n      go: {navigate: {to: a}, outputs: "
+         "{success: ok, failure: ok}}\n      ok: success\n";
+}
+
+TEST(CallRuleTest, UnknownTargets) {
+  MemoryFiles files;
+  files.Add("lib.flow.yaml", Leaf("lib"));
+  files.Add("p.flow.yaml", R"(roboflow: 1
+name: p
+main: main
+imports: [lib.flow.yaml]
+graphs:
+  main:
+    start: a
+    nodes:
+      a: {call: mian, outputs: {success: b, failure: b}}
+      b: {call: lib.other, outputs: {success: c, failure: c}}
+      c: {call: libs.main, outputs: {success: d, failure: d}}
+      d: {call: lib.main.x, outputs: {success: ok, failure: ok}}
+      ok: success
+)");
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:9:17: error[call]: call target 'mian' is neither a graph of this file (main) nor an "
+            "import (lib)\n"
+            "p.flow.yaml:10:17: error[call]: import 'lib' has no graph 'other' (its graphs: main)\n"
+            "p.flow.yaml:11:17: error[call]: call target 'libs.main': 'libs' is not an import of this file "
+            "(imports: lib)\n"
+            "p.flow.yaml:12:17: error[call]: call target 'lib.main.x' must be <graph>, <import> or "
+            "<import>.<graph>\n");
+}
+
+TEST(ImportRuleTest, MissingFile) {
+  MemoryFiles files;
+  files.Add("p.flow.yaml", Caller("p", "sub/gone.flow.yaml", "gone"));
+  // The call into the unreadable import is not a second error.
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:4:11: error[import]: cannot read imported file 'sub/gone.flow.yaml' "
+            "(sub/gone.flow.yaml: no such file)\n");
+}
+
+TEST(ImportRuleTest, InvalidImportReportsItsOwnErrorsToo) {
+  MemoryFiles files;
+  files.Add("lib/bad.flow.yaml", "roboflow: 1\nname: bad\nmain: nothing\ngraphs: {}\n");
+  files.Add("p.flow.yaml", Caller("p", "lib/bad.flow.yaml", "bad"));
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:4:11: error[import]: imported file 'lib/bad.flow.yaml' is not valid\n"
+            "lib/bad.flow.yaml:3:7: error[call]: main graph 'nothing' is not a graph of this file\n");
+}
+
+TEST(ImportRuleTest, ImportOfAnotherKindOfFile) {
+  MemoryFiles files;
+  files.Add("s.scenario.yaml", "roboflow_scenario: 1\nname: s\n");
+  files.Add("p.flow.yaml", Caller("p", "s.scenario.yaml", "s"));
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:4:11: error[import]: imported file 's.scenario.yaml' is not valid\n"
+            "s.scenario.yaml:1:1: error[version]: missing key 'roboflow' (the format version, 1)\n");
+}
+
+TEST(ImportRuleTest, CycleReportsItsFiles) {
+  MemoryFiles files;
+  files.Add("a.flow.yaml", Caller("a", "dir/b.flow.yaml", "b"));
+  files.Add("dir/b.flow.yaml", Caller("b", "c.flow.yaml", "c"));
+  files.Add("dir/c.flow.yaml", Caller("c", "../a.flow.yaml", "a"));
+  EXPECT_EQ(files.Load("a.flow.yaml").diagnostics.FormatAll(),
+            "a.flow.yaml:4:11: error[import]: imported file 'dir/b.flow.yaml' is not valid\n"
+            "dir/b.flow.yaml:4:11: error[import]: imported file 'c.flow.yaml' is not valid\n"
+            "dir/c.flow.yaml:4:11: error[import]: imports form a cycle: a.flow.yaml -> dir/b.flow.yaml -> "
+            "dir/c.flow.yaml -> a.flow.yaml\n");
+}
+
+TEST(ImportRuleTest, FileImportingItself) {
+  MemoryFiles files;
+  files.Add("a.flow.yaml", Caller("a", "./a.flow.yaml", "main"));
+  EXPECT_EQ(files.Load("a.flow.yaml").diagnostics.FormatAll(),
+            "a.flow.yaml:4:11: error[import]: imports form a cycle: a.flow.yaml -> a.flow.yaml\n");
+}
+
+TEST(ImportRuleTest, DiamondIsLoadedOnce) {
+  MemoryFiles files;
+  files.Add("top.flow.yaml", R"(roboflow: 1
+name: top
+main: main
+imports: [left.flow.yaml, right.flow.yaml]
+graphs:
+  main:
+    start: a
+    nodes:
+      a: {call: left, outputs: {success: b, failure: b}}
+      b: {call: right, outputs: {success: ok, failure: ok}}
+      ok: success
+)");
+  files.Add("left.flow.yaml", Caller("left", "shared/base.flow.yaml", "base"));
+  files.Add("right.flow.yaml", Caller("right", "shared/../shared/base.flow.yaml", "base"));
+  files.Add("shared/base.flow.yaml", Leaf("base"));
+  LoadResult result = files.Load("top.flow.yaml");
+  ASSERT_TRUE(result.program.has_value()) << result.diagnostics.FormatAll();
+  std::vector<std::string> names;
+  for (const Graph& graph : result.program->graphs) names.push_back(graph.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"main", "left.main", "base.main", "right.main"}));
+  EXPECT_EQ(result.program->imported_files,
+            (std::vector<std::filesystem::path>{"left.flow.yaml", "shared/base.flow.yaml", "right.flow.yaml"}));
+}
+
+TEST(ImportRuleTest, NameBothALocalGraphAndAnImport) {
+  MemoryFiles files;
+  files.Add("lib.flow.yaml", Leaf("helper"));
+  files.Add("p.flow.yaml", R"(roboflow: 1
+name: p
+main: main
+imports: [lib.flow.yaml]
+graphs:
+  main:
+    start: go
+    nodes:
+      go: {call: helper, outputs: {success: ok, failure: ok}}
+      ok: success
+  helper:
+    start: go
+    nodes:
+      go: {navigate: {to: a}, outputs: {success: ok, failure: ok}}
+      ok: success
+)");
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:4:11: error[import]: import 'helper' (lib.flow.yaml) has the same name as a graph of "
+            "this file\n");
+}
+
+TEST(ImportRuleTest, TwoFilesWithTheSameName) {
+  MemoryFiles files;
+  files.Add("a/tools.flow.yaml", Leaf("tools"));
+  files.Add("b/tools.flow.yaml", Leaf("tools"));
+  files.Add("mid.flow.yaml", Caller("mid", "b/tools.flow.yaml", "tools"));
+  files.Add("p.flow.yaml", R"(roboflow: 1
+name: p
+main: main
+imports: [a/tools.flow.yaml, mid.flow.yaml]
+graphs:
+  main:
+    start: go
+    nodes:
+      go: {call: tools, outputs: {success: next, failure: next}}
+      next: {call: mid, outputs: {success: ok, failure: ok}}
+      ok: success
+)");
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:4:30: error[import]: imported file 'mid.flow.yaml' is not valid\n"
+            "mid.flow.yaml:4:11: error[import]: import name 'tools' of b/tools.flow.yaml is already the name of "
+            "a/tools.flow.yaml\n");
+}
+
+TEST(ImportRuleTest, ImportedTwice) {
+  MemoryFiles files;
+  files.Add("lib.flow.yaml", Leaf("lib"));
+  files.Add("p.flow.yaml", Caller("p", "lib.flow.yaml, ./lib.flow.yaml", "lib"));
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:4:26: error[import]: './lib.flow.yaml' is imported twice (also on line 4)\n");
+}
+
+const std::string kGrabProgram = R"(roboflow: 1
+name: p
+main: main
+graphs:
+  main:
+    start: grab
+    nodes:
+      grab:
+        manipulate: {action: grab}
+        outputs: {success: ok, not_found: ok, unreachable: ok, failure: ok}
+      ok: success
+)";
+
+TEST(ActionRuleTest, ActionFileMustExist) {
+  MemoryFiles files;
+  files.Add("dir/p.flow.yaml", kGrabProgram);
+  EXPECT_EQ(files.Load("dir/p.flow.yaml").diagnostics.FormatAll(),
+            "dir/p.flow.yaml:9:30: error[action]: action 'grab' has no action file "
+            "dir/actions/grab.action.yaml (no such file)\n");
+}
+
+TEST(ActionRuleTest, ActionsFolderIsRelativeToTheFile) {
+  MemoryFiles files;
+  files.Add("dir/p.flow.yaml", "actions: ../moves\n" + kGrabProgram);
+  files.AddAction("moves/grab.action.yaml");
+  LoadResult result = files.Load("dir/p.flow.yaml");
+  ASSERT_TRUE(result.program.has_value()) << result.diagnostics.FormatAll();
+  EXPECT_EQ(std::get<ManipulateParams>(result.program->main().nodes[0].params).action_file,
+            std::filesystem::path("moves/grab.action.yaml"));
+}
+
+TEST(ActionRuleTest, ActionFileMustStartWithItsKind) {
+  MemoryFiles files;
+  files.Add("p.flow.yaml", kGrabProgram);
+  files.Add("actions/grab.action.yaml", "name: grab\nroboflow_action: 1\n");
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:9:30: error[action]: action file actions/grab.action.yaml is not valid\n"
+            "actions/grab.action.yaml:1:1: error[action]: an action file must start with the key "
+            "'roboflow_action'\n");
+}
+
+TEST(ActionRuleTest, ActionFileWithDuplicateKeys) {
+  MemoryFiles files;
+  files.Add("p.flow.yaml", kGrabProgram);
+  files.Add("actions/grab.action.yaml", "roboflow_action: 1\nname: grab\nname: grip\n");
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:9:30: error[action]: action file actions/grab.action.yaml is not valid\n"
+            "actions/grab.action.yaml:3:1: error[action]: duplicate key 'name'\n");
+}
+
+TEST(ActionRuleTest, ActionNameMustBeAName) {
+  MemoryFiles files;
+  std::string text = kGrabProgram;
+  text.replace(text.find("action: grab"), 12, "action: ../grab");
+  files.Add("p.flow.yaml", text);
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:9:30: error[action]: action name '../grab' must match [a-z][a-z0-9_]*\n");
+}
+
+TEST(ActionRuleTest, CustomCheckerReplacesTheHeaderCheck) {
+  MemoryFiles files;
+  files.Add("p.flow.yaml", kGrabProgram);
+  files.AddAction("actions/grab.action.yaml");
+  LoadOptions options = files.Options();
+  int calls = 0;
+  options.check_action = [&](const std::filesystem::path& file, std::string_view, core::DiagnosticSink& sink) {
+    ++calls;
+    sink.Error("action", "arm 'middle' is not right or left", {file.string(), 3, 6});
+  };
+  LoadResult result = LoadProgram("p.flow.yaml", options);
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(result.diagnostics.FormatAll(),
+            "p.flow.yaml:9:30: error[action]: action file actions/grab.action.yaml is not valid\n"
+            "actions/grab.action.yaml:3:6: error[action]: arm 'middle' is not right or left\n");
+}
+
+TEST(LoadProgramTest, UnreadableRootFile) {
+  EXPECT_EQ(LoadProgram("/nonexistent/p.flow.yaml").diagnostics.FormatAll(),
+            "/nonexistent/p.flow.yaml: error[io]: cannot read file: no such file\n");
+  EXPECT_EQ(LoadProgram("/").diagnostics.FormatAll(), "/: error[io]: cannot read file: not a regular file\n");
+}
+
+TEST(ReadTextFileTest, RefusesDevices) {
+  // /dev/zero never ends: reading it would hang validation.
+  EXPECT_EQ(ReadTextFile("/dev/zero").error, "not a regular file");
+  EXPECT_FALSE(ReadTextFile("/dev/zero").text.has_value());
+}
+
+TEST(LoadProgramTest, DiagnosticsAreGroupedByFileAndSorted) {
+  MemoryFiles files;
+  files.Add("lib.flow.yaml", "roboflow: 1\nname: lib\nmain: main\ngraphs:\n  main:\n    nodes: {}\n");
+  files.Add("p.flow.yaml", "roboflow: 1\nname: p\nmain: main\nimports: [lib.flow.yaml]\ngraphs:\n  main:\n"
+                           "    start: go\n    nodes:\n      go: {look_at: {pan: 9, tilt: 0}, next: ok}\n"
+                           "      ok: success\n");
+  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
+            "p.flow.yaml:4:11: error[import]: imported file 'lib.flow.yaml' is not valid\n"
+            "p.flow.yaml:9:27: error[param]: pan 9 is outside the PR2's range -3.007..3.007 rad\n"
+            "lib.flow.yaml:5:3: error[R1-start]: graph 'main' has no start\n"
+            "lib.flow.yaml:5:3: error[R2-success]: graph 'main' has no success terminal\n"
+            "lib.flow.yaml:5:3: error[R3-procedure]: graph 'main' has no procedure node\n");
+}
+
 }  // namespace
 }  // namespace roboflow::lang

@@ -1,0 +1,139 @@
+// Runs the built `roboflow validate` and checks exit codes, stderr and --json.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kTestDir = ROBOFLOW_LANG_TEST_DIR;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const fs::path& file) {
+  std::ifstream stream(file);
+  std::ostringstream text;
+  text << stream.rdbuf();
+  return text.str();
+}
+
+// Runs `roboflow ARGS` in `folder` with stdout and stderr captured (not a
+// terminal, as in CI).
+Outcome Roboflow(const std::string& args, const fs::path& folder = kTestDir / "corpus") {
+  const fs::path out = fs::path(::testing::TempDir()) / "validate_out.txt";
+  const fs::path err = fs::path(::testing::TempDir()) / "validate_err.txt";
+  const std::string command = "cd '" + folder.string() + "' && '" ROBOFLOW_BINARY "' " + args + " > '" +
+                              out.string() + "' 2> '" + err.string() + "' < /dev/null";
+  const int status = std::system(command.c_str());
+  Outcome run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = ReadAll(out);
+  run.err = ReadAll(err);
+  return run;
+}
+
+TEST(ValidateCommandTest, ValidProgramExitsZero) {
+  Outcome run =
+      Roboflow("validate blocks_in_box/blocks_in_box.flow.yaml drawer/drawer.flow.yaml", kTestDir / "valid");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.err, "validate: 2 of 2 files valid (0 errors, 0 warnings)\n");
+  EXPECT_EQ(run.out, "");
+}
+
+TEST(ValidateCommandTest, InvalidProgramExitsOneAndPrintsEachDiagnostic) {
+  Outcome run = Roboflow("validate output_missing.flow.yaml");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(
+      run.err,
+      "output_missing.flow.yaml:10:18: error[R4-outputs]: output 'not_found' of node 'grab' is not wired\n"
+      "output_missing.flow.yaml:10:18: error[R4-outputs]: output 'unreachable' of node 'grab' is not wired\n"
+      "validate: 0 of 1 file valid (2 errors, 0 warnings)\n");
+}
+
+TEST(ValidateCommandTest, WarningsDoNotFail) {
+  const fs::path folder = fs::path(::testing::TempDir()) / "validate_warnings";
+  fs::create_directories(folder);
+  std::ofstream(folder / "w.flow.yaml")
+      << "roboflow: 1\nname: w\nmain: main\ngraphs:\n  main:\n    start: go\n"
+         "    nodes:\n      go: {call: main, outputs: {success: ok, failure: ok}}\n"
+         "      ok: success\n";
+  Outcome run = Roboflow("validate w.flow.yaml", folder);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(
+      run.err,
+      "w.flow.yaml:5:3: warning[no-success]: graph 'main' can never reach a success terminal\n"
+      "w.flow.yaml:8:7: warning[recursion]: recursion among graphs: main -> main (a run that calls deeper "
+      "than 64 stops with an error)\n"
+      "validate: 1 of 1 file valid (0 errors, 2 warnings)\n");
+}
+
+TEST(ValidateCommandTest, DispatchesOnTheFirstKey) {
+  const fs::path folder = fs::path(::testing::TempDir()) / "validate_kinds";
+  fs::create_directories(folder);
+  std::ofstream(folder / "s.scenario.yaml") << "# a scenario\nroboflow_scenario: 1\nname: s\n";
+  std::ofstream(folder / "odd.yaml") << "name: odd\nroboflow: 1\n";
+  std::ofstream(folder / "list.yaml") << "- roboflow: 1\n";
+  std::ofstream(folder / "broken.yaml") << "roboflow: [1\n";
+  Outcome run = Roboflow("validate s.scenario.yaml odd.yaml list.yaml broken.yaml missing.flow.yaml", folder);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(
+      run.err,
+      "s.scenario.yaml:2:1: error[version]: scenario files (roboflow_scenario) cannot be validated by this "
+      "build\n"
+      "odd.yaml:1:1: error[version]: the first key 'name' names no kind of file (expected roboflow, "
+      "roboflow_action, roboflow_scenario, roboflow_demo or roboflow_suite)\n"
+      "list.yaml:1:1: error[version]: cannot tell what kind of file this is: it must start with roboflow, "
+      "roboflow_action, roboflow_scenario, roboflow_demo or roboflow_suite\n"
+      "broken.yaml:2:1: error[syntax]: not valid YAML: end of sequence flow not found\n"
+      "missing.flow.yaml: error[io]: cannot read file: no such file\n"
+      "validate: 0 of 5 files valid (5 errors, 0 warnings)\n");
+}
+
+TEST(ValidateCommandTest, JsonOnStdout) {
+  Outcome run = Roboflow("validate --json start_unknown.flow.yaml ../valid/drawer/drawer.flow.yaml");
+  EXPECT_EQ(run.exit_code, 1);
+  const nlohmann::json json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["valid"], false);
+  ASSERT_EQ(json["files"].size(), 2u);
+  const nlohmann::json& bad = json["files"][0];
+  EXPECT_EQ(bad["file"], "start_unknown.flow.yaml");
+  EXPECT_EQ(bad["kind"], "program");
+  EXPECT_EQ(bad["valid"], false);
+  EXPECT_EQ(bad["errors"], 1);
+  ASSERT_EQ(bad["diagnostics"].size(), 1u);
+  EXPECT_EQ(bad["diagnostics"][0], nlohmann::json({{"severity", "error"},
+                                                   {"rule", "R1-start"},
+                                                   {"message", "start 'gone' is not a node of graph 'main'"},
+                                                   {"file", "start_unknown.flow.yaml"},
+                                                   {"line", 6},
+                                                   {"column", 12}}));
+  EXPECT_EQ(json["files"][1]["valid"], true);
+  EXPECT_EQ(json["files"][1]["diagnostics"].size(), 0u);
+  // Diagnostics still go to stderr.
+  EXPECT_EQ(run.err,
+            "start_unknown.flow.yaml:6:12: error[R1-start]: start 'gone' is not a node of graph 'main'\n"
+            "validate: 1 of 2 files valid (1 error, 0 warnings)\n");
+}
+
+TEST(ValidateCommandTest, NoFileIsABadCommandLine) {
+  Outcome run = Roboflow("validate");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("FILE is required"), std::string::npos) << run.err;
+}
+
+TEST(ValidateCommandTest, UnknownOptionIsABadCommandLine) {
+  EXPECT_EQ(Roboflow("validate --frobnicate x.flow.yaml").exit_code, 2);
+}
+
+}  // namespace
