@@ -131,7 +131,6 @@ graphs:
   EXPECT_EQ(program.FindGraph("tools.rest")->file, std::filesystem::path("lib/tools.flow.yaml"));
 }
 
-
 // A one-graph program whose main calls `target`, importing `imports`.
 std::string Caller(const std::string& name, const std::string& imports, const std::string& target) {
   return "roboflow: 1\nname: " + name + "\nmain: main\nimports: [" + imports +
@@ -241,8 +240,9 @@ graphs:
   std::vector<std::string> names;
   for (const Graph& graph : result.program->graphs) names.push_back(graph.name);
   EXPECT_EQ(names, (std::vector<std::string>{"main", "left.main", "base.main", "right.main"}));
-  EXPECT_EQ(result.program->imported_files,
-            (std::vector<std::filesystem::path>{"left.flow.yaml", "shared/base.flow.yaml", "right.flow.yaml"}));
+  EXPECT_EQ(
+      result.program->imported_files,
+      (std::vector<std::filesystem::path>{"left.flow.yaml", "shared/base.flow.yaml", "right.flow.yaml"}));
 }
 
 TEST(ImportRuleTest, NameBothALocalGraphAndAnImport) {
@@ -264,9 +264,10 @@ graphs:
       go: {navigate: {to: a}, outputs: {success: ok, failure: ok}}
       ok: success
 )");
-  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
-            "p.flow.yaml:4:11: error[import]: import 'helper' (lib.flow.yaml) has the same name as a graph of "
-            "this file\n");
+  EXPECT_EQ(
+      files.Load("p.flow.yaml").diagnostics.FormatAll(),
+      "p.flow.yaml:4:11: error[import]: import 'helper' (lib.flow.yaml) has the same name as a graph of "
+      "this file\n");
 }
 
 TEST(ImportRuleTest, TwoFilesWithTheSameName) {
@@ -286,10 +287,11 @@ graphs:
       next: {call: mid, outputs: {success: ok, failure: ok}}
       ok: success
 )");
-  EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
-            "p.flow.yaml:4:30: error[import]: imported file 'mid.flow.yaml' is not valid\n"
-            "mid.flow.yaml:4:11: error[import]: import name 'tools' of b/tools.flow.yaml is already the name of "
-            "a/tools.flow.yaml\n");
+  EXPECT_EQ(
+      files.Load("p.flow.yaml").diagnostics.FormatAll(),
+      "p.flow.yaml:4:30: error[import]: imported file 'mid.flow.yaml' is not valid\n"
+      "mid.flow.yaml:4:11: error[import]: import name 'tools' of b/tools.flow.yaml is already the name of "
+      "a/tools.flow.yaml\n");
 }
 
 TEST(ImportRuleTest, ImportedTwice) {
@@ -365,7 +367,8 @@ TEST(ActionRuleTest, CustomCheckerReplacesTheHeaderCheck) {
   files.AddAction("actions/grab.action.yaml");
   LoadOptions options = files.Options();
   int calls = 0;
-  options.check_action = [&](const std::filesystem::path& file, std::string_view, core::DiagnosticSink& sink) {
+  options.check_action = [&](const std::filesystem::path& file, std::string_view,
+                             core::DiagnosticSink& sink) {
     ++calls;
     sink.Error("action", "arm 'middle' is not right or left", {file.string(), 3, 6});
   };
@@ -391,9 +394,10 @@ TEST(ReadTextFileTest, RefusesDevices) {
 TEST(LoadProgramTest, DiagnosticsAreGroupedByFileAndSorted) {
   MemoryFiles files;
   files.Add("lib.flow.yaml", "roboflow: 1\nname: lib\nmain: main\ngraphs:\n  main:\n    nodes: {}\n");
-  files.Add("p.flow.yaml", "roboflow: 1\nname: p\nmain: main\nimports: [lib.flow.yaml]\ngraphs:\n  main:\n"
-                           "    start: go\n    nodes:\n      go: {look_at: {pan: 9, tilt: 0}, next: ok}\n"
-                           "      ok: success\n");
+  files.Add("p.flow.yaml",
+            "roboflow: 1\nname: p\nmain: main\nimports: [lib.flow.yaml]\ngraphs:\n  main:\n"
+            "    start: go\n    nodes:\n      go: {look_at: {pan: 9, tilt: 0}, next: ok}\n"
+            "      ok: success\n");
   EXPECT_EQ(files.Load("p.flow.yaml").diagnostics.FormatAll(),
             "p.flow.yaml:4:11: error[import]: imported file 'lib.flow.yaml' is not valid\n"
             "p.flow.yaml:9:27: error[param]: pan 9 is outside the PR2's range -3.007..3.007 rad\n"
