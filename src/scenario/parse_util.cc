@@ -22,7 +22,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 5> kKinds{{
 
 bool CheckKindAndVersion(const YAML::Node& root, const yaml::Context& context, std::string_view kind_key,
                          std::string_view noun) {
-  if (!root.IsMap()) {
+  if (!root.IsMap() || root.size() == 0) {
     context.Error(root, fmt::format("a {} file must be a mapping starting with '{}: 1'", noun, kind_key));
     return false;
   }

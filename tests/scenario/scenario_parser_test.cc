@@ -1,6 +1,13 @@
 #include "roboflow/scenario/scenario.h"
 
+#include <fstream>
+#include <random>
+#include <sstream>
+
 #include <gtest/gtest.h>
+
+#include "roboflow/scenario/demo.h"
+#include "roboflow/scenario/suite.h"
 
 namespace roboflow::scenario {
 namespace {
@@ -389,6 +396,63 @@ TEST(InvalidScenarioTest, ReportsEveryErrorInFileOrder) {
                 "    - {type: block, name: b2, surface: table_1, size: [0.05, 0.05]}\nrandomize:\n  b2: "
                 "{yaw: 0.1}\n")),
             "bad.scenario.yaml:9:55: error[scenario]: size must be a list of 3 numbers, not a sequence\n");
+}
+
+std::string ReadAll(const std::filesystem::path& file) {
+  std::ifstream stream(file);
+  std::ostringstream text;
+  text << stream.rdbuf();
+  return text.str();
+}
+
+// Seeded random edits of valid files: every result must come back as
+// diagnostics (or a scenario), never as an exception or a crash.
+std::string Mutate(std::string text, std::mt19937_64& generator) {
+  constexpr std::string_view kAlphabet = ":[]{},-# \n'\"ax0.9&*!|>";
+  const int edits = 1 + static_cast<int>(generator() % 4);
+  for (int i = 0; i < edits && !text.empty(); ++i) {
+    const size_t at = generator() % text.size();
+    switch (generator() % 3) {
+      case 0:
+        text.erase(at, 1 + generator() % 8);
+        break;
+      case 1:
+        text.insert(at, 1, kAlphabet[generator() % kAlphabet.size()]);
+        break;
+      default:
+        text.insert(at, text.substr(generator() % text.size(), 1 + generator() % 40));
+        break;
+    }
+  }
+  return text;
+}
+
+TEST(RobustnessTest, MutatedFilesNeverThrow) {
+  const std::string scenario = ReadAll(kData / "three_blocks.scenario.yaml");
+  const std::string demo = ReadAll(kData / "demos" / "blocks_in_box.demo.yaml");
+  const std::string suite = ReadAll(kData / "suite" / "paper.suite.yaml");
+  std::mt19937_64 generator(2015);
+  int rejected = 0;
+  for (int i = 0; i < 1500; ++i) {
+    const std::string text = Mutate(scenario, generator);
+    ASSERT_NO_THROW({
+      ScenarioLoadResult result = ParseScenario(text, kData / "m.scenario.yaml");
+      if (!result.scenario) ++rejected;
+      if (result.scenario) ToYaml(*result.scenario);
+    }) << text;
+  }
+  EXPECT_GT(rejected, 500);  // the edits do break most files
+  for (int i = 0; i < 300; ++i) {
+    const std::string demo_text = Mutate(demo, generator);
+    ASSERT_NO_THROW(ParseDemo(demo_text, kData / "demos" / "m.demo.yaml")) << demo_text;
+    const std::string suite_text = Mutate(suite, generator);
+    ASSERT_NO_THROW(ParseSuite(suite_text, kData / "suite" / "m.suite.yaml")) << suite_text;
+  }
+  for (std::string_view text : {"", "{}", "[]", "~", "roboflow_scenario: 1", "roboflow_scenario:\n"}) {
+    ScenarioLoadResult result = ParseScenario(text, "e.scenario.yaml");
+    EXPECT_FALSE(result.scenario.has_value()) << text;
+    EXPECT_TRUE(result.diagnostics.has_errors()) << text;
+  }
 }
 
 }  // namespace
