@@ -18,5 +18,6 @@ struct CommandContext {
 using AddCommand = void (*)(CLI::App& app, CommandContext& context);
 
 void AddValidateCommand(CLI::App& app, CommandContext& context);  // validate.cc
+void AddDotCommand(CLI::App& app, CommandContext& context);       // dot.cc
 
 }  // namespace roboflow::cli

@@ -15,6 +15,7 @@ namespace {
 // The subcommands in the order `roboflow --help` lists them, one line each.
 constexpr roboflow::cli::AddCommand kCommands[] = {
     roboflow::cli::AddValidateCommand,
+    roboflow::cli::AddDotCommand,
 };
 
 }  // namespace
