@@ -28,11 +28,19 @@ std::string ReadAll(const fs::path& file) {
   return text.str();
 }
 
+// A folder of this test's own: ctest runs tests in parallel processes.
+fs::path Scratch() {
+  const fs::path folder = fs::path(::testing::TempDir()) / "validate_cli" /
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::create_directories(folder);
+  return folder;
+}
+
 // Runs `roboflow ARGS` in `folder` with stdout and stderr captured (not a
 // terminal, as in CI).
 Outcome Roboflow(const std::string& args, const fs::path& folder = kTestDir / "corpus") {
-  const fs::path out = fs::path(::testing::TempDir()) / "validate_out.txt";
-  const fs::path err = fs::path(::testing::TempDir()) / "validate_err.txt";
+  const fs::path out = Scratch() / "stdout.txt";
+  const fs::path err = Scratch() / "stderr.txt";
   const std::string command = "cd '" + folder.string() + "' && '" ROBOFLOW_BINARY "' " + args + " > '" +
                               out.string() + "' 2> '" + err.string() + "' < /dev/null";
   const int status = std::system(command.c_str());
@@ -62,8 +70,7 @@ TEST(ValidateCommandTest, InvalidProgramExitsOneAndPrintsEachDiagnostic) {
 }
 
 TEST(ValidateCommandTest, WarningsDoNotFail) {
-  const fs::path folder = fs::path(::testing::TempDir()) / "validate_warnings";
-  fs::create_directories(folder);
+  const fs::path folder = Scratch();
   std::ofstream(folder / "w.flow.yaml")
       << "roboflow: 1\nname: w\nmain: main\ngraphs:\n  main:\n    start: go\n"
          "    nodes:\n      go: {call: main, outputs: {success: ok, failure: ok}}\n"
@@ -79,8 +86,7 @@ TEST(ValidateCommandTest, WarningsDoNotFail) {
 }
 
 TEST(ValidateCommandTest, DispatchesOnTheFirstKey) {
-  const fs::path folder = fs::path(::testing::TempDir()) / "validate_kinds";
-  fs::create_directories(folder);
+  const fs::path folder = Scratch();
   std::ofstream(folder / "s.scenario.yaml") << "# a scenario\nroboflow_scenario: 1\nname: s\n";
   std::ofstream(folder / "odd.yaml") << "name: odd\nroboflow: 1\n";
   std::ofstream(folder / "list.yaml") << "- roboflow: 1\n";
