@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "pr2_fixture.h"
+#include "roboflow/control/arm_motion.h"
 #include "roboflow/core/mujoco.h"
 #include "roboflow/test_support/mujoco_warnings.h"
 #include "test_models.h"
@@ -139,6 +140,24 @@ TEST_F(SmallArmStepper, RejectsCompensatedDofsOutsideTheModel) {
     EXPECT_EQ(std::string(error.what()), "gravity compensation dof " + std::to_string(model_->nv) +
                                              " outside 0.." + std::to_string(model_->nv - 1));
   }
+}
+
+TEST_F(SmallArmStepper, SameStartSameControllersSameRunBitForBit) {
+  const core::DataPtr twin = core::MakeData(model_.get());
+  mj_copyData(twin.get(), model_.get(), data_.get());
+  const ArmJoints goal = {0.2, 0.1, -0.5, -0.4, 1.0, -1.0, 0.5};
+  std::vector<std::vector<mjtNum>> finals;
+  for (mjData* data : {data_.get(), twin.get()}) {
+    Stepper stepper(model_.get(), data, robot_);
+    ArmController arm(model_.get(), robot_.arm(Arm::kRight));
+    stepper.AddController(&arm);
+    arm.MoveTo(data, goal, 0.6);
+    stepper.RunFor(1.5);
+    finals.emplace_back(data->qpos, data->qpos + model_->nq);
+    finals.emplace_back(data->qvel, data->qvel + model_->nv);
+  }
+  EXPECT_EQ(finals[0], finals[2]);
+  EXPECT_EQ(finals[1], finals[3]);
 }
 
 class Pr2Stepper : public fixtures::Pr2Test {
