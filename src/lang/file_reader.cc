@@ -66,7 +66,6 @@ struct RawNode {
   std::optional<NodeKind> kind;  // nullopt: not a readable node
   NodeParams params;
   SourceLocation param_location;
-  bool params_ok = true;
   std::vector<StatedEdge> edges;
   bool edges_known = true;  // false when some edge could not be read
 };
@@ -141,7 +140,6 @@ FileUnit Reader::Read(const YAML::Node& root) {
           fmt::format("unsupported format version {}; this build reads version 1", *number));
     return unit;
   }
-  unit.read = true;
 
   if (std::optional<YAML::Node> name = top.Required("name")) {
     if (auto text = ReadName(*name, "program name")) unit.name = *text;
@@ -351,7 +349,6 @@ void Reader::ReadParams(NodeKind kind, const YAML::Node& value, RawNode& node) {
       map.Finish();
       std::optional<double> pan_value = pan ? ReadBounded(*pan, "pan", -kPanLimit, kPanLimit) : std::nullopt;
       std::optional<double> tilt_value = tilt ? ReadBounded(*tilt, "tilt", kTiltMin, kTiltMax) : std::nullopt;
-      node.params_ok = pan_value && tilt_value;
       if (pan_value) params.pan = *pan_value;
       if (tilt_value) params.tilt = *tilt_value;
       node.params = params;
@@ -363,9 +360,8 @@ void Reader::ReadParams(NodeKind kind, const YAML::Node& value, RawNode& node) {
       std::optional<YAML::Node> to = map.Optional("to");
       std::optional<YAML::Node> pose = map.Optional("pose");
       map.Finish();
-      node.params_ok = false;
       if (!map.ok()) {
-        // already reported
+        // Reported by the reader; there is nothing to take apart.
       } else if (to.has_value() == pose.has_value()) {
         Error(value, "param", "navigate needs exactly one of 'to: <location>' and 'pose: [x, y, yaw]'");
       } else if (to) {
@@ -374,13 +370,11 @@ void Reader::ReadParams(NodeKind kind, const YAML::Node& value, RawNode& node) {
           Error(*to, "param", "to must name a location, not ''");
         } else if (location) {
           params.location = *location;
-          node.params_ok = true;
         }
       } else if (pose->IsSequence() && pose->size() != 3) {
         Error(*pose, "param", fmt::format("pose must be 3 numbers [x, y, yaw], not {}", pose->size()));
       } else if (auto xyz = yaml::ReadArray<3>(*pose, param_, "pose")) {
         params.pose = *xyz;
-        node.params_ok = true;
       }
       node.params = params;
       return;
@@ -391,7 +385,6 @@ void Reader::ReadParams(NodeKind kind, const YAML::Node& value, RawNode& node) {
       std::optional<YAML::Node> action = map.Required("action");
       std::optional<YAML::Node> similarity = map.Optional("similarity");
       map.Finish();
-      node.params_ok = action.has_value();
       if (action) {
         node.param_location = syntax_.Where(*action);
         std::optional<std::string> name = yaml::ReadString(*action, param_, "action");
@@ -399,11 +392,7 @@ void Reader::ReadParams(NodeKind kind, const YAML::Node& value, RawNode& node) {
           Error(*action, "param", "action must name an action, not ''");
           name.reset();
         }
-        if (name) {
-          params.action = *name;
-        } else {
-          node.params_ok = false;
-        }
+        if (name) params.action = *name;
       }
       if (similarity) {
         std::optional<double> threshold = yaml::ReadDouble(*similarity, param_, "similarity");
@@ -411,19 +400,14 @@ void Reader::ReadParams(NodeKind kind, const YAML::Node& value, RawNode& node) {
           Error(*similarity, "param", fmt::format("similarity must be greater than 0 m, not {}", *threshold));
           threshold.reset();
         }
-        if (threshold) {
-          params.similarity = threshold;
-        } else {
-          node.params_ok = false;
-        }
+        params.similarity = threshold;
       }
       node.params = params;
       return;
     }
     case NodeKind::kCall: {
       CallParams params;
-      node.params_ok = value.IsScalar() && !value.Scalar().empty();
-      if (node.params_ok) {
+      if (value.IsScalar() && !value.Scalar().empty()) {
         params.target = value.Scalar();
       } else {
         Error(value, "param",

@@ -23,7 +23,6 @@ struct ImportEntry {
 // One file's contents. Graph::name is the local name here; call targets are
 // still as written and action files unresolved.
 struct FileUnit {
-  bool read = false;  // false when the file is not a version-1 program at all
   std::string name;
   std::string description;
   std::string main;
