@@ -30,10 +30,16 @@
        1.3-2.6x in step time whenever objects are in contact (docs/model.md). -->
   <option timestep="0.002" cone="elliptic" impratio="10" noslip_iterations="0"/>
 
-  <!-- Sized for a busy tabletop: 20+ objects resting on a table (4-8 contacts
-       each), containers, both grippers closed on objects. njmax counts rows:
-       3 per elliptic condim-3 contact, 4 per pad contact. -->
-  <size nconmax="400" njmax="1600" nstack="3000000"/>
+  <!-- Sized for a busy tabletop: 24 objects on a table (blocks and footed
+       bottles 4 contacts each, paper cups ~30 on their wall edges) with both
+       grippers closed on blocks peaks at 364 contacts / 1126 rows
+       (tests/model: BusyTableFitsTheContactBuffers); this leaves 2x room.
+       njmax counts rows: 3 per elliptic condim-3 contact, 4 per pad contact.
+       Memory per mjData is about 12 njmax^2 bytes (70 MB here) + 8 nstack;
+       a composer may override with a later <size> sized to its scene.
+       nstack is set because the default (derived from njmax) would be
+       280 MB; the Newton solver needs a small fraction of it. -->
+  <size nconmax="800" njmax="2400" nstack="4000000"/>
 
   <visual>
     <global offwidth="640" offheight="480"/>
