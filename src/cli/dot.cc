@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -50,7 +51,8 @@ std::optional<std::map<std::string, int>> ReadEdgeCounts(const fs::path& file, s
   }
   std::map<std::string, int> counts;
   for (const auto& [key, value] : edges.items()) {
-    if (!value.is_number_integer() || value.get<long long>() < 0) {
+    if (!value.is_number_integer() || value.get<long long>() < 0 ||
+        value.get<long long>() > std::numeric_limits<int>::max()) {
       error = fmt::format("{}: the count of edge '{}' must be a whole number >= 0", file.string(), key);
       return std::nullopt;
     }
