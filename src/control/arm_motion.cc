@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace roboflow::control {
 
@@ -53,6 +54,12 @@ double ArmController::FeasibleDuration(const ArmJoints& start, const ArmJoints& 
 }
 
 double ArmController::MoveTo(const mjData* data, const ArmJoints& goal, double duration) {
+  for (size_t i = 0; i < goal.size(); ++i) {
+    if (!std::isfinite(goal[i])) {
+      throw std::invalid_argument("arm goal for '" + arm_.joints[i].name + "' is not a number");
+    }
+  }
+  if (!std::isfinite(duration)) throw std::invalid_argument("arm move duration is not a number");
   trajectory_.start = ReadArmJoints(data, arm_);
   for (size_t i = 0; i < goal.size(); ++i) {
     const JointInfo& joint = arm_.joints[i];

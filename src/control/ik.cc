@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Dense>
@@ -191,12 +192,24 @@ IkSolver::Attempt IkSolver::Descend(const Pose& X_WTool, ArmJoints q) {
 
 IkResult IkSolver::SolveWorld(const mjData* reference, const Pose& X_WTool_in,
                               const std::optional<ArmJoints>& seed, std::mt19937_64& rng) {
+  IkResult result;
+  const ArmJoints start = seed ? *seed : ReadArmJoints(reference, arm_);
+  const bool finite_start =
+      std::all_of(start.begin(), start.end(), [](double q) { return std::isfinite(q); });
+  if (!X_WTool_in.p.allFinite() || !X_WTool_in.q.coeffs().allFinite() || X_WTool_in.q.norm() < 1e-9 ||
+      !finite_start) {
+    // Not a pose (or not a seed): nothing is reachable, and no NaN may reach
+    // the servos through a "solution".
+    result.joints = ReadArmJoints(reference, arm_);
+    result.position_error = std::numeric_limits<double>::infinity();
+    result.orientation_error = std::numeric_limits<double>::infinity();
+    result.within_limits = true;
+    return result;
+  }
   Pose X_WTool = X_WTool_in;
   X_WTool.q.normalize();
   LoadReference(reference);
-  const ArmJoints start = seed ? *seed : ReadArmJoints(reference, arm_);
 
-  IkResult result;
   double best_score = std::numeric_limits<double>::infinity();
   for (int attempt_index = 0; attempt_index < options_.max_attempts; ++attempt_index) {
     const ArmJoints initial = attempt_index == 0 ? start : RandomConfiguration(rng);

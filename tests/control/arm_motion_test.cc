@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -130,6 +133,19 @@ TEST_F(Pr2ArmMotion, StretchesMovesTheServosCannotFollowInTheActionTime) {
                    arm_->FeasibleDuration(ReadArmJoints(data_.get(), robot_.arm(Arm::kRight)), goal));
   RunMove(planned);
   EXPECT_EQ(arm_->report()->outcome, MotionOutcome::kReached);
+}
+
+TEST_F(Pr2ArmMotion, RefusesGoalsThatAreNotNumbers) {
+  SetUpWith("");
+  ArmJoints goal = ReadArmJoints(data_.get(), robot_.arm(Arm::kRight));
+  goal[3] = std::numeric_limits<double>::quiet_NaN();
+  try {
+    arm_->MoveTo(data_.get(), goal, 1.0);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()), "arm goal for 'r_elbow_flex_joint' is not a number");
+  }
+  EXPECT_FALSE(arm_->moving());
 }
 
 // A table whose top (z = 0.74) is in the way of a move down to z = 0.5.

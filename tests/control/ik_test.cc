@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -181,6 +182,22 @@ TEST_F(SmallArmIk, TargetOutOfReachIsUnreachableAndWithinLimits) {
   EXPECT_GT(result.position_error, 1.4);
   EXPECT_TRUE(result.within_limits);
   EXPECT_EQ(result.attempts, solver.options().max_attempts);
+}
+
+TEST_F(SmallArmIk, NotANumberTargetIsUnreachableWithoutNanJoints) {
+  IkSolver solver(model_.get(), robot_.arm(Arm::kRight));
+  std::mt19937_64 rng(2);
+  Pose nan_target;
+  nan_target.p = Eigen::Vector3d(0.5, std::numeric_limits<double>::quiet_NaN(), 1.0);
+  Pose zero_quaternion;
+  zero_quaternion.p = Eigen::Vector3d(0.5, -0.3, 1.0);
+  zero_quaternion.q = Eigen::Quaterniond(0, 0, 0, 0);
+  for (const Pose& target : {nan_target, zero_quaternion}) {
+    const IkResult result = solver.SolveWorld(data_.get(), target, std::nullopt, rng);
+    EXPECT_FALSE(result.success);
+    EXPECT_TRUE(std::isinf(result.position_error));
+    for (double q : result.joints) EXPECT_TRUE(std::isfinite(q));
+  }
 }
 
 class Pr2Ik : public fixtures::Pr2Test {

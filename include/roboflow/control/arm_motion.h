@@ -74,7 +74,8 @@ class ArmController : public Controller {
   // than its servo can drive it (see MotionOptions::speed_fraction): a tool
   // move of a few centimetres can need a large joint move. Continuous joints
   // take the short way round. Replaces any current move. Returns the planned
-  // duration.
+  // duration. Throws std::invalid_argument for a goal or duration that is not
+  // a finite number (a caller's bug: it would blow up the simulation).
   double MoveTo(const mjData* data, const ArmJoints& goal, double duration);
   // The shortest duration the arm can follow from `start` to `goal`.
   double FeasibleDuration(const ArmJoints& start, const ArmJoints& goal) const;

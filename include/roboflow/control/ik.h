@@ -60,7 +60,9 @@ class IkSolver {
 
   // Target X_WTool in world. `reference` provides every joint other than the
   // arm's (base pose, torso lift, the other arm). Seed: `seed` when given,
-  // else the arm's joints in `reference`.
+  // else the arm's joints in `reference`. A target or seed with a non-finite
+  // value (or a zero quaternion) is unreachable: infinite residuals, the
+  // arm's current joints, success false.
   IkResult SolveWorld(const mjData* reference, const Pose& X_WTool, const std::optional<ArmJoints>& seed,
                       std::mt19937_64& rng);
   // Target X_BaseTool in the robot base frame (RobotLayout::base_body).
