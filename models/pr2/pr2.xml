@@ -78,6 +78,12 @@
         <geom type="box" size="0.016 0.003 0.0045" priority="1" condim="4" friction="1 0.01 0.0001"
               solref="0.004 1" solimp="0.999 0.9999 0.001" material="pr2_pad"/>
       </default>
+      <!-- Finger damping stays low: MuJoCo 2.2 integrates joint damping
+           implicitly after the contact solve, so damping that is large for a
+           0.2 kg finger (h*d ~ m) softens the pad contacts and held objects
+           slip (measured: d = 5..40 no effect, 100: 0.8 mm, 200: 15 mm).
+           The servo closes fast; a controller that wants the URDF's
+           0.2 m/s gap speed ramps ctrl. -->
       <default class="pr2_finger">
         <joint type="slide" range="0 0.045" damping="40" armature="0.01"/>
         <geom type="box" material="pr2_dark"/>
