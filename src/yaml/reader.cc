@@ -16,24 +16,40 @@ core::SourceLocation LocationOf(const YAML::Mark& mark, const std::string& file)
   return {file, mark.line + 1, mark.column + 1};
 }
 
-void ReportDuplicateKeys(const YAML::Node& node, const std::string& file, core::DiagnosticSink& sink,
-                         std::string_view rule, bool& found) {
+// Aliases make a YAML document a graph, not a tree: a small file can expand
+// to exponentially many nodes. Walks stop after this many node visits.
+constexpr long kMaxNodeVisits = 200000;
+
+struct KeyCheck {
+  const std::string& file;
+  core::DiagnosticSink& sink;
+  std::string_view rule;
+  long visits = 0;
+  bool duplicates = false;
+};
+
+// Returns false when the visit budget ran out.
+bool ReportDuplicateKeys(const YAML::Node& node, KeyCheck& check) {
+  if (++check.visits > kMaxNodeVisits) return false;
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (it->first.IsScalar()) {
         const std::string key = it->first.Scalar();
         if (!seen.insert(key).second) {
-          sink.Error(std::string(rule), fmt::format("duplicate key '{}'", key),
-                     LocationOf(it->first.Mark(), file));
-          found = true;
+          check.sink.Error(std::string(check.rule), fmt::format("duplicate key '{}'", key),
+                           LocationOf(it->first.Mark(), check.file));
+          check.duplicates = true;
         }
       }
-      ReportDuplicateKeys(it->second, file, sink, rule, found);
+      if (!ReportDuplicateKeys(it->second, check)) return false;
     }
   } else if (node.IsSequence()) {
-    for (const YAML::Node& child : node) ReportDuplicateKeys(child, file, sink, rule, found);
+    for (const YAML::Node& child : node) {
+      if (!ReportDuplicateKeys(child, check)) return false;
+    }
   }
+  return true;
 }
 
 std::string Describe(const YAML::Node& node) {
@@ -77,9 +93,14 @@ std::optional<YAML::Node> ParseText(std::string_view text, const std::string& fi
                LocationOf(error.mark, file));
     return std::nullopt;
   }
-  bool duplicates = false;
-  ReportDuplicateKeys(root, file, sink, syntax_rule, duplicates);
-  if (duplicates) return std::nullopt;
+  KeyCheck check{file, sink, syntax_rule};
+  if (!ReportDuplicateKeys(root, check)) {
+    sink.Error(std::string(syntax_rule),
+               fmt::format("document too large: its aliases expand to more than {} nodes", kMaxNodeVisits),
+               LocationOf(root.Mark(), file));
+    return std::nullopt;
+  }
+  if (check.duplicates) return std::nullopt;
   return root;
 }
 

@@ -19,6 +19,20 @@ TEST(ParseTextTest, DuplicateKeysAreRejectedAtEveryDepth) {
             "f.yaml:4:1: error[syntax]: duplicate key 'a'\n");
 }
 
+TEST(ParseTextTest, AliasBombIsRefusedQuickly) {
+  // Each level doubles the expanded size: 2^30 nodes if walked as a tree.
+  std::string text = "a0: &a0 [x, x]\n";
+  for (int i = 1; i <= 30; ++i) {
+    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" + std::to_string(i - 1) + ", *a" +
+            std::to_string(i - 1) + "]\n";
+  }
+  core::DiagnosticSink sink;
+  EXPECT_FALSE(ParseText(text, "bomb.yaml", sink).has_value());
+  EXPECT_EQ(
+      sink.FormatAll(),
+      "bomb.yaml:1:1: error[syntax]: document too large: its aliases expand to more than 200000 nodes\n");
+}
+
 TEST(ParseFileTest, UnreadableFileIsOneDiagnostic) {
   core::DiagnosticSink sink;
   EXPECT_FALSE(ParseFile("/nonexistent/x.yaml", sink, "version").has_value());
