@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include <fmt/format.h>
@@ -86,6 +87,9 @@ GraspCase Bottle() {
           false,
           0.60};
 }
+
+// Names the case in test output instead of dumping its bytes.
+void PrintTo(const GraspCase& c, std::ostream* os) { *os << c.name; }
 
 class Pr2GraspTest : public ::testing::TestWithParam<GraspCase> {};
 
