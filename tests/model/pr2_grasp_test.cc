@@ -114,7 +114,7 @@ TEST_P(Pr2GraspTest, LiftsAndHoldsByFrictionOnly) {
 
   d->qpos[m->jnt_qposadr[torso]] = kTorsoLift;
   d->ctrl[mj_name2id(m, mjOBJ_ACTUATOR, "torso_lift_joint")] = kTorsoLift;
-  SetArm(m, d, left, kLeftUntucked);
+  SetArm(d, left, kLeftUntucked);
   d->ctrl[left.gripper] = 0.0;
   d->qpos[right.l_finger_qpos] = d->qpos[right.r_finger_qpos] = 0.045;
   d->ctrl[right.gripper] = 0.09;
@@ -131,7 +131,7 @@ TEST_P(Pr2GraspTest, LiftsAndHoldsByFrictionOnly) {
   const IkSolution grasp = SolveIk(m, d, right, p_grasp, q_grasp, seeds);
   ASSERT_LT(grasp.position_error, 1e-4);
   ASSERT_LT(grasp.rotation_error, 1e-3);
-  SetArm(m, d, right, grasp.q);
+  SetArm(d, right, grasp.q);
   mj_forward(m, d);
   const IkSolution lift = SolveIk(m, d, right, p_grasp + Eigen::Vector3d(0, 0, 0.2), q_grasp, {grasp.q});
   ASSERT_LT(lift.position_error, 1e-4);

@@ -92,8 +92,8 @@ TEST(Pr2SceneTest, GripperOpensClosesAndSensesTheGap) {
   const mjModel* m = model.get();
   mjData* d = data.get();
   const ArmIndex right = FindArm(m, "r_");
-  SetArm(m, d, right, kRightUntucked);
-  SetArm(m, d, FindArm(m, "l_"), kLeftUntucked);
+  SetArm(d, right, kRightUntucked);
+  SetArm(d, FindArm(m, "l_"), kLeftUntucked);
   const std::vector<int> dofs = GravityCompensatedDofs(m);
   const int gap_sensor = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "r_gripper_gap")];
   for (double target : {0.09, 0.03, 0.0}) {
@@ -166,7 +166,7 @@ TEST(Pr2SceneTest, BusyTableFitsTheContactBuffers) {
     const IkSolution ik = SolveIk(m, d, arm, Eigen::Vector3d(0.65, y, 0.755), q_down,
                                   {{0.0, 0.3, -1.57 * s, -1.5, 1.57 * s, -0.5, 0.0}});
     ASSERT_LT(ik.position_error, 1e-4) << side;
-    SetArm(m, d, arm, ik.q);
+    SetArm(d, arm, ik.q);
     d->qpos[arm.l_finger_qpos] = d->qpos[arm.r_finger_qpos] = 0.045;
     d->ctrl[arm.gripper] = 0.0;
   }

@@ -78,7 +78,7 @@ void StepCompensated(const mjModel* model, mjData* data, const std::vector<int>&
   mj_step2(model, data);
 }
 
-void SetArm(const mjModel* /*model*/, mjData* data, const ArmIndex& arm, const ArmQ& q) {
+void SetArm(mjData* data, const ArmIndex& arm, const ArmQ& q) {
   for (size_t i = 0; i < q.size(); ++i) {
     data->qpos[arm.qpos[i]] = q[i];
     data->ctrl[arm.actuator[i]] = q[i];

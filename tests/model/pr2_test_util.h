@@ -55,7 +55,7 @@ std::vector<int> GravityCompensatedDofs(const mjModel* model);
 void StepCompensated(const mjModel* model, mjData* data, const std::vector<int>& dofs);
 
 // Puts an arm at `q` and makes its servos hold there.
-void SetArm(const mjModel* model, mjData* data, const ArmIndex& arm, const ArmQ& q);
+void SetArm(mjData* data, const ArmIndex& arm, const ArmQ& q);
 
 // Damped least squares on the tool site's position and orientation, from each
 // seed in turn; returns the solution with the smallest residual. Joint limits
