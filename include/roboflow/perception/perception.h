@@ -1,0 +1,63 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+#include "roboflow/perception/markers.h"
+#include "roboflow/perception/objects.h"
+#include "roboflow/perception/point_cloud.h"
+#include "roboflow/perception/support_surface.h"
+#include "roboflow/render/offscreen_renderer.h"
+
+// Perception from one RGB-D frame of the head camera: the support surface,
+// the objects standing on it and the fiducial markers in view, all in the
+// robot base frame B. Only rendered pixels are used (actions.md §5); the
+// pipeline and its parameters are in docs/perception.md.
+namespace roboflow::perception {
+
+struct PerceptionParams {
+  double max_range = 3.5;  // m along the optical axis; farther pixels are ignored (Kinect range)
+  SurfaceParams surface;
+  ObjectParams objects;
+  MarkerParams markers;
+};
+
+enum class PerceptionStatus {
+  kOk,                // support surface found; objects and markers valid
+  kNoSupportSurface,  // no table in view: no objects, markers still valid
+  kInvalidInput,      // frame inconsistent (sizes, intrinsics, mask); nothing perceived
+  kRenderFailed,      // PerceiveFrom only: the renderer threw; nothing perceived
+};
+
+const char* ToString(PerceptionStatus status);
+
+struct Perception {
+  PerceptionStatus status = PerceptionStatus::kOk;
+  std::string message;  // why, when status is not kOk
+  std::optional<SupportSurface> surface;
+  std::vector<PerceivedObject> objects;
+  std::vector<PerceivedMarker> markers;
+  // Per pixel: index into objects or -1 (for debugging pictures and tests).
+  std::vector<int> object_labels;
+};
+
+// Perceives one frame. X_WB is the robot base's pose in the world (what the
+// robot knows from odometry); the frame's camera pose X_WC comes with it.
+// `ignore_mask`: optional CV_8UC1 image of the frame's size; non-zero pixels
+// are left out (a self-filter for the robot's own body). Never throws.
+Perception Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_WB,
+                    const PerceptionParams& params = {}, const cv::Mat& ignore_mask = {});
+
+// Renders `camera` (normally NamedCamera{"head_camera"}) at `size` and
+// perceives the frame. `data` must be current (mj_forward). Never throws:
+// renderer errors give kRenderFailed with the renderer's message.
+Perception PerceiveFrom(render::OffscreenRenderer& renderer, const mjData& data,
+                        const render::CameraSpec& camera, render::ImageSize size,
+                        const Eigen::Isometry3d& X_WB, const PerceptionParams& params = {});
+
+}  // namespace roboflow::perception

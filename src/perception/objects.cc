@@ -1,0 +1,423 @@
+#include "roboflow/perception/objects.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+#include <Eigen/Dense>
+#include <opencv2/imgproc.hpp>
+
+namespace roboflow::perception {
+namespace {
+
+constexpr int kNone = -1;
+
+// Union-find over pixel indices, path halving, union by index (the smaller
+// index becomes the root, which keeps labels independent of visiting order).
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int Find(int i) {
+    while (parent_[static_cast<std::size_t>(i)] != i) {
+      int& p = parent_[static_cast<std::size_t>(i)];
+      p = parent_[static_cast<std::size_t>(p)];
+      i = p;
+    }
+    return i;
+  }
+  void Union(int a, int b) {
+    a = Find(a);
+    b = Find(b);
+    if (a == b) return;
+    if (a < b) std::swap(a, b);
+    parent_[static_cast<std::size_t>(a)] = b;
+  }
+
+ private:
+  std::vector<int> parent_;
+};
+
+// The support's footprint as half-planes (inward unit normal, offset), so a
+// point's inside distance is a handful of multiply-adds.
+struct HalfPlanes {
+  std::vector<Eigen::Vector2d> normals;
+  std::vector<double> offsets;
+
+  explicit HalfPlanes(const std::vector<Eigen::Vector2d>& hull) {
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const Eigen::Vector2d edge = hull[(i + 1) % hull.size()] - hull[i];
+      const double length = edge.norm();
+      if (length <= 1e-12) continue;
+      const Eigen::Vector2d inward(-edge.y() / length, edge.x() / length);
+      normals.push_back(inward);
+      offsets.push_back(inward.dot(hull[i]));
+    }
+  }
+  double Inside(const Eigen::Vector2d& p) const {
+    double inside = normals.size() < 3 ? -std::numeric_limits<double>::infinity()
+                                       : std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < normals.size(); ++i)
+      inside = std::min(inside, normals[i].dot(p) - offsets[i]);
+    return inside;
+  }
+};
+
+struct Colour {
+  float r = 0, g = 0, b = 0;  // chromaticity
+  int intensity = 0;          // r + g + b, 0..765
+};
+
+Colour ColourAt(const render::RgbImage& rgb, std::size_t i) {
+  const std::uint8_t* p = &rgb.pixels[3 * i];
+  Colour c;
+  c.intensity = p[0] + p[1] + p[2];
+  if (c.intensity > 0) {
+    const float s = 1.0f / static_cast<float>(c.intensity);
+    c.r = p[0] * s;
+    c.g = p[1] * s;
+    c.b = p[2] * s;
+  }
+  return c;
+}
+
+bool SimilarColour(const Colour& a, const Colour& b, const ObjectParams& params) {
+  if (a.intensity < params.dark_intensity && b.intensity < params.dark_intensity) return true;
+  const float step = static_cast<float>(params.max_chroma_step);
+  return std::abs(a.r - b.r) < step && std::abs(a.g - b.g) < step && std::abs(a.b - b.b) < step;
+}
+
+// Everything gathered about one connected component.
+struct Cluster {
+  std::vector<int> pixels;
+  double min_height = std::numeric_limits<double>::infinity();
+  double max_height = -std::numeric_limits<double>::infinity();
+  std::array<int, 4> box{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), -1, -1};
+  std::array<double, 3> rgb_sum{};
+  double depth_sum = 0.0;
+  int occluded_pixels = 0;
+  int boundary_pixels = 0;
+  bool border = false;
+};
+
+struct Circle {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+
+// Whether the footprint points of a cluster's side walls lie on a circle:
+// algebraic (Kasa) least-squares fit, accepted when the points hug it and
+// cover a wide enough arc. A round object's far half is hidden from the
+// camera behind its top (a bottle's shoulder and neck), but the visible near
+// half pins down the whole circle.
+std::optional<Circle> FitRound(const std::vector<Eigen::Vector2d>& points, const ObjectParams& params) {
+  if (static_cast<int>(points.size()) < params.round_min_points) return std::nullopt;
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(points.size()), 3);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Index r = static_cast<Eigen::Index>(i);
+    A(r, 0) = points[i].x();
+    A(r, 1) = points[i].y();
+    A(r, 2) = 1.0;
+    b(r) = -points[i].squaredNorm();
+  }
+  const Eigen::Vector3d x = A.colPivHouseholderQr().solve(b);
+  Circle circle;
+  circle.centre = Eigen::Vector2d(-x(0) / 2, -x(1) / 2);
+  const double r2 = circle.centre.squaredNorm() - x(2);
+  if (!(r2 > 0)) return std::nullopt;
+  circle.radius = std::sqrt(r2);
+  if (2 * circle.radius < params.min_side || 2 * circle.radius > params.max_side) return std::nullopt;
+  double squared = 0.0;
+  std::vector<double> angles;
+  angles.reserve(points.size());
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2d d = p - circle.centre;
+    const double e = d.norm() - circle.radius;
+    squared += e * e;
+    angles.push_back(std::atan2(d.y(), d.x()));
+  }
+  const double rms = std::sqrt(squared / static_cast<double>(points.size()));
+  if (rms > std::max(params.round_max_rms, params.round_max_rms_ratio * circle.radius)) return std::nullopt;
+  std::sort(angles.begin(), angles.end());
+  double largest_gap = 2 * std::numbers::pi - (angles.back() - angles.front());
+  for (std::size_t i = 1; i < angles.size(); ++i)
+    largest_gap = std::max(largest_gap, angles[i] - angles[i - 1]);
+  if (2 * std::numbers::pi - largest_gap < params.round_min_arc_deg * std::numbers::pi / 180.0)
+    return std::nullopt;
+  return circle;
+}
+
+}  // namespace
+
+Eigen::Isometry3d LandmarkFrame(const Eigen::Vector3d& p_B, const Eigen::Vector2d& long_axis_B,
+                                const std::array<double, 3>& dims, double symmetry_ratio) {
+  Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
+  X_BL.translation() = p_B;
+  const bool symmetric = dims[1] > 0 && dims[0] / dims[1] > symmetry_ratio;
+  if (symmetric || long_axis_B.norm() <= 0) return X_BL;
+  Eigen::Vector2d x = long_axis_B.normalized();
+  const double away = x.dot(p_B.head<2>());
+  // Away from the robot; an object exactly abeam of the long axis (the base
+  // origin on the box's short centre line) takes the +y-pointing choice.
+  if (away < 0 || (away == 0 && (x.y() < 0 || (x.y() == 0 && x.x() < 0)))) x = -x;
+  Eigen::Matrix3d R;
+  R << x.x(), -x.y(), 0, x.y(), x.x(), 0, 0, 0, 1;
+  X_BL.linear() = R;
+  return X_BL;
+}
+
+ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::RgbImage& rgb,
+                                  const SupportSurface& surface, const ObjectParams& params) {
+  if (rgb.width != cloud.width || rgb.height != cloud.height ||
+      rgb.pixels.size() != static_cast<std::size_t>(cloud.width) * cloud.height * 3) {
+    throw std::invalid_argument(fmt::format("colour image {}x{} does not match the depth image {}x{}",
+                                            rgb.width, rgb.height, cloud.width, cloud.height));
+  }
+  const int w = cloud.width, h = cloud.height;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  const HalfPlanes footprint(surface.hull_B);
+  const Eigen::Vector3d& up = surface.normal_B;
+
+  // Heights above the support of every pixel with a surface (NaN: none), and
+  // the candidates: valid points within the height band over the support.
+  std::vector<float> height(n, std::numeric_limits<float>::quiet_NaN());
+  std::vector<std::uint8_t> candidate(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cloud.depth[i] <= 0.0f) continue;
+    const Eigen::Vector3d p = cloud.p_B[i].cast<double>();
+    const double above = surface.HeightAbove(p);
+    height[i] = static_cast<float>(above);
+    if (!cloud.valid[i] || above <= params.min_height || above > params.max_height) continue;
+    const Eigen::Vector3d on_plane = p - above * up;
+    if (footprint.Inside(on_plane.head<2>()) >= -params.hull_margin) candidate[i] = 1;
+  }
+
+  // Connected components: 4-neighbours on one continuous surface with one
+  // colour. Neighbours that are continuous but differ in colour are two
+  // objects in contact (recorded, for objects standing on others).
+  DisjointSets sets(n);
+  std::vector<std::pair<int, int>> contacts;
+  std::vector<Colour> colour(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (candidate[i]) colour[i] = ColourAt(rgb, i);
+  }
+  auto continuous = [&](std::size_t a, std::size_t b) {
+    const float limit = static_cast<float>(params.continuity_abs +
+                                           params.continuity_rel * static_cast<double>(cloud.depth[a]));
+    return (cloud.p_B[a] - cloud.p_B[b]).squaredNorm() < limit * limit;
+  };
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = cloud.Index(u, v);
+      if (!candidate[i]) continue;
+      const std::size_t neighbours[2] = {u + 1 < w ? i + 1 : i,
+                                         v + 1 < h ? i + static_cast<std::size_t>(w) : i};
+      for (std::size_t j : neighbours) {
+        if (j == i || !candidate[j] || !continuous(i, j)) continue;
+        if (SimilarColour(colour[i], colour[j], params)) {
+          sets.Union(static_cast<int>(i), static_cast<int>(j));
+        } else {
+          contacts.emplace_back(static_cast<int>(i), static_cast<int>(j));
+        }
+      }
+    }
+  }
+
+  // Gather the components.
+  std::vector<int> cluster_of(n, kNone);
+  std::vector<Cluster> clusters;
+  std::vector<int> cluster_of_root(n, kNone);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = cloud.Index(u, v);
+      if (!candidate[i]) continue;
+      const int root = sets.Find(static_cast<int>(i));
+      int& id = cluster_of_root[static_cast<std::size_t>(root)];
+      if (id == kNone) {
+        id = static_cast<int>(clusters.size());
+        clusters.emplace_back();
+      }
+      cluster_of[i] = id;
+      Cluster& c = clusters[static_cast<std::size_t>(id)];
+      c.pixels.push_back(static_cast<int>(i));
+      c.min_height = std::min(c.min_height, static_cast<double>(height[i]));
+      c.max_height = std::max(c.max_height, static_cast<double>(height[i]));
+      c.box = {std::min(c.box[0], u), std::min(c.box[1], v), std::max(c.box[2], u), std::max(c.box[3], v)};
+      for (int k = 0; k < 3; ++k)
+        c.rgb_sum[static_cast<std::size_t>(k)] += rgb.pixels[3 * i + static_cast<std::size_t>(k)];
+      c.depth_sum += cloud.depth[i];
+      if (u < params.border_margin || v < params.border_margin || u >= w - params.border_margin ||
+          v >= h - params.border_margin) {
+        c.border = true;
+      }
+    }
+  }
+
+  // Occlusion: a pixel of the cluster next to a nearer surface that stands
+  // above the support (another object, the robot, anything masked out) and
+  // is not the cluster itself.
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = cloud.Index(u, v);
+      const int id = cluster_of[i];
+      if (id == kNone) continue;
+      const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+      bool boundary = false, occluded = false;
+      for (int k = 0; k < 4; ++k) {
+        const int nu = u + du[k], nv = v + dv[k];
+        if (nu < 0 || nv < 0 || nu >= w || nv >= h) continue;
+        const std::size_t j = cloud.Index(nu, nv);
+        if (cluster_of[j] == id) continue;
+        boundary = true;
+        if (cloud.depth[j] <= 0.0f) continue;
+        if (cloud.depth[j] < cloud.depth[i] - static_cast<float>(params.occlusion_depth_step) &&
+            !(height[j] <= static_cast<float>(params.min_height))) {
+          occluded = true;
+        }
+      }
+      Cluster& cluster = clusters[static_cast<std::size_t>(id)];
+      cluster.boundary_pixels += boundary ? 1 : 0;
+      cluster.occluded_pixels += occluded ? 1 : 0;
+    }
+  }
+
+  // Fit a box to every cluster that is big enough.
+  struct Fitted {
+    PerceivedObject object;
+    int cluster = kNone;
+    double distance = 0.0;
+    double bearing = 0.0;
+  };
+  std::vector<Fitted> fitted;
+  std::vector<int> fitted_of_cluster(clusters.size(), kNone);
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    const Cluster& cluster = clusters[c];
+    if (static_cast<int>(cluster.pixels.size()) < params.min_pixels) continue;
+    if (cluster.max_height >= params.max_height - 0.005) continue;  // reaches the band's top: structure
+    // Footprint: every point dropped onto the support plane, relative to the
+    // first one so that float keeps its precision.
+    const Eigen::Vector3d p0 = cloud.p_B[static_cast<std::size_t>(cluster.pixels.front())].cast<double>();
+    const bool on_support = cluster.min_height <= params.max_support_gap;
+    const double bottom = on_support ? 0.0 : cluster.min_height;
+    const double top = cluster.max_height;
+    std::vector<cv::Point2f> footprint;
+    std::vector<Eigen::Vector2d> side_points;  // footprints of the lower side walls
+    footprint.reserve(cluster.pixels.size() + static_cast<std::size_t>(params.round_samples));
+    const double side_low = bottom + params.round_band[0] * (top - bottom);
+    const double side_high = bottom + params.round_band[1] * (top - bottom);
+    for (int i : cluster.pixels) {
+      const Eigen::Vector3d p = cloud.p_B[static_cast<std::size_t>(i)].cast<double>();
+      const double above = surface.HeightAbove(p);
+      const Eigen::Vector3d on_plane = p - above * up - p0;
+      footprint.emplace_back(static_cast<float>(on_plane.x()), static_cast<float>(on_plane.y()));
+      if (above >= side_low && above <= side_high) side_points.push_back(on_plane.head<2>());
+    }
+    if (const auto circle = FitRound(side_points, params)) {
+      for (int k = 0; k < params.round_samples; ++k) {
+        const double a = 2 * std::numbers::pi * k / params.round_samples;
+        footprint.emplace_back(static_cast<float>(circle->centre.x() + circle->radius * std::cos(a)),
+                               static_cast<float>(circle->centre.y() + circle->radius * std::sin(a)));
+      }
+    }
+    const cv::RotatedRect rect = cv::minAreaRect(footprint);
+    cv::Point2f corners[4];
+    rect.points(corners);
+    const Eigen::Vector2d e1(corners[1].x - corners[0].x, corners[1].y - corners[0].y);
+    const Eigen::Vector2d e2(corners[2].x - corners[1].x, corners[2].y - corners[1].y);
+    const bool first_longer = e1.norm() >= e2.norm();
+    const Eigen::Vector2d long_axis = first_longer ? e1 : e2;
+    const double long_side = std::max(e1.norm(), e2.norm());
+    const double short_side = std::min(e1.norm(), e2.norm());
+    // Slivers (a face seen edge-on that the continuity test cut off its
+    // object) have no width; real objects have both sides.
+    if (long_side < params.min_side || long_side > params.max_side || short_side < params.min_short_side)
+      continue;
+
+    PerceivedObject object;
+    object.on_support = on_support;
+    object.dims = {short_side, long_side, top - bottom};
+    // Centre: the rectangle's centre on the plane, raised along the normal
+    // to half-way between bottom and top.
+    const Eigen::Vector2d centre_xy(p0.x() + rect.center.x, p0.y() + rect.center.y);
+    const double plane_z = (surface.offset - up.x() * centre_xy.x() - up.y() * centre_xy.y()) / up.z();
+    const Eigen::Vector3d centre =
+        Eigen::Vector3d(centre_xy.x(), centre_xy.y(), plane_z) + 0.5 * (top + bottom) * up;
+    object.X_BL = LandmarkFrame(centre, long_axis, object.dims, params.symmetry_ratio);
+    object.symmetric = object.dims[1] > 0 && object.dims[0] / object.dims[1] > params.symmetry_ratio;
+    const double count = static_cast<double>(cluster.pixels.size());
+    object.mean_rgb = {cluster.rgb_sum[0] / count / 255.0, cluster.rgb_sum[1] / count / 255.0,
+                       cluster.rgb_sum[2] / count / 255.0};
+    object.pixel_count = static_cast<int>(cluster.pixels.size());
+    object.image_box = cluster.box;
+    object.cut_by_border = cluster.border;
+    object.occluded =
+        cluster.occluded_pixels >= std::max(static_cast<double>(params.occlusion_min_pixels),
+                                            params.occlusion_min_fraction * cluster.boundary_pixels);
+    fitted_of_cluster[c] = static_cast<int>(fitted.size());
+    fitted.push_back(
+        {object, static_cast<int>(c), centre.head<2>().norm(), std::atan2(centre.y(), centre.x())});
+  }
+
+  // Objects not standing on the support must rest on one that does (through
+  // a chain of contacts); the rest float (e.g. the robot's gripper over the
+  // table) and are dropped.
+  std::vector<std::vector<int>> touching(fitted.size());
+  for (const auto& [a, b] : contacts) {
+    const int ca = cluster_of[static_cast<std::size_t>(a)], cb = cluster_of[static_cast<std::size_t>(b)];
+    if (ca == kNone || cb == kNone || ca == cb) continue;
+    const int fa = fitted_of_cluster[static_cast<std::size_t>(ca)],
+              fb = fitted_of_cluster[static_cast<std::size_t>(cb)];
+    if (fa == kNone || fb == kNone) continue;
+    touching[static_cast<std::size_t>(fa)].push_back(fb);
+    touching[static_cast<std::size_t>(fb)].push_back(fa);
+  }
+  std::vector<std::uint8_t> supported(fitted.size(), 0);
+  std::vector<int> frontier;
+  for (std::size_t f = 0; f < fitted.size(); ++f) {
+    if (fitted[f].object.on_support) {
+      supported[f] = 1;
+      frontier.push_back(static_cast<int>(f));
+    }
+  }
+  while (!frontier.empty()) {
+    const int f = frontier.back();
+    frontier.pop_back();
+    for (int g : touching[static_cast<std::size_t>(f)]) {
+      if (!supported[static_cast<std::size_t>(g)]) {
+        supported[static_cast<std::size_t>(g)] = 1;
+        frontier.push_back(g);
+      }
+    }
+  }
+
+  std::vector<int> order;
+  for (std::size_t f = 0; f < fitted.size(); ++f) {
+    if (supported[f]) order.push_back(static_cast<int>(f));
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const Fitted& fa = fitted[static_cast<std::size_t>(a)];
+    const Fitted& fb = fitted[static_cast<std::size_t>(b)];
+    if (fa.distance != fb.distance) return fa.distance < fb.distance;
+    if (fa.bearing != fb.bearing) return fa.bearing < fb.bearing;
+    return a < b;
+  });
+
+  ObjectSegmentation result;
+  result.labels.assign(n, kNone);
+  for (int f : order) {
+    const Fitted& item = fitted[static_cast<std::size_t>(f)];
+    const int index = static_cast<int>(result.objects.size());
+    result.objects.push_back(item.object);
+    for (int i : clusters[static_cast<std::size_t>(item.cluster)].pixels)
+      result.labels[static_cast<std::size_t>(i)] = index;
+  }
+  return result;
+}
+
+}  // namespace roboflow::perception

@@ -1,0 +1,72 @@
+#include "roboflow/perception/perception.h"
+
+#include <exception>
+#include <utility>
+
+#include "roboflow/render/render_error.h"
+
+namespace roboflow::perception {
+
+const char* ToString(PerceptionStatus status) {
+  switch (status) {
+    case PerceptionStatus::kOk:
+      return "ok";
+    case PerceptionStatus::kNoSupportSurface:
+      return "no_support_surface";
+    case PerceptionStatus::kInvalidInput:
+      return "invalid_input";
+    case PerceptionStatus::kRenderFailed:
+      return "render_failed";
+  }
+  return "unknown";
+}
+
+Perception Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_WB,
+                    const PerceptionParams& params, const cv::Mat& ignore_mask) {
+  Perception result;
+  try {
+    if (frame.rgb.width != frame.depth.width || frame.rgb.height != frame.depth.height) {
+      throw std::invalid_argument("colour image " + std::to_string(frame.rgb.width) + "x" +
+                                  std::to_string(frame.rgb.height) + " and depth image " +
+                                  std::to_string(frame.depth.width) + "x" +
+                                  std::to_string(frame.depth.height) + " differ in size");
+    }
+    const OrganizedCloud cloud = MakeCloud(frame.depth, frame.camera, X_WB, params.max_range, ignore_mask);
+    result.markers = DetectMarkers(frame.rgb, &frame.depth, frame.camera, X_WB, params.markers);
+    SurfaceSearch search = FindSupportSurface(cloud, params.surface);
+    if (search.chosen < 0) {
+      result.status = PerceptionStatus::kNoSupportSurface;
+      result.message = "no horizontal surface at least " + std::to_string(params.surface.min_height) +
+                       " m above the floor is in view (" + std::to_string(search.planes.size()) +
+                       " horizontal planes found)";
+      result.object_labels.assign(cloud.depth.size(), -1);
+      return result;
+    }
+    result.surface = std::move(search.planes[static_cast<std::size_t>(search.chosen)]);
+    ObjectSegmentation segmentation = SegmentObjects(cloud, frame.rgb, *result.surface, params.objects);
+    result.objects = std::move(segmentation.objects);
+    result.object_labels = std::move(segmentation.labels);
+  } catch (const std::exception& error) {
+    result = Perception{};
+    result.status = PerceptionStatus::kInvalidInput;
+    result.message = error.what();
+  }
+  return result;
+}
+
+Perception PerceiveFrom(render::OffscreenRenderer& renderer, const mjData& data,
+                        const render::CameraSpec& camera, render::ImageSize size,
+                        const Eigen::Isometry3d& X_WB, const PerceptionParams& params) {
+  render::RgbdFrame frame;
+  try {
+    frame = renderer.Render(data, camera, size);
+  } catch (const render::RenderError& error) {
+    Perception result;
+    result.status = PerceptionStatus::kRenderFailed;
+    result.message = error.what();
+    return result;
+  }
+  return Perceive(frame, X_WB, params);
+}
+
+}  // namespace roboflow::perception
