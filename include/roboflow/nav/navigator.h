@@ -1,0 +1,149 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
+
+#include "roboflow/control/arm_motion.h"
+#include "roboflow/control/controller.h"
+#include "roboflow/control/robot.h"
+#include "roboflow/nav/collision.h"
+#include "roboflow/nav/cspace.h"
+#include "roboflow/nav/follower.h"
+#include "roboflow/nav/laser.h"
+#include "roboflow/nav/local_layer.h"
+#include "roboflow/nav/planner.h"
+#include "roboflow/nav/robot_base.h"
+#include "roboflow/nav/static_map.h"
+
+namespace roboflow::nav {
+
+// How a navigation ended (language.md: navigate.success, or navigate.failure
+// for no path, path blocked, not reached in time).
+enum class NavOutcome {
+  kRunning,
+  kSuccess,  // within tolerance of the goal and at rest
+  kNoPath,   // no path at the start (goal unreachable on what the robot knew then)
+  kBlocked,  // the path got blocked on the way (laser) and no other path remained,
+             // or an arm could not tuck (obstructed)
+  kTimeout,  // not reached within the time limit
+};
+// "running", "success", "no_path", "blocked", "timeout".
+std::string_view ToString(NavOutcome outcome);
+
+// Everything the trace records about one navigation.
+struct NavReport {
+  NavOutcome outcome = NavOutcome::kRunning;
+  std::string message;  // why it failed; empty on success
+  Pose2d start;
+  Pose2d goal;
+  Pose2d final_pose;
+  double start_time = 0.0;  // simulated seconds (d->time)
+  double end_time = 0.0;
+  double time_limit = 0.0;
+  double planned_length = 0.0;  // m, the first plan
+  double last_plan_length = 0.0;
+  double driven_length = 0.0;  // m, odometry
+  int plans = 0;
+  int replans = 0;
+  std::int64_t expansions = 0;  // A* states, all plans
+  int scans = 0;
+  int laser_cells = 0;                // local obstacle cells marked at the end
+  double final_position_error = 0.0;  // m
+  double final_yaw_error = 0.0;       // rad, wrapped
+  bool arms_tucked = false;
+
+  double duration() const { return end_time - start_time; }
+};
+
+nlohmann::json ToJson(const NavReport& report);
+
+// The PR2 tucked arm pose (fact table S8, pr2_tuck_arms), shoulder out.
+control::ArmJoints TuckedArmJoints(control::Arm arm);
+
+struct NavigatorOptions {
+  Footprint footprint;  // PR2 base: 0.668 m square about base_footprint
+  CSpaceOptions cspace;
+  PlannerOptions planner;
+  FollowerOptions follower;
+  LaserOptions laser;
+  LocalLayerOptions local;
+  // Without the laser the robot drives blind on the static map.
+  bool use_laser = true;
+  // Seconds of simulated time from the navigator's first step; default: the
+  // time spent tucking + the first plan's trajectory time x 2 + 10 s.
+  std::optional<double> time_limit;
+  // Tuck both arms (S8 pose) before driving, through control::ArmController
+  // moves that detect obstruction from the arm encoders.
+  bool tuck_arms = true;
+  double tuck_duration = 2.0;  // s, stretched by the arm controller if too fast
+};
+
+// One navigate procedure as a control::Controller: register it with the
+// stepping loop and step until done(). It scans the base laser at its rate,
+// tucks the arms, plans on the static map plus what the laser has seen,
+// drives the plan with a PathFollower, replans when a laser obstacle blocks
+// the remaining path, and ends with a NavReport. After it is done it keeps
+// braking / holding the base for as long as it is still registered.
+//
+// Arm tucking: by default the navigator makes its own ArmControllers for the
+// arms the model has and updates them itself. A caller that already runs
+// ArmControllers for the arms (registered in the same stepper) passes them
+// instead, so that only one controller ever commands an arm.
+class Navigator : public control::Controller {
+ public:
+  // Throws NavConfigError (bad options, no laser site).
+  Navigator(const mjModel* model, const StaticMap& map, const BaseLayout& base, const Pose2d& goal,
+            NavigatorOptions options = {}, std::vector<control::ArmController*> arms = {});
+  ~Navigator() override;
+
+  void Update(const mjModel* model, mjData* data) override;
+
+  bool done() const { return report_.outcome != NavOutcome::kRunning; }
+  const NavReport& report() const { return report_; }
+  // The plan being driven (empty before the first plan).
+  const Path& path() const { return path_; }
+  const LocalObstacleLayer& local_layer() const { return local_; }
+  const std::optional<LaserScan>& last_scan() const { return last_scan_; }
+  const PathFollower& follower() const { return follower_; }
+
+ private:
+  enum class Phase { kStart, kTucking, kPlanning, kDriving, kDone };
+  void Begin(mjData* data);
+  void Sense(const mjModel* model, const mjData* data);
+  bool PlanFrom(const Pose2d& start, PlanResult* result);
+  bool RemainingPathBlocked(const Pose2d& X_MB) const;
+  void Finish(const mjData* data, NavOutcome outcome, std::string message);
+
+  const StaticMap* map_;
+  BaseLayout base_;
+  Pose2d goal_;
+  NavigatorOptions options_;
+  std::vector<control::ArmController*> arms_;
+  std::vector<std::unique_ptr<control::ArmController>> owned_arms_;
+  std::vector<control::ArmJoints> tuck_goals_;
+
+  ConfigurationSpace cspace_;
+  Planner planner_;
+  LocalObstacleLayer local_;
+  CollisionChecker checker_;
+  Laser laser_;
+  PathFollower follower_;
+  OccupancyGrid combined_;
+
+  Phase phase_ = Phase::kStart;
+  bool local_changed_ = false;
+  Path path_;
+  MarginPolicy margins_;
+  Eigen::Vector2d last_position_ = Eigen::Vector2d::Zero();
+  std::optional<LaserScan> last_scan_;
+  NavReport report_;
+};
+
+}  // namespace roboflow::nav

@@ -1,0 +1,248 @@
+#include "roboflow/nav/navigator.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace roboflow::nav {
+namespace {
+
+// The default time limit leaves room for tracking, braking and settling on top
+// of the planned trajectory, and for one or two detours after replanning.
+constexpr double kTimeLimitFactor = 2.0;
+constexpr double kTimeLimitSlack = 10.0;
+
+nlohmann::json PoseJson(const Pose2d& pose) { return nlohmann::json::array({pose.x, pose.y, pose.yaw}); }
+
+std::string Describe(const Pose2d& pose) {
+  return fmt::format("({:.3f}, {:.3f}, {:.3f})", pose.x, pose.y, pose.yaw);
+}
+
+std::vector<control::ArmLayout> ModelArms(const mjModel* model) {
+  control::RobotLayout robot;
+  try {
+    robot = control::ResolveRobot(model);
+  } catch (const control::RobotModelError& error) {
+    throw NavConfigError(fmt::format("cannot tuck the arms: {}", error.what()));
+  }
+  std::vector<control::ArmLayout> arms;
+  if (robot.right_arm) arms.push_back(*robot.right_arm);
+  if (robot.left_arm) arms.push_back(*robot.left_arm);
+  return arms;
+}
+
+}  // namespace
+
+std::string_view ToString(NavOutcome outcome) {
+  switch (outcome) {
+    case NavOutcome::kRunning:
+      return "running";
+    case NavOutcome::kSuccess:
+      return "success";
+    case NavOutcome::kNoPath:
+      return "no_path";
+    case NavOutcome::kBlocked:
+      return "blocked";
+    case NavOutcome::kTimeout:
+      return "timeout";
+  }
+  return "running";
+}
+
+nlohmann::json ToJson(const NavReport& report) {
+  return {{"outcome", ToString(report.outcome)},
+          {"message", report.message},
+          {"start", PoseJson(report.start)},
+          {"goal", PoseJson(report.goal)},
+          {"final_pose", PoseJson(report.final_pose)},
+          {"start_time", report.start_time},
+          {"end_time", report.end_time},
+          {"time_limit", report.time_limit},
+          {"planned_length", report.planned_length},
+          {"last_plan_length", report.last_plan_length},
+          {"driven_length", report.driven_length},
+          {"plans", report.plans},
+          {"replans", report.replans},
+          {"expansions", report.expansions},
+          {"scans", report.scans},
+          {"laser_cells", report.laser_cells},
+          {"final_position_error", report.final_position_error},
+          {"final_yaw_error", report.final_yaw_error},
+          {"arms_tucked", report.arms_tucked}};
+}
+
+control::ArmJoints TuckedArmJoints(control::Arm arm) {
+  if (arm == control::Arm::kRight) {
+    return {-0.023593, 1.1072800, -1.5566882, -2.124408, -1.4175, -1.8417, 0.21436};
+  }
+  return {0.06024, 1.248526, 1.789070, -1.683386, -1.7343417, -0.0962141, -0.0864407};
+}
+
+Navigator::Navigator(const mjModel* model, const StaticMap& map, const BaseLayout& base, const Pose2d& goal,
+                     NavigatorOptions options, std::vector<control::ArmController*> arms)
+    : map_(&map),
+      base_(base),
+      goal_(goal),
+      options_(std::move(options)),
+      arms_(std::move(arms)),
+      cspace_(map.grid.spec(), options_.footprint, options_.cspace),
+      planner_(options_.planner),
+      local_(map, options_.local),
+      checker_(map, options_.footprint, &local_.grid()),
+      laser_(model, base.robot_body, options_.laser),
+      follower_(base, options_.follower),
+      combined_(map.grid.spec()) {
+  if (options_.tuck_arms && arms_.empty()) {
+    for (const control::ArmLayout& arm : ModelArms(model)) {
+      owned_arms_.push_back(std::make_unique<control::ArmController>(model, arm));
+      arms_.push_back(owned_arms_.back().get());
+    }
+  }
+  if (options_.tuck_arms) {
+    for (control::ArmController* arm : arms_) tuck_goals_.push_back(TuckedArmJoints(arm->arm().arm));
+  }
+  report_.goal = goal;
+}
+
+Navigator::~Navigator() = default;
+
+void Navigator::Begin(mjData* data) {
+  report_.start = base_.Pose(data);
+  report_.start_time = data->time;
+  report_.time_limit = options_.time_limit.value_or(0.0);
+  last_position_ = report_.start.position();
+  if (options_.tuck_arms && !arms_.empty()) {
+    for (size_t i = 0; i < arms_.size(); ++i) arms_[i]->MoveTo(data, tuck_goals_[i], options_.tuck_duration);
+    phase_ = Phase::kTucking;
+  } else {
+    phase_ = Phase::kPlanning;
+  }
+}
+
+void Navigator::Sense(const mjModel* model, const mjData* data) {
+  last_scan_ = laser_.Scan(model, data);
+  if (local_.Integrate(*last_scan_) > 0) local_changed_ = true;
+  checker_.LocalChanged();
+  report_.scans = laser_.scans();
+}
+
+bool Navigator::PlanFrom(const Pose2d& start, PlanResult* result) {
+  const auto& fixed = map_->grid.cells();
+  const auto& seen = local_.grid().cells();
+  auto& cells = combined_.cells();
+  for (size_t i = 0; i < cells.size(); ++i) cells[i] = (fixed[i] != 0 || seen[i] != 0) ? 1 : 0;
+  cspace_.Rebuild(combined_);
+  checker_.LocalChanged();
+  *result = planner_.Plan(cspace_, checker_, start, goal_);
+  ++report_.plans;
+  report_.expansions += result->expansions;
+  if (result->status != PlanStatus::kFound) return false;
+  path_ = result->path;
+  margins_ = result->margins;
+  report_.last_plan_length = path_.Length();
+  return true;
+}
+
+bool Navigator::RemainingPathBlocked(const Pose2d& X_MB) const {
+  const auto& points = path_.waypoints;
+  if (points.size() < 2) return false;
+  const size_t next = std::min(points.size() - 1, static_cast<size_t>(follower_.segment()) + 1);
+  Pose2d from = X_MB;
+  from.yaw = UnwrapNear(X_MB.yaw, points[next].yaw);
+  if (!checker_.SegmentFreeOfLocal(from, points[next], margins_)) return true;
+  for (size_t k = next; k + 1 < points.size(); ++k) {
+    if (!checker_.SegmentFreeOfLocal(points[k], points[k + 1], margins_)) return true;
+  }
+  return false;
+}
+
+void Navigator::Finish(const mjData* data, NavOutcome outcome, std::string message) {
+  phase_ = Phase::kDone;
+  report_.outcome = outcome;
+  report_.message = std::move(message);
+  report_.end_time = data->time;
+  report_.final_pose = base_.Pose(data);
+  report_.final_position_error = (report_.final_pose.position() - goal_.position()).norm();
+  report_.final_yaw_error = WrapAngle(goal_.yaw - report_.final_pose.yaw);
+  report_.laser_cells = local_.marked();
+  report_.scans = laser_.scans();
+  if (outcome != NavOutcome::kSuccess) follower_.Stop(data);
+}
+
+void Navigator::Update(const mjModel* model, mjData* data) {
+  if (phase_ == Phase::kStart) Begin(data);
+  for (auto& arm : owned_arms_) arm->Update(model, data);
+  if (phase_ == Phase::kDone) {
+    follower_.Update(model, data);
+    return;
+  }
+  const Pose2d X_MB = base_.Pose(data);
+  report_.driven_length += (X_MB.position() - last_position_).norm();
+  last_position_ = X_MB.position();
+  if (options_.use_laser && laser_.Due(data->time)) Sense(model, data);
+
+  if (phase_ == Phase::kTucking) {
+    bool moving = false;
+    for (const control::ArmController* arm : arms_) moving = moving || arm->moving();
+    if (!moving) {
+      for (const control::ArmController* arm : arms_) {
+        const auto& motion = arm->report();
+        if (motion && motion->outcome == control::MotionOutcome::kObstructed) {
+          Finish(
+              data, NavOutcome::kBlocked,
+              fmt::format("the {} arm could not tuck: obstructed ({} off by {:.3f} rad)",
+                          control::ArmName(arm->arm().arm), motion->worst_joint_name, motion->worst_error));
+          follower_.Update(model, data);
+          return;
+        }
+      }
+      report_.arms_tucked = true;
+      phase_ = Phase::kPlanning;
+    }
+  }
+
+  if (phase_ == Phase::kPlanning) {
+    PlanResult plan;
+    if (!PlanFrom(X_MB, &plan)) {
+      Finish(data, NavOutcome::kNoPath, plan.reason);
+    } else {
+      report_.planned_length = path_.Length();
+      follower_.Follow(path_, data);
+      if (!options_.time_limit) {
+        report_.time_limit = (data->time - report_.start_time) +
+                             kTimeLimitFactor * follower_.trajectory().duration() + kTimeLimitSlack;
+      }
+      phase_ = Phase::kDriving;
+    }
+  }
+
+  if (phase_ == Phase::kDriving && local_changed_) {
+    local_changed_ = false;
+    if (RemainingPathBlocked(X_MB)) {
+      PlanResult plan;
+      ++report_.replans;
+      if (!PlanFrom(X_MB, &plan)) {
+        Finish(data, NavOutcome::kBlocked,
+               fmt::format(
+                   "the path to {} is blocked by an obstacle the laser saw and no other path remains: {}",
+                   Describe(goal_), plan.reason));
+      } else {
+        follower_.Follow(path_, data);
+      }
+    }
+  }
+
+  follower_.Update(model, data);
+  if (phase_ == Phase::kDriving && follower_.state() == FollowerState::kArrived) {
+    Finish(data, NavOutcome::kSuccess, "");
+    return;
+  }
+  if (phase_ != Phase::kDone && report_.time_limit > 0.0 &&
+      data->time - report_.start_time > report_.time_limit) {
+    Finish(data, NavOutcome::kTimeout,
+           fmt::format("the goal {} was not reached within {:.1f} s (still {:.3f} m away)", Describe(goal_),
+                       report_.time_limit, (base_.Pose(data).position() - goal_.position()).norm()));
+  }
+}
+
+}  // namespace roboflow::nav
