@@ -19,5 +19,8 @@ using AddCommand = void (*)(CLI::App& app, CommandContext& context);
 
 void AddValidateCommand(CLI::App& app, CommandContext& context);  // validate.cc
 void AddDotCommand(CLI::App& app, CommandContext& context);       // dot.cc
+void AddSceneCommand(CLI::App& app, CommandContext& context);     // scene.cc
+void AddDemoCommand(CLI::App& app, CommandContext& context);      // demo.cc
+void AddRunCommand(CLI::App& app, CommandContext& context);       // run.cc
 
 }  // namespace roboflow::cli

@@ -16,6 +16,9 @@ namespace {
 constexpr roboflow::cli::AddCommand kCommands[] = {
     roboflow::cli::AddValidateCommand,
     roboflow::cli::AddDotCommand,
+    roboflow::cli::AddSceneCommand,
+    roboflow::cli::AddDemoCommand,
+    roboflow::cli::AddRunCommand,
 };
 
 }  // namespace

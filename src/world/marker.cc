@@ -1,0 +1,63 @@
+#include "roboflow/world/marker.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <opencv2/aruco.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace roboflow::world {
+namespace {
+
+cv::Ptr<cv::aruco::Dictionary> Dictionary() {
+  return cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+}
+
+}  // namespace
+
+cv::Mat MarkerImage(int id, int pixels_per_cell) {
+  if (id < 0 || id >= kMarkerIdCount) {
+    throw std::invalid_argument(
+        fmt::format("marker id {} is outside 0..{} of {}", id, kMarkerIdCount - 1, kMarkerDictionaryName));
+  }
+  if (pixels_per_cell < 1) throw std::invalid_argument("marker pixels per cell must be >= 1");
+  cv::Mat marker;
+  cv::aruco::drawMarker(Dictionary(), id, kMarkerCells * pixels_per_cell, marker, 1);
+  const int margin = (kMarkerTextureCells - kMarkerCells) / 2 * pixels_per_cell;
+  cv::Mat image;
+  cv::copyMakeBorder(marker, image, margin, margin, margin, margin, cv::BORDER_CONSTANT, cv::Scalar(255));
+  return image;
+}
+
+std::string EncodePng(const cv::Mat& image) {
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("PNG encoding failed");
+  return {bytes.begin(), bytes.end()};
+}
+
+cv::Mat DecodeImage(const std::string& bytes) {
+  const std::vector<unsigned char> buffer(bytes.begin(), bytes.end());
+  if (buffer.empty()) return {};
+  return cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+}
+
+std::vector<int> DetectMarkerIds(const cv::Mat& image) {
+  cv::Mat gray;
+  if (image.channels() == 3) {
+    cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  } else if (image.channels() == 4) {
+    cv::cvtColor(image, gray, cv::COLOR_BGRA2GRAY);
+  } else {
+    gray = image;
+  }
+  std::vector<std::vector<cv::Point2f>> corners;
+  std::vector<int> ids;
+  cv::aruco::detectMarkers(gray, Dictionary(), corners, ids);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+}  // namespace roboflow::world
