@@ -105,7 +105,8 @@ TEST(ApplyRandomizationTest, DrawsStayWithinRangeAndCoverIt) {
   double low = 0.0;
   double high = 0.0;
   for (std::uint64_t seed = 0; seed < 500; ++seed) {
-    const Object& b1 = *FindObject(ApplyRandomization(scenario, seed), "b1");
+    const Scenario randomized = ApplyRandomization(scenario, seed);
+    const Object& b1 = *FindObject(randomized, "b1");
     const double dx = At(b1)[0] + 0.1;
     const double dy = At(b1)[1] - 0.05;
     const double dyaw = b1.yaw - 0.3;
