@@ -45,9 +45,9 @@ inline std::string Table(const std::string& name, double x, double y, double hx,
       name, x, y, hx, hy, legs);
 }
 
-// The box robot: 0.668 m square, 0.3 m tall, its bottom 2 cm above the floor.
-// Its geom reports contacts out to 10 cm (margin) but only acts on true
-// penetration (gap), so the tests can read robot-furniture distances.
+// The box robot: 0.668 m square, 0.3 m tall, its bottom 2 cm above the floor,
+// with a mast at the back reaching 1.12 m. (No contact margin: MuJoCo 2.2.2's
+// box-box collision reports bogus deep contacts for boxes within margin.)
 inline std::string BoxRobot() {
   return R"(
     <body name="base_footprint">
@@ -55,10 +55,10 @@ inline std::string BoxRobot() {
       <joint name="base_y" type="slide" axis="0 1 0"/>
       <joint name="base_yaw" type="hinge" axis="0 0 1"/>
       <geom name="robot_base" type="box" size="0.334 0.334 0.15" pos="0 0 0.17" mass="150"
-            contype="2" conaffinity="1" margin="0.1" gap="0.1" rgba="0.8 0.8 0.8 1"/>
+            contype="2" conaffinity="1" rgba="0.8 0.8 0.8 1"/>
       <body name="robot_mast" pos="-0.2 0 0.32">
         <geom name="robot_mast" type="box" size="0.1 0.15 0.4" pos="0 0 0.4" mass="20"
-              contype="2" conaffinity="1" margin="0.1" gap="0.1"/>
+              contype="2" conaffinity="1"/>
       </body>
       <site name="base_laser" pos="0.275 0 0.303"/>
     </body>)";
@@ -100,8 +100,7 @@ inline std::string Scene(const std::string& world) {
 }
 
 // Deepest penetration (negative distance) between a robot geom and any
-// other geom among the current contacts; +infinity when none is within the
-// robot geoms' margin.
+// other geom among the current contacts; +infinity when they do not touch.
 inline double RobotContactDistance(const mjModel* model, const mjData* data,
                                    const std::vector<bool>& robot_body) {
   double nearest = std::numeric_limits<double>::infinity();
@@ -115,18 +114,20 @@ inline double RobotContactDistance(const mjModel* model, const mjData* data,
 }
 
 struct RunStats {
-  double min_distance = std::numeric_limits<double>::infinity();  // robot to anything else
+  double min_distance = std::numeric_limits<double>::infinity();  // contact distance, robot to anything else
   double end_time = 0.0;
   int steps = 0;
   bool done = false;
 };
 
 // Steps the simulation (mj_step1, controllers, mj_step2) until `done()` or
-// `timeout` seconds pass, calling `event(data)` before every step and
-// recording how close the robot came to anything that is not the robot.
+// `timeout` seconds pass, calling `event(data)` before and `observe(data)`
+// after every step, and recording the deepest contact between the robot and
+// anything that is not the robot.
 inline RunStats Run(const mjModel* model, mjData* data, const std::vector<control::Controller*>& controllers,
                     const std::function<bool()>& done, double timeout, const std::vector<bool>& robot_body,
-                    const std::function<void(mjData*)>& event = {}) {
+                    const std::function<void(mjData*)>& event = {},
+                    const std::function<void(const mjData*)>& observe = {}) {
   RunStats stats;
   const double end = data->time + timeout;
   while (data->time < end) {
@@ -139,6 +140,7 @@ inline RunStats Run(const mjModel* model, mjData* data, const std::vector<contro
     stats.min_distance = std::min(stats.min_distance, RobotContactDistance(model, data, robot_body));
     for (control::Controller* controller : controllers) controller->Update(model, data);
     mj_step2(model, data);
+    if (observe) observe(data);
     ++stats.steps;
   }
   if (!stats.done) stats.done = done();
