@@ -305,6 +305,135 @@ TEST(ComposeTest, StandaloneFilesLoadFromDisk) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(ComposeTest, ExampleScenariosCompose) {
+  const std::filesystem::path folder = std::filesystem::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "examples";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (entry.path().string().find(".scenario.yaml") == std::string::npos) continue;
+    const auto loaded = scenario::LoadScenario(entry.path());
+    ASSERT_TRUE(loaded.scenario) << loaded.diagnostics.FormatAll();
+    const ComposeResult composed = ComposeWorld(scenario::ApplyRandomization(*loaded.scenario, 1));
+    EXPECT_TRUE(composed.world) << entry.path() << "\n" << composed.diagnostics.FormatAll();
+    ++count;
+  }
+  EXPECT_GE(count, 3);
+}
+
+TEST(ComposeTest, TrashCanIsHollow) {
+  ComposedWorld world = ComposeOrFail(R"(roboflow_scenario: 1
+name: trash
+world:
+  furniture:
+    - {type: trash_can, name: trash, pos: [1.0, -1.0], yaw: 0.3, size: [0.35, 0.35, 0.5]}
+  objects:
+    - {type: block, name: b1, pos: [1.02, -0.98, 0.7], size: [0.05, 0.05, 0.05]}
+)",
+                                      false);
+  core::DataPtr data = core::MakeData(world.model.get());
+  ResetToInitialState(world, data.get());
+  Simulate(world.model.get(), data.get(), 2.0);
+  const auto block = *GetObjectPose(world, data.get(), "b1");
+  EXPECT_NEAR(block.p_W[2], 0.01 + 0.025, 0.002);  // on the can's floor
+  EXPECT_LT(std::hypot(block.p_W[0] - 1.0, block.p_W[1] + 1.0), 0.15);
+  // Its floor is a surface for events.
+  EXPECT_TRUE(MoveObject(world, data.get(), "b1", scenario::OnSurface{"trash", {0.05, -0.05}, {}}, 0.0).ok());
+}
+
+TEST(ComposeTest, ObjectInADrawerTravelsWithIt) {
+  ComposedWorld world = ComposeOrFail(R"(roboflow_scenario: 1
+name: drawer_contents
+world:
+  furniture:
+    - {type: cabinet, name: cabinet, pos: [1.0, 0.0], yaw: 3.14159265, size: [0.5, 0.45, 0.75], drawers: 1}
+  objects:
+    - {type: block, name: b1, surface: cabinet, at: [0.0, 0.0], size: [0.05, 0.05, 0.05]}
+)",
+                                      false);
+  const mjModel* m = world.model.get();
+  core::DataPtr data = core::MakeData(m);
+  ResetToInitialState(world, data.get());
+  // Into the closed drawer (drawer floors are surfaces of the world index).
+  const ChangeResult moved =
+      MoveObject(world, data.get(), "b1", scenario::OnSurface{"cabinet.drawer_1", {0.1, 0.05}, {}}, 0.0);
+  ASSERT_TRUE(moved.ok()) << moved.message;
+  mj_forward(m, data.get());
+  Simulate(m, data.get(), 0.5);
+  const double floor = world.index.FindSurface("cabinet.drawer_1")->geometry.top_z;
+  const auto before = *GetObjectPose(world, data.get(), "b1");
+  EXPECT_NEAR(before.p_W[2], floor + 0.025, 0.002);
+  // Pull the drawer open (front faces -x in W): the block rides along.
+  const DrawerEntry* drawer = world.index.FindDrawer("cabinet.drawer_1");
+  for (int i = 0; i < 1500; ++i) {
+    data->xfrc_applied[6 * drawer->body_id] = -20.0;
+    mj_step(m, data.get());
+  }
+  const double opening = data->qpos[drawer->qpos_adr];
+  const auto after = *GetObjectPose(world, data.get(), "b1");
+  EXPECT_NEAR(opening, drawer->travel, 0.005);
+  // Along, give or take the slip when the drawer hits its stop at ~0.5 m/s.
+  EXPECT_NEAR(before.p_W[0] - after.p_W[0], opening, 0.02);
+  EXPECT_NEAR(after.p_W[2], floor + 0.025, 0.002);
+  // Moving onto the open drawer uses where it is now.
+  const ChangeResult again =
+      MoveObject(world, data.get(), "b1", scenario::OnSurface{"cabinet.drawer_1", {0.1, 0.05}, {}}, 0.0);
+  ASSERT_TRUE(again.ok()) << again.message;
+  EXPECT_NEAR(GetObjectPose(world, data.get(), "b1")->p_W[0], before.p_W[0] - opening, 0.001);
+}
+
+TEST(ComposeTest, StandaloneKeyframeHoldsTheInitialState) {
+  ComposedWorld world = ComposeOrFail(kTabletop, true);
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "roboflow_world_keyframe_test";
+  std::filesystem::remove_all(folder);
+  WriteStandalone(world, folder / "tabletop.xml");
+  const core::ModelPtr model = core::LoadModelFromFile((folder / "tabletop.xml").string());
+  core::DataPtr data = core::MakeData(model.get());
+  mj_resetDataKeyframe(model.get(), data.get(), mj_name2id(model.get(), mjOBJ_KEY, "initial"));
+  for (int i = 0; i < model->nq; ++i)
+    EXPECT_DOUBLE_EQ(data->qpos[i], world.initial_qpos[static_cast<size_t>(i)]);
+  for (int i = 0; i < model->nu; ++i)
+    EXPECT_DOUBLE_EQ(data->ctrl[i], world.initial_ctrl[static_cast<size_t>(i)]);
+  std::filesystem::remove_all(folder);
+}
+
+TEST(ComposeTest, ContactBuffersGrowWithBigScenes) {
+  std::string yaml = R"(roboflow_scenario: 1
+name: many
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.0, 0.0], size: [2.0, 2.0, 0.74]}
+  objects:
+)";
+  for (int i = 0; i < 64; ++i) {
+    yaml += fmt::format(
+        "    - {{type: block, name: b{}, surface: table_1, at: [{}, {}], size: [0.05, 0.05, 0.05]}}\n", i,
+        -0.8 + 0.2 * (i % 8), -0.8 + 0.2 * (i / 8));
+  }
+  ComposedWorld world = ComposeOrFail(yaml, false);
+  EXPECT_EQ(world.model->nconmax, 100 + 64 * 12);
+  EXPECT_EQ(world.model->njmax, 4 * (100 + 64 * 12));
+}
+
+TEST(ComposeTest, FreeMarkerCardLiesOnItsSurface) {
+  ComposedWorld world = ComposeOrFail(R"(roboflow_scenario: 1
+name: card
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.8, 0.0], size: [0.6, 1.2, 0.74]}
+  objects:
+    - {type: marker, name: m3, id: 3, size: 0.06, surface: table_1, at: [0.0, 0.1], yaw: 0.4}
+)",
+                                      false);
+  const MarkerEntry* marker = world.index.FindMarker("m3");
+  ASSERT_NE(marker, nullptr);
+  EXPECT_EQ(marker->attached_to, "");
+  EXPECT_EQ(marker->body_id, world.index.FindObject("m3")->body_id);
+  core::DataPtr data = core::MakeData(world.model.get());
+  ResetToInitialState(world, data.get());
+  Simulate(world.model.get(), data.get(), 1.0);
+  EXPECT_NEAR(GetObjectPose(world, data.get(), "m3")->p_W[2], 0.74 + 0.002, 0.001);
+}
+
 // ------------------------------------------------------------ errors
 
 TEST(ComposeErrorTest, ObjectTooLargeForItsSurface) {
