@@ -99,7 +99,6 @@ struct Cluster {
   double max_height = -std::numeric_limits<double>::infinity();
   std::array<int, 4> box{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), -1, -1};
   std::array<double, 3> rgb_sum{};
-  double depth_sum = 0.0;
   int occluded_pixels = 0;
   int boundary_pixels = 0;
   bool border = false;
@@ -251,7 +250,6 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
       c.box = {std::min(c.box[0], u), std::min(c.box[1], v), std::max(c.box[2], u), std::max(c.box[3], v)};
       for (int k = 0; k < 3; ++k)
         c.rgb_sum[static_cast<std::size_t>(k)] += rgb.pixels[3 * i + static_cast<std::size_t>(k)];
-      c.depth_sum += cloud.depth[i];
       if (u < params.border_margin || v < params.border_margin || u >= w - params.border_margin ||
           v >= h - params.border_margin) {
         c.border = true;
@@ -261,7 +259,10 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
 
   // Occlusion: a pixel of the cluster next to a nearer surface that stands
   // above the support (another object, the robot, anything masked out) and
-  // is not the cluster itself.
+  // is not the cluster itself. Which clusters occlude which is kept: an
+  // object whose bottom is hidden stands behind its occluder.
+  // (occluded cluster, occluding cluster or kNone), one per occluded pixel.
+  std::vector<std::pair<int, int>> occlusions;
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const std::size_t i = cloud.Index(u, v);
@@ -278,6 +279,7 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
         if (cloud.depth[j] <= 0.0f) continue;
         if (cloud.depth[j] < cloud.depth[i] - static_cast<float>(params.occlusion_depth_step) &&
             !(height[j] <= static_cast<float>(params.min_height))) {
+          if (!occluded) occlusions.emplace_back(id, cluster_of[j]);  // kNone: not an object
           occluded = true;
         }
       }
@@ -287,12 +289,20 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     }
   }
 
-  // Fit a box to every cluster that is big enough.
+  // The footprint rectangle of every cluster that is big enough.
   struct Fitted {
-    PerceivedObject object;
     int cluster = kNone;
-    double distance = 0.0;
-    double bearing = 0.0;
+    Eigen::Vector2d centre_xy = Eigen::Vector2d::Zero();
+    Eigen::Vector2d long_axis = Eigen::Vector2d::UnitX();  // unit
+    double long_side = 0.0, short_side = 0.0;
+    double bottom = 0.0;                   // height of the box's bottom above the support
+    std::vector<int> touching, occluders;  // fitted indices
+    bool Covers(const Eigen::Vector2d& p, double margin) const {
+      const Eigen::Vector2d d = p - centre_xy;
+      const Eigen::Vector2d across(-long_axis.y(), long_axis.x());
+      return std::abs(d.dot(long_axis)) <= long_side / 2 + margin &&
+             std::abs(d.dot(across)) <= short_side / 2 + margin;
+    }
   };
   std::vector<Fitted> fitted;
   std::vector<int> fitted_of_cluster(clusters.size(), kNone);
@@ -303,14 +313,12 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     // Footprint: every point dropped onto the support plane, relative to the
     // first one so that float keeps its precision.
     const Eigen::Vector3d p0 = cloud.p_B[static_cast<std::size_t>(cluster.pixels.front())].cast<double>();
-    const bool on_support = cluster.min_height <= params.max_support_gap;
-    const double bottom = on_support ? 0.0 : cluster.min_height;
-    const double top = cluster.max_height;
+    const double low = cluster.min_height, top = cluster.max_height;
     std::vector<cv::Point2f> footprint;
     std::vector<Eigen::Vector2d> side_points;  // footprints of the lower side walls
     footprint.reserve(cluster.pixels.size() + static_cast<std::size_t>(params.round_samples));
-    const double side_low = bottom + params.round_band[0] * (top - bottom);
-    const double side_high = bottom + params.round_band[1] * (top - bottom);
+    const double side_low = low + params.round_band[0] * (top - low);
+    const double side_high = low + params.round_band[1] * (top - low);
     for (int i : cluster.pixels) {
       const Eigen::Vector3d p = cloud.p_B[static_cast<std::size_t>(i)].cast<double>();
       const double above = surface.HeightAbove(p);
@@ -330,25 +338,133 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     rect.points(corners);
     const Eigen::Vector2d e1(corners[1].x - corners[0].x, corners[1].y - corners[0].y);
     const Eigen::Vector2d e2(corners[2].x - corners[1].x, corners[2].y - corners[1].y);
-    const bool first_longer = e1.norm() >= e2.norm();
-    const Eigen::Vector2d long_axis = first_longer ? e1 : e2;
-    const double long_side = std::max(e1.norm(), e2.norm());
-    const double short_side = std::min(e1.norm(), e2.norm());
+    Fitted f;
+    f.cluster = static_cast<int>(c);
+    f.long_side = std::max(e1.norm(), e2.norm());
+    f.short_side = std::min(e1.norm(), e2.norm());
     // Slivers (a face seen edge-on that the continuity test cut off its
     // object) have no width; real objects have both sides.
-    if (long_side < params.min_side || long_side > params.max_side || short_side < params.min_short_side)
+    if (f.long_side < params.min_side || f.long_side > params.max_side ||
+        f.short_side < params.min_short_side) {
       continue;
+    }
+    const Eigen::Vector2d long_axis = e1.norm() >= e2.norm() ? e1 : e2;
+    f.long_axis = long_axis.normalized();
+    f.centre_xy = Eigen::Vector2d(p0.x() + rect.center.x, p0.y() + rect.center.y);
+    fitted_of_cluster[c] = static_cast<int>(fitted.size());
+    fitted.push_back(std::move(f));
+  }
+  auto link = [&](const std::vector<std::pair<int, int>>& pairs, bool symmetric, auto member) {
+    for (const auto& [a, b] : pairs) {
+      const int fa = fitted_of_cluster[static_cast<std::size_t>(a)],
+                fb = fitted_of_cluster[static_cast<std::size_t>(b)];
+      if (fa == kNone || fb == kNone || fa == fb) continue;
+      (fitted[static_cast<std::size_t>(fa)].*member).push_back(fb);
+      if (symmetric) (fitted[static_cast<std::size_t>(fb)].*member).push_back(fa);
+    }
+    for (Fitted& f : fitted) {
+      auto& list = f.*member;
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+  };
+  std::vector<std::pair<int, int>> contact_clusters;
+  for (const auto& [a, b] : contacts) {
+    contact_clusters.emplace_back(cluster_of[static_cast<std::size_t>(a)],
+                                  cluster_of[static_cast<std::size_t>(b)]);
+  }
+  link(contact_clusters, true, &Fitted::touching);
+  std::vector<std::pair<int, int>> occluding_objects;
+  for (const auto& [a, b] : occlusions) {
+    if (b != kNone) occluding_objects.emplace_back(a, b);
+  }
+  link(occluding_objects, false, &Fitted::occluders);
 
-    PerceivedObject object;
-    object.on_support = on_support;
-    object.dims = {short_side, long_side, top - bottom};
+  // Where each object's bottom is. Its lowest visible point near the
+  // support: it stands there. Otherwise, if it lies over an object it
+  // touches or that hides part of it, with its lowest point at or above that
+  // object's top: it is stacked on it, bottom at its lowest point. Otherwise,
+  // if something nearer hides or touches it: it stands on the support behind
+  // it, bottom hidden (occluded). Otherwise it floats (the robot's own
+  // gripper over the table, say) and is dropped; so are objects stacked on
+  // dropped ones.
+  enum class Base { kUnknown, kSupport, kStacked, kHidden, kDropped };
+  std::vector<Base> base(fitted.size(), Base::kUnknown);
+  std::vector<int> under(fitted.size(), kNone);
+  for (std::size_t f = 0; f < fitted.size(); ++f) {
+    const Cluster& cluster = clusters[static_cast<std::size_t>(fitted[f].cluster)];
+    if (cluster.min_height <= params.max_support_gap) {
+      base[f] = Base::kSupport;
+      continue;
+    }
+    std::vector<int> neighbours = fitted[f].touching;
+    neighbours.insert(neighbours.end(), fitted[f].occluders.begin(), fitted[f].occluders.end());
+    std::sort(neighbours.begin(), neighbours.end());
+    for (int g : neighbours) {
+      const Cluster& below = clusters[static_cast<std::size_t>(fitted[static_cast<std::size_t>(g)].cluster)];
+      if (fitted[static_cast<std::size_t>(g)].Covers(fitted[f].centre_xy, params.hull_margin) &&
+          cluster.min_height >= below.max_height - params.max_support_gap) {
+        base[f] = Base::kStacked;
+        under[f] = g;
+        break;
+      }
+    }
+    if (base[f] == Base::kUnknown) {
+      base[f] = (!neighbours.empty() || cluster.occluded_pixels > 0) ? Base::kHidden : Base::kDropped;
+    }
+  }
+  // Stacks resolve bottom-up; a cycle or a dropped object underneath drops.
+  for (std::size_t f = 0; f < fitted.size(); ++f) {
+    std::size_t g = f;
+    std::size_t steps = 0;
+    while (base[g] == Base::kStacked && steps++ <= fitted.size()) g = static_cast<std::size_t>(under[g]);
+    if (base[g] == Base::kDropped || base[g] == Base::kStacked) base[f] = Base::kDropped;
+  }
+
+  // Occluded: enough of the boundary hidden behind something that is not
+  // stacked on the object itself (a block on a box hides part of the box's
+  // top, not its extent).
+  std::vector<int> hidden_pixels(fitted.size(), 0);
+  for (const auto& [a, b] : occlusions) {
+    const int fa = fitted_of_cluster[static_cast<std::size_t>(a)];
+    if (fa == kNone) continue;
+    const int fb = b == kNone ? kNone : fitted_of_cluster[static_cast<std::size_t>(b)];
+    if (fb != kNone) {
+      if (base[static_cast<std::size_t>(fb)] == Base::kStacked && under[static_cast<std::size_t>(fb)] == fa)
+        continue;
+      // A neighbour in contact hides the object only next to the contact,
+      // inside the extent the contact bounds (a taller block beside a
+      // lower one hides a strip of its top). An object standing behind one
+      // it touches has its bottom hidden and is kHidden instead.
+      const std::vector<int>& touching = fitted[static_cast<std::size_t>(fa)].touching;
+      if (std::binary_search(touching.begin(), touching.end(), fb)) continue;
+    }
+    ++hidden_pixels[static_cast<std::size_t>(fa)];
+  }
+
+  std::vector<PerceivedObject> objects(fitted.size());
+  struct Placed {
+    int fitted = kNone;
+    double distance = 0.0;
+    double bearing = 0.0;
+  };
+  std::vector<Placed> placed;
+  for (std::size_t f = 0; f < fitted.size(); ++f) {
+    if (base[f] == Base::kDropped) continue;
+    const Fitted& fit = fitted[f];
+    const Cluster& cluster = clusters[static_cast<std::size_t>(fit.cluster)];
+    PerceivedObject& object = objects[f];
+    const double bottom = base[f] == Base::kStacked ? cluster.min_height : 0.0;
+    const double top = cluster.max_height;
+    object.on_support = base[f] != Base::kStacked;
+    object.dims = {fit.short_side, fit.long_side, top - bottom};
     // Centre: the rectangle's centre on the plane, raised along the normal
     // to half-way between bottom and top.
-    const Eigen::Vector2d centre_xy(p0.x() + rect.center.x, p0.y() + rect.center.y);
-    const double plane_z = (surface.offset - up.x() * centre_xy.x() - up.y() * centre_xy.y()) / up.z();
+    const double plane_z =
+        (surface.offset - up.x() * fit.centre_xy.x() - up.y() * fit.centre_xy.y()) / up.z();
     const Eigen::Vector3d centre =
-        Eigen::Vector3d(centre_xy.x(), centre_xy.y(), plane_z) + 0.5 * (top + bottom) * up;
-    object.X_BL = LandmarkFrame(centre, long_axis, object.dims, params.symmetry_ratio);
+        Eigen::Vector3d(fit.centre_xy.x(), fit.centre_xy.y(), plane_z) + 0.5 * (top + bottom) * up;
+    object.X_BL = LandmarkFrame(centre, fit.long_axis, object.dims, params.symmetry_ratio);
     object.symmetric = object.dims[1] > 0 && object.dims[0] / object.dims[1] > params.symmetry_ratio;
     const double count = static_cast<double>(cluster.pixels.size());
     object.mean_rgb = {cluster.rgb_sum[0] / count / 255.0, cluster.rgb_sum[1] / count / 255.0,
@@ -356,66 +472,25 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     object.pixel_count = static_cast<int>(cluster.pixels.size());
     object.image_box = cluster.box;
     object.cut_by_border = cluster.border;
-    object.occluded =
-        cluster.occluded_pixels >= std::max(static_cast<double>(params.occlusion_min_pixels),
-                                            params.occlusion_min_fraction * cluster.boundary_pixels);
-    fitted_of_cluster[c] = static_cast<int>(fitted.size());
-    fitted.push_back(
-        {object, static_cast<int>(c), centre.head<2>().norm(), std::atan2(centre.y(), centre.x())});
+    object.occluded = base[f] == Base::kHidden ||
+                      hidden_pixels[f] >= std::max(static_cast<double>(params.occlusion_min_pixels),
+                                                   params.occlusion_min_fraction * cluster.boundary_pixels);
+    placed.push_back({static_cast<int>(f), centre.head<2>().norm(), std::atan2(centre.y(), centre.x())});
   }
-
-  // Objects not standing on the support must rest on one that does (through
-  // a chain of contacts); the rest float (e.g. the robot's gripper over the
-  // table) and are dropped.
-  std::vector<std::vector<int>> touching(fitted.size());
-  for (const auto& [a, b] : contacts) {
-    const int ca = cluster_of[static_cast<std::size_t>(a)], cb = cluster_of[static_cast<std::size_t>(b)];
-    if (ca == kNone || cb == kNone || ca == cb) continue;
-    const int fa = fitted_of_cluster[static_cast<std::size_t>(ca)],
-              fb = fitted_of_cluster[static_cast<std::size_t>(cb)];
-    if (fa == kNone || fb == kNone) continue;
-    touching[static_cast<std::size_t>(fa)].push_back(fb);
-    touching[static_cast<std::size_t>(fb)].push_back(fa);
-  }
-  std::vector<std::uint8_t> supported(fitted.size(), 0);
-  std::vector<int> frontier;
-  for (std::size_t f = 0; f < fitted.size(); ++f) {
-    if (fitted[f].object.on_support) {
-      supported[f] = 1;
-      frontier.push_back(static_cast<int>(f));
-    }
-  }
-  while (!frontier.empty()) {
-    const int f = frontier.back();
-    frontier.pop_back();
-    for (int g : touching[static_cast<std::size_t>(f)]) {
-      if (!supported[static_cast<std::size_t>(g)]) {
-        supported[static_cast<std::size_t>(g)] = 1;
-        frontier.push_back(g);
-      }
-    }
-  }
-
-  std::vector<int> order;
-  for (std::size_t f = 0; f < fitted.size(); ++f) {
-    if (supported[f]) order.push_back(static_cast<int>(f));
-  }
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const Fitted& fa = fitted[static_cast<std::size_t>(a)];
-    const Fitted& fb = fitted[static_cast<std::size_t>(b)];
-    if (fa.distance != fb.distance) return fa.distance < fb.distance;
-    if (fa.bearing != fb.bearing) return fa.bearing < fb.bearing;
-    return a < b;
+  std::sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) {
+    if (a.distance != b.distance) return a.distance < b.distance;
+    if (a.bearing != b.bearing) return a.bearing < b.bearing;
+    return a.fitted < b.fitted;
   });
 
   ObjectSegmentation result;
   result.labels.assign(n, kNone);
-  for (int f : order) {
-    const Fitted& item = fitted[static_cast<std::size_t>(f)];
+  for (const Placed& p : placed) {
     const int index = static_cast<int>(result.objects.size());
-    result.objects.push_back(item.object);
-    for (int i : clusters[static_cast<std::size_t>(item.cluster)].pixels)
-      result.labels[static_cast<std::size_t>(i)] = index;
+    result.objects.push_back(objects[static_cast<std::size_t>(p.fitted)]);
+    const Cluster& cluster =
+        clusters[static_cast<std::size_t>(fitted[static_cast<std::size_t>(p.fitted)].cluster)];
+    for (int i : cluster.pixels) result.labels[static_cast<std::size_t>(i)] = index;
   }
   return result;
 }

@@ -197,5 +197,220 @@ TEST(ObjectAccuracyTest, BoxesOfBlocksCupsBottlesAndOpenBoxesMatchTheSimulatorWi
       yaw.Mean(), yaw.Max());
 }
 
+// --- Scenes with one situation each: base at the origin, table 0.75 m high.
+
+Scene TableScene() {
+  Scene scene;
+  PlaceTable(scene, 0.75);
+  return scene;
+}
+
+SceneObject Block(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector2d& xy, double yaw,
+                  const char* rgba) {
+  return MakeObject({ObjectKind::kBlock, size, "block"}, name, TableScene(), xy, yaw, rgba);
+}
+
+const char* kRed = "0.8 0.1 0.1 1";
+const char* kGreen = "0.1 0.7 0.15 1";
+const char* kBlue = "0.1 0.2 0.85 1";
+
+const TrueObject& Truth(const std::vector<TrueObject>& truth, const std::string& name) {
+  for (const TrueObject& t : truth) {
+    if (t.name == name) return t;
+  }
+  throw std::runtime_error("no true object " + name);
+}
+
+void ExpectAccurate(const ObjectError& e) {
+  SCOPED_TRACE(e.name);
+  EXPECT_LT(e.centre, kCentreTolerance);
+  EXPECT_LT(e.dims, kDimsTolerance);
+}
+
+TEST(ObjectSegmentationTest, TouchingObjectsOfDifferentColoursAreTwoObjects) {
+  Scene scene = TableScene();
+  scene.objects.push_back(Block("red", {0.05, 0.05, 0.05}, {0.95, 0.025}, 0.0, kRed));
+  scene.objects.push_back(Block("green", {0.05, 0.05, 0.08}, {0.95, -0.025}, 0.0, kGreen));
+  const Frame frame = Shoot(scene, {0.95, 0.0, 0.75});
+  ASSERT_EQ(frame.perception.objects.size(), 2u);
+  const Comparison comparison = Compare(TrueObjects(scene, frame.loaded), frame.perception.objects);
+  EXPECT_THAT(comparison.missed, IsEmpty());
+  for (const ObjectError& e : comparison.errors) ExpectAccurate(e);
+  for (const PerceivedObject& object : frame.perception.objects) {
+    EXPECT_TRUE(object.complete());
+    EXPECT_TRUE(object.on_support);
+  }
+}
+
+// Documented limitation: same colour and continuous depth is one surface,
+// so two touching objects of one colour are one box around both.
+TEST(ObjectSegmentationTest, TouchingObjectsOfOneColourMergeIntoOneBoxAroundBoth) {
+  Scene scene = TableScene();
+  scene.objects.push_back(Block("left", {0.05, 0.05, 0.05}, {0.95, 0.025}, 0.0, kRed));
+  scene.objects.push_back(Block("right", {0.05, 0.05, 0.05}, {0.95, -0.025}, 0.0, kRed));
+  const Frame frame = Shoot(scene, {0.95, 0.0, 0.75});
+  ASSERT_EQ(frame.perception.objects.size(), 1u);
+  const PerceivedObject& merged = frame.perception.objects[0];
+  EXPECT_NEAR(merged.dims[0], 0.05, kDimsTolerance);
+  EXPECT_NEAR(merged.dims[1], 0.10, kDimsTolerance);
+  EXPECT_NEAR(merged.dims[2], 0.05, kDimsTolerance);
+  EXPECT_LT((merged.X_BL.translation() - Eigen::Vector3d(0.95, 0.0, 0.775)).norm(), kCentreTolerance);
+}
+
+// Behind a wider block it touches, a narrow one shows no point near the
+// table: it stands on the support with its bottom hidden (flagged occluded),
+// its height measured from the support.
+TEST(ObjectSegmentationTest, ObjectBehindAWiderOneItTouchesStandsOnTheSupportWithItsBottomHidden) {
+  Scene scene = TableScene();
+  scene.objects.push_back(Block("front", {0.08, 0.08, 0.06}, {0.90, 0.0}, 0.0, kRed));
+  scene.objects.push_back(Block("back", {0.05, 0.05, 0.12}, {0.90 + 0.04 + 0.025, 0.0}, 0.0, kGreen));
+  const Frame frame = Shoot(scene, {0.95, 0.0, 0.75});
+  ASSERT_EQ(frame.perception.objects.size(), 2u);
+  const Comparison comparison = Compare(TrueObjects(scene, frame.loaded), frame.perception.objects);
+  ASSERT_THAT(comparison.missed, IsEmpty());
+  for (const ObjectError& e : comparison.errors) ExpectAccurate(e);
+  const PerceivedObject& front = frame.perception.objects[0];  // nearest first
+  const PerceivedObject& back = frame.perception.objects[1];
+  EXPECT_TRUE(front.complete());
+  EXPECT_TRUE(back.occluded);
+  EXPECT_TRUE(back.on_support);
+  EXPECT_NEAR(back.dims[2], 0.12, kDimsTolerance);
+}
+
+// Behind a narrower block it touches, a wide one shows its front face on
+// both sides: the hidden part lies inside its extent, so it is complete.
+TEST(ObjectSegmentationTest, ObjectBehindANarrowerOneItTouchesIsComplete) {
+  Scene scene = TableScene();
+  scene.objects.push_back(Block("front", {0.05, 0.05, 0.05}, {0.90, 0.0}, 0.0, kRed));
+  scene.objects.push_back(Block("back", {0.08, 0.12, 0.10}, {0.90 + 0.025 + 0.04, 0.0}, 0.0, kGreen));
+  const Frame frame = Shoot(scene, {0.95, 0.0, 0.75});
+  ASSERT_EQ(frame.perception.objects.size(), 2u);
+  const Comparison comparison = Compare(TrueObjects(scene, frame.loaded), frame.perception.objects);
+  ASSERT_THAT(comparison.missed, IsEmpty());
+  for (const ObjectError& e : comparison.errors) ExpectAccurate(e);
+  for (const PerceivedObject& object : frame.perception.objects) {
+    EXPECT_TRUE(object.complete());
+    EXPECT_TRUE(object.on_support);
+  }
+}
+
+TEST(ObjectSegmentationTest, PartlyOccludedObjectIsFlaggedAndItsOccluderIsNot) {
+  Scene scene = TableScene();
+  scene.objects.push_back(Block("tall", {0.06, 0.10, 0.25}, {0.85, 0.0}, 0.0, kGreen));
+  // A long block behind the tall one, its left part in the tall one's shadow.
+  scene.objects.push_back(Block("long", {0.05, 0.16, 0.05}, {1.10, -0.07}, 0.0, kRed));
+  const Frame frame = Shoot(scene, {0.95, 0.0, 0.75});
+  const std::vector<TrueObject> truth = TrueObjects(scene, frame.loaded);
+  const std::vector<PerceivedObject>& objects = frame.perception.objects;
+  ASSERT_EQ(objects.size(), 2u);
+  const PerceivedObject& tall = objects[0];
+  const PerceivedObject& hidden = objects[1];
+  EXPECT_TRUE(tall.complete());
+  EXPECT_LT((tall.X_BL.translation() - Truth(truth, "tall").X_BO.translation()).norm(), kCentreTolerance);
+  EXPECT_NEAR(tall.dims[1], 0.10, kDimsTolerance);
+  EXPECT_NEAR(tall.dims[2], 0.25, kDimsTolerance);
+  EXPECT_TRUE(hidden.occluded);
+  EXPECT_FALSE(hidden.cut_by_border);
+  // What is seen of it is a part of it.
+  EXPECT_LT(hidden.dims[1], 0.16 - 0.03);
+  EXPECT_LE(hidden.dims[0], 0.05 + kDimsTolerance);
+  EXPECT_LT(hidden.X_BL.translation().y(), -0.07);
+}
+
+TEST(ObjectSegmentationTest, ObjectOnAnotherIsStackedWithItsOwnHeight) {
+  Scene scene = TableScene();
+  scene.objects.push_back(Block("base", {0.12, 0.12, 0.05}, {0.95, 0.0}, 0.3, kBlue));
+  scene.objects.push_back(Block("top", {0.04, 0.04, 0.04}, {0.95, 0.0}, 0.0, kRed));
+  scene.objects.back().bottom_z = 0.80;
+  const Frame frame = Shoot(scene, {0.95, 0.0, 0.75});
+  ASSERT_EQ(frame.perception.objects.size(), 2u);
+  const Comparison comparison = Compare(TrueObjects(scene, frame.loaded), frame.perception.objects);
+  ASSERT_THAT(comparison.missed, IsEmpty());
+  for (const ObjectError& e : comparison.errors) ExpectAccurate(e);
+  int stacked = 0;
+  for (const PerceivedObject& object : frame.perception.objects) {
+    EXPECT_TRUE(object.complete()) << object.dims[0];
+    stacked += object.on_support ? 0 : 1;
+  }
+  EXPECT_EQ(stacked, 1);
+}
+
+TEST(ObjectSegmentationTest, SomethingFloatingOverTheTableIsNotAnObject) {
+  Scene scene = TableScene();
+  scene.objects.push_back(Block("floating", {0.06, 0.06, 0.06}, {0.95, 0.0}, 0.0, kRed));
+  scene.objects.back().bottom_z = 0.90;
+  scene.objects.push_back(Block("standing", {0.05, 0.08, 0.05}, {0.95, 0.25}, 0.5, kGreen));
+  const Frame frame = Shoot(scene, {0.95, 0.1, 0.75});
+  ASSERT_EQ(frame.perception.objects.size(), 1u);
+  EXPECT_NEAR(frame.perception.objects[0].X_BL.translation().y(), 0.25, kCentreTolerance);
+}
+
+TEST(ObjectSegmentationTest, ObjectsCutByTheImageBorderAreFlagged) {
+  Scene scene = TableScene();
+  scene.objects.push_back(Block("inside", {0.05, 0.08, 0.05}, {0.95, 0.0}, 0.0, kGreen));
+  scene.objects.push_back(Block("edge", {0.06, 0.20, 0.05}, {0.95, 0.62}, 0.0, kRed));
+  const Frame frame = Shoot(scene, {0.95, 0.0, 0.75});
+  // The red block straddles the left image border.
+  const auto left = frame.rgbd.camera.Project(frame.X_WB * Eigen::Vector3d(0.95, 0.72, 0.80));
+  const auto right = frame.rgbd.camera.Project(frame.X_WB * Eigen::Vector3d(0.95, 0.52, 0.80));
+  ASSERT_TRUE(left && right);
+  ASSERT_LT(left->x(), 0.0);
+  ASSERT_GT(right->x(), 0.0);
+  ASSERT_EQ(frame.perception.objects.size(), 2u);
+  EXPECT_TRUE(frame.perception.objects[0].complete());
+  EXPECT_TRUE(frame.perception.objects[1].cut_by_border);
+  EXPECT_FALSE(frame.perception.objects[1].complete());
+}
+
+TEST(ObjectSegmentationTest, ObjectsOutsideTheFieldOfViewAreNotPerceived) {
+  Scene scene = TableScene();
+  scene.objects.push_back(Block("seen", {0.05, 0.08, 0.05}, {0.95, 0.0}, 0.0, kGreen));
+  scene.objects.push_back(Block("left", {0.05, 0.08, 0.05}, {0.95, 0.85}, 0.0, kRed));
+  scene.objects.push_back(Block("right", {0.05, 0.08, 0.05}, {1.0, -0.85}, 0.0, kBlue));
+  scene.objects.push_back(Block("far", {0.05, 0.08, 0.05}, {1.75, 0.0}, 0.0, kRed));
+  // Look at the near half of the table only.
+  const Frame frame = Shoot(scene, {0.70, 0.0, 0.75});
+  for (const char* hidden : {"left", "right", "far"}) {
+    const SceneObject& object = *std::find_if(scene.objects.begin(), scene.objects.end(),
+                                              [&](const SceneObject& o) { return o.name == hidden; });
+    const auto uv = frame.rgbd.camera.Project(Eigen::Vector3d(object.xy_W.x(), object.xy_W.y(), 0.775));
+    ASSERT_TRUE(uv.has_value());
+    EXPECT_TRUE(uv->x() < -30 || uv->x() > 670 || uv->y() < -30 || uv->y() > 510) << hidden;
+  }
+  ASSERT_EQ(frame.perception.objects.size(), 1u);
+  EXPECT_NEAR(frame.perception.objects[0].X_BL.translation().x(), 0.95, kCentreTolerance);
+}
+
+TEST(ObjectSegmentationTest, WallBehindTheTableIsNotAnObject) {
+  Scene scene = TableScene();
+  scene.table.size = {0.8, 1.8, 0.75};
+  scene.table.xy_W = {0.8, 0.0};
+  // A wall right behind the table's far edge (x = 1.2).
+  scene.extra_worldbody =
+      R"(<geom name="wall" type="box" size="0.05 2 1.2" pos="1.25 0 1.2" rgba="0.7 0.7 0.65 1"/>)";
+  scene.objects.push_back(Block("block", {0.05, 0.08, 0.05}, {1.0, 0.1}, 0.4, kRed));
+  const Frame frame = Shoot(scene, {1.0, 0.0, 0.9});
+  ASSERT_EQ(frame.perception.status, PerceptionStatus::kOk) << frame.perception.message;
+  ASSERT_EQ(frame.perception.objects.size(), 1u);
+  EXPECT_NEAR(frame.perception.objects[0].X_BL.translation().x(), 1.0, kCentreTolerance);
+}
+
+TEST(LandmarkFrameTest, XAlongTheLongSideAwayFromTheRobotAndBaseYawWhenSymmetric) {
+  const Eigen::Isometry3d ahead = LandmarkFrame({1.0, 0.0, 0.8}, {-1.0, 0.0}, {0.05, 0.10, 0.05}, 0.85);
+  EXPECT_TRUE(ahead.linear().col(0).isApprox(Eigen::Vector3d::UnitX()));
+  EXPECT_TRUE(ahead.linear().col(2).isApprox(Eigen::Vector3d::UnitZ()));
+  EXPECT_TRUE(ahead.translation().isApprox(Eigen::Vector3d(1.0, 0.0, 0.8)));
+  // To the robot's right, long side along y: x points to -y (away).
+  const Eigen::Isometry3d right = LandmarkFrame({0.2, -0.8, 0.8}, {0.0, 1.0}, {0.05, 0.10, 0.05}, 0.85);
+  EXPECT_TRUE(right.linear().col(0).isApprox(-Eigen::Vector3d::UnitY()));
+  EXPECT_TRUE(right.linear().col(1).isApprox(Eigen::Vector3d::UnitX()));
+  // min / max = 0.9 > 0.85: symmetric, the base's orientation.
+  const Eigen::Isometry3d round = LandmarkFrame({1.0, 0.3, 0.8}, {0.6, 0.8}, {0.09, 0.10, 0.2}, 0.85);
+  EXPECT_TRUE(round.linear().isApprox(Eigen::Matrix3d::Identity()));
+  // Exactly abeam: the +y choice.
+  const Eigen::Isometry3d abeam = LandmarkFrame({1.0, 0.0, 0.8}, {0.0, -1.0}, {0.05, 0.10, 0.05}, 0.85);
+  EXPECT_TRUE(abeam.linear().col(0).isApprox(Eigen::Vector3d::UnitY()));
+}
+
 }  // namespace
 }  // namespace roboflow::perception::testing
