@@ -11,6 +11,9 @@ namespace {
 // of the planned trajectory, and for one or two detours after replanning.
 constexpr double kTimeLimitFactor = 2.0;
 constexpr double kTimeLimitSlack = 10.0;
+// Joint tolerance (rad) within which an arm counts as tucked already: the arm
+// controller's own reach tolerance.
+constexpr double kTuckedTolerance = 0.03;
 
 nlohmann::json PoseJson(const Pose2d& pose) { return nlohmann::json::array({pose.x, pose.y, pose.yaw}); }
 
@@ -78,6 +81,51 @@ control::ArmJoints TuckedArmJoints(control::Arm arm) {
   return {0.06024, 1.248526, 1.789070, -1.683386, -1.7343417, -0.0962141, -0.0864407};
 }
 
+std::vector<TuckStage> PlanTuck(bool has_right, bool has_left, const control::ArmJoints& right,
+                                const control::ArmJoints& left, double tolerance) {
+  using control::Arm;
+  auto near = [tolerance](const control::ArmJoints& a, const control::ArmJoints& b) {
+    for (int j = 0; j < control::kArmDofs; ++j) {
+      if (std::abs(WrapAngle(a[j] - b[j])) > tolerance) return false;
+    }
+    return true;
+  };
+  // Intermediate poses of pr2_tuck_arms (S8): the right arm lifted, and both
+  // arms' clear (untucked) poses.
+  const control::ArmJoints right_up = {-0.4, 0.0, 0.0, -2.05, 0.0, -0.1, 0.0};
+  const control::ArmJoints right_clear = {-0.4, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0};
+  const control::ArmJoints left_clear = {0.4, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0};
+  // S8 takes the right arm through an "approach" pose (0.039, 1.1072, 0,
+  // -2.067, -1.231, -1.998, 0.369) into the tucked pose, but in the
+  // primitive-geom model its upper arm capsule already presses 8.5 mm into
+  // the tucked left wrist there and the arm jams on the way. This pose
+  // (upper arm rolled and wrist flexed first, from the clear pose) was found
+  // by searching the 3^7 mixes of the clear, approach and tucked joint
+  // values for straight joint paths clear -> pose -> tucked without contact.
+  const control::ArmJoints right_approach = {-0.4, 1.0, -1.5566882, -2.05, 0.0, -1.998, 0.0};
+  const bool right_tucked = !has_right || near(right, TuckedArmJoints(Arm::kRight));
+  const bool left_tucked = !has_left || near(left, TuckedArmJoints(Arm::kLeft));
+  std::vector<TuckStage> stages;
+  if (has_right != has_left) {
+    if (has_right && !right_tucked) stages.push_back({Arm::kRight, TuckedArmJoints(Arm::kRight)});
+    if (has_left && !left_tucked) stages.push_back({Arm::kLeft, TuckedArmJoints(Arm::kLeft)});
+    return stages;
+  }
+  if (!has_right) return stages;
+  if (!left_tucked) {
+    stages.push_back({Arm::kRight, right_up});
+    stages.push_back({Arm::kLeft, left_clear});
+    stages.push_back({Arm::kLeft, TuckedArmJoints(Arm::kLeft)});
+    stages.push_back({Arm::kRight, right_clear});
+  }
+  if (!left_tucked || !right_tucked) {
+    if (left_tucked) stages.push_back({Arm::kRight, right_clear});
+    stages.push_back({Arm::kRight, right_approach});
+    stages.push_back({Arm::kRight, TuckedArmJoints(Arm::kRight)});
+  }
+  return stages;
+}
+
 Navigator::Navigator(const mjModel* model, const StaticMap& map, const BaseLayout& base, const Pose2d& goal,
                      NavigatorOptions options, std::vector<control::ArmController*> arms)
     : map_(&map),
@@ -98,9 +146,6 @@ Navigator::Navigator(const mjModel* model, const StaticMap& map, const BaseLayou
       arms_.push_back(owned_arms_.back().get());
     }
   }
-  if (options_.tuck_arms) {
-    for (control::ArmController* arm : arms_) tuck_goals_.push_back(TuckedArmJoints(arm->arm().arm));
-  }
   report_.goal = goal;
 }
 
@@ -111,12 +156,30 @@ void Navigator::Begin(mjData* data) {
   report_.start_time = data->time;
   report_.time_limit = options_.time_limit.value_or(0.0);
   last_position_ = report_.start.position();
-  if (options_.tuck_arms && !arms_.empty()) {
-    for (size_t i = 0; i < arms_.size(); ++i) arms_[i]->MoveTo(data, tuck_goals_[i], options_.tuck_duration);
+  if (options_.tuck_arms) {
+    const control::ArmController* right = ArmFor(control::Arm::kRight);
+    const control::ArmController* left = ArmFor(control::Arm::kLeft);
+    tuck_plan_ =
+        PlanTuck(right != nullptr, left != nullptr,
+                 right ? control::ReadArmJoints(data, right->arm()) : control::ArmJoints{},
+                 left ? control::ReadArmJoints(data, left->arm()) : control::ArmJoints{}, kTuckedTolerance);
+  }
+  // Arms already tucked (the usual case between two navigations) need no move.
+  report_.arms_tucked = options_.tuck_arms && tuck_plan_.empty();
+  if (!tuck_plan_.empty()) {
+    tuck_stage_ = 0;
+    ArmFor(tuck_plan_[0].arm)->MoveTo(data, tuck_plan_[0].goal, options_.tuck_duration);
     phase_ = Phase::kTucking;
   } else {
     phase_ = Phase::kPlanning;
   }
+}
+
+control::ArmController* Navigator::ArmFor(control::Arm arm) const {
+  for (control::ArmController* controller : arms_) {
+    if (controller->arm().arm == arm) return controller;
+  }
+  return nullptr;
 }
 
 void Navigator::Sense(const mjModel* model, const mjData* data) {
@@ -182,22 +245,23 @@ void Navigator::Update(const mjModel* model, mjData* data) {
   if (options_.use_laser && laser_.Due(data->time)) Sense(model, data);
 
   if (phase_ == Phase::kTucking) {
-    bool moving = false;
-    for (const control::ArmController* arm : arms_) moving = moving || arm->moving();
-    if (!moving) {
-      for (const control::ArmController* arm : arms_) {
-        const auto& motion = arm->report();
-        if (motion && motion->outcome == control::MotionOutcome::kObstructed) {
-          Finish(
-              data, NavOutcome::kBlocked,
-              fmt::format("the {} arm could not tuck: obstructed ({} off by {:.3f} rad)",
-                          control::ArmName(arm->arm().arm), motion->worst_joint_name, motion->worst_error));
-          follower_.Update(model, data);
-          return;
-        }
+    const control::ArmController* arm = ArmFor(tuck_plan_[tuck_stage_].arm);
+    if (!arm->moving()) {
+      const auto& motion = arm->report();
+      if (motion && motion->outcome == control::MotionOutcome::kObstructed) {
+        Finish(data, NavOutcome::kBlocked,
+               fmt::format("the {} arm could not tuck: obstructed ({} off by {:.3f} rad)",
+                           control::ArmName(arm->arm().arm), motion->worst_joint_name, motion->worst_error));
+        follower_.Update(model, data);
+        return;
       }
-      report_.arms_tucked = true;
-      phase_ = Phase::kPlanning;
+      if (++tuck_stage_ < tuck_plan_.size()) {
+        const TuckStage& next = tuck_plan_[tuck_stage_];
+        ArmFor(next.arm)->MoveTo(data, next.goal, options_.tuck_duration);
+      } else {
+        report_.arms_tucked = true;
+        phase_ = Phase::kPlanning;
+      }
     }
   }
 

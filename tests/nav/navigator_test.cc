@@ -184,6 +184,33 @@ TEST_F(NavigatorTest, ReportsNoPathAndTimeout) {
   EXPECT_TRUE(json.contains("final_position_error"));
 }
 
+TEST(PlanTuckTest, OrdersTheArmMovesLikeTheTuckAction) {
+  using control::Arm;
+  const control::ArmJoints right_tucked = TuckedArmJoints(Arm::kRight);
+  const control::ArmJoints left_tucked = TuckedArmJoints(Arm::kLeft);
+  const control::ArmJoints out = {0.4, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0};
+  EXPECT_TRUE(PlanTuck(true, true, right_tucked, left_tucked).empty());
+  // Within 0.03 rad counts as tucked.
+  control::ArmJoints almost = left_tucked;
+  almost[3] += 0.02;
+  EXPECT_TRUE(PlanTuck(true, true, right_tucked, almost).empty());
+  // Both out: right up, left clear and tucked, right clear, through, tucked.
+  const std::vector<TuckStage> both = PlanTuck(true, true, out, out);
+  ASSERT_EQ(both.size(), 6u);
+  const std::vector<Arm> order = {Arm::kRight, Arm::kLeft, Arm::kLeft, Arm::kRight, Arm::kRight, Arm::kRight};
+  for (size_t i = 0; i < both.size(); ++i) EXPECT_EQ(both[i].arm, order[i]) << i;
+  EXPECT_EQ(both[2].goal, left_tucked);
+  EXPECT_EQ(both[5].goal, right_tucked);
+  // Left already tucked: only the right arm moves (clear, through, tucked).
+  const std::vector<TuckStage> right_only = PlanTuck(true, true, out, left_tucked);
+  ASSERT_EQ(right_only.size(), 3u);
+  for (const TuckStage& stage : right_only) EXPECT_EQ(stage.arm, Arm::kRight);
+  // A one-armed model tucks that arm directly.
+  const std::vector<TuckStage> one = PlanTuck(false, true, {}, out);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].arm, Arm::kLeft);
+}
+
 // Same inputs, same run, bit for bit.
 TEST_F(NavigatorTest, IsDeterministic) {
   std::vector<double> finals;

@@ -67,6 +67,21 @@ nlohmann::json ToJson(const NavReport& report);
 // The PR2 tucked arm pose (fact table S8, pr2_tuck_arms), shoulder out.
 control::ArmJoints TuckedArmJoints(control::Arm arm);
 
+// One arm move of a tuck.
+struct TuckStage {
+  control::Arm arm = control::Arm::kRight;
+  control::ArmJoints goal{};
+};
+// The arm moves that tuck both arms without the arms meeting, after the
+// pr2_tuck_arms action (S8): unless the left arm is tucked already, the right
+// arm lifts out of the way and the left arm clears (its untucked pose) and
+// tucks; then the right arm clears, passes an intermediate pose (S8's own
+// approach pose collides in this model, see navigator.cc) and tucks. Arms
+// already tucked (within `tolerance` rad on every joint) are left alone; a
+// model with one arm tucks it directly.
+std::vector<TuckStage> PlanTuck(bool has_right, bool has_left, const control::ArmJoints& right,
+                                const control::ArmJoints& left, double tolerance = 0.03);
+
 struct NavigatorOptions {
   Footprint footprint;  // PR2 base: 0.668 m square about base_footprint
   CSpaceOptions cspace;
@@ -79,10 +94,12 @@ struct NavigatorOptions {
   // Seconds of simulated time from the navigator's first step; default: the
   // time spent tucking + the first plan's trajectory time x 2 + 10 s.
   std::optional<double> time_limit;
-  // Tuck both arms (S8 pose) before driving, through control::ArmController
-  // moves that detect obstruction from the arm encoders.
+  // Tuck both arms (S8 pose, PlanTuck's moves) before driving, through
+  // control::ArmController moves that detect obstruction from the arm
+  // encoders; skipped when every arm joint is already within 0.03 rad of the
+  // tucked pose.
   bool tuck_arms = true;
-  double tuck_duration = 2.0;  // s, stretched by the arm controller if too fast
+  double tuck_duration = 1.0;  // s per move, stretched by the arm controller if too fast
 };
 
 // One navigate procedure as a control::Controller: register it with the
@@ -116,6 +133,7 @@ class Navigator : public control::Controller {
  private:
   enum class Phase { kStart, kTucking, kPlanning, kDriving, kDone };
   void Begin(mjData* data);
+  control::ArmController* ArmFor(control::Arm arm) const;
   void Sense(const mjModel* model, const mjData* data);
   bool PlanFrom(const Pose2d& start, PlanResult* result);
   bool RemainingPathBlocked(const Pose2d& X_MB) const;
@@ -127,7 +145,8 @@ class Navigator : public control::Controller {
   NavigatorOptions options_;
   std::vector<control::ArmController*> arms_;
   std::vector<std::unique_ptr<control::ArmController>> owned_arms_;
-  std::vector<control::ArmJoints> tuck_goals_;
+  std::vector<TuckStage> tuck_plan_;
+  size_t tuck_stage_ = 0;
 
   ConfigurationSpace cspace_;
   Planner planner_;
