@@ -204,7 +204,7 @@ class Composer {
   std::set<std::string, std::less<>> names_;
   std::vector<PlacedFurniture> furniture_;
   std::vector<PlacedObject> objects_;
-  // Markers per furniture, by part ("" for the furniture itself).
+  // Markers per cabinet, by drawer part ("drawer_<k>").
   std::map<std::string, std::map<std::string, MarkerPlacement>> markers_;
   std::vector<MarkerEntry> marker_entries_;
   BuildAssets assets_;
@@ -784,6 +784,7 @@ std::optional<ComposedWorld> Composer::Compile(Element document) {
     entry.p_W = placed.p_W;
     entry.yaw = placed.yaw;
     entry.support = placed.support;
+    entry.color = placed.object.color;
     index.objects.push_back(entry);
   }
   for (MarkerEntry& marker : marker_entries_) {

@@ -178,6 +178,7 @@ TEST(ComposeTest, IndexNamesEveryThing) {
   EXPECT_EQ(bin->qpos_adr, m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "bin")]);
   EXPECT_TRUE(bin->geometry.container);
   EXPECT_EQ(bin->type, scenario::ObjectType::kBox);
+  EXPECT_EQ(bin->color, *scenario::ColorByName("blue"));
   ASSERT_NE(index.FindLocation("table_1"), nullptr);
   ASSERT_NE(index.FindCamera("overview"), nullptr);
   EXPECT_EQ(index.FindCamera("overview")->camera_id, mj_name2id(m, mjOBJ_CAMERA, "overview"));

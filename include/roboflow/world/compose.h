@@ -43,6 +43,7 @@ struct ObjectEntry {
   std::array<double, 3> p_W{};  // initial bounding-box centre (the parking spot if reserved)
   double yaw = 0.0;             // initial yaw about +z
   std::string support;          // the surface or container it starts on ("" if none)
+  scenario::Rgb color{};        // as drawn
 };
 
 struct FurnitureEntry {
@@ -53,6 +54,7 @@ struct FurnitureEntry {
   std::array<double, 3> size{};
   bool reserved = false;
   int mocap_id = -1;  // reserved furniture only
+  scenario::Rgb color{};
 };
 
 struct SurfaceEntry {
