@@ -618,14 +618,24 @@ Element BuildFurnitureBody(const Furniture& furniture, const FurnitureBuildOptio
           .Set("name", furniture.name)
           .Set("rgba", rgba);
       break;
-    case scenario::FurnitureType::kWall:
+    case scenario::FurnitureType::kWall: {
       // Lengthened by the thickness so that two walls meeting at a corner
-      // close it (static geoms never collide with each other).
-      AddBox(body, Role::kSolid, kFurnitureFriction, {(size[0] + size[1]) / 2, size[1] / 2, size[2] / 2},
-             {0, 0, size[2] / 2})
-          .Set("name", furniture.name)
-          .Set("rgba", rgba);
+      // close it (static geoms never collide with each other). Cut into
+      // pieces of at most kWallPiece: MuJoCo's midphase tests bounding
+      // spheres, and one 8 m box would have a 4 m sphere that takes in the
+      // whole robot, so every step would run box tests against every robot
+      // geom near any wall.
+      const double length = size[0] + size[1];
+      const int pieces = std::max(1, static_cast<int>(std::ceil(length / kWallPiece)));
+      const double piece = length / pieces;
+      for (int i = 0; i < pieces; ++i) {
+        Element& geom = AddBox(body, Role::kSolid, kFurnitureFriction, {piece / 2, size[1] / 2, size[2] / 2},
+                               {-length / 2 + piece * (i + 0.5), 0, size[2] / 2});
+        geom.Set("name", pieces == 1 ? furniture.name : fmt::format("{}.{}", furniture.name, i + 1))
+            .Set("rgba", rgba);
+      }
       break;
+    }
   }
   return body;
 }

@@ -46,6 +46,7 @@ inline constexpr int kCupSegments = 16;                   // wall boxes around a
 inline constexpr double kDrawerDamping = 40.0;            // N s/m
 inline constexpr double kDrawerFrictionLoss = 2.0;        // N
 inline constexpr double kDefaultDrawerMarkerSize = 0.05;  // m, black square
+inline constexpr double kWallPiece = 1.0;                 // m, longest box of a wall
 
 // ------------------------------------------------------------- objects
 
