@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "world_test_util.h"
@@ -25,12 +26,15 @@ world:
     - {type: table, name: table, pos: [0.0, 0.0], size: [0.8, 1.2, 0.74]}
 )";
 
-TEST(CupTest, ReleasedAboveAnotherCupNestsInIt) {
-  const std::string yaml = std::string(kTable) + R"(
+// Released 2 cm above the lower cup's rim: `offset` off its axis, turned by
+// `yaw` (half a wall segment is the worst case for the polygon walls).
+void ExpectNests(double offset, double yaw) {
+  const std::string yaml = std::string(kTable) + fmt::format(R"(
   objects:
-    - {type: cup, name: lower, surface: table, at: [0.0, 0.0], radius: 0.04, height: 0.10, color: white}
-    - {type: cup, name: upper, pos: [0.003, -0.002, 0.86], yaw: 0.1, radius: 0.04, height: 0.10, color: red}
-)";
+    - {{type: cup, name: lower, surface: table, at: [0.0, 0.0], radius: 0.04, height: 0.10, color: white}}
+    - {{type: cup, name: upper, pos: [{}, 0.0, 0.86], yaw: {}, radius: 0.04, height: 0.10, color: red}}
+)",
+                                                             offset, yaw);
   ComposedWorld world = ComposeOrFail(yaml, false);
   const mjModel* m = world.model.get();
   core::DataPtr data = core::MakeData(m);
@@ -41,25 +45,25 @@ TEST(CupTest, ReleasedAboveAnotherCupNestsInIt) {
   const double height = 0.10;
   const double lower_bottom = lower.p_W[2] - height / 2, lower_rim = lower.p_W[2] + height / 2;
   const double upper_bottom = upper.p_W[2] - height / 2;
-  const double offset = std::hypot(upper.p_W[0] - lower.p_W[0], upper.p_W[1] - lower.p_W[1]);
+  const double axis_offset = std::hypot(upper.p_W[0] - lower.p_W[0], upper.p_W[1] - lower.p_W[1]);
   std::printf(
-      "[ measure ] cup nesting: upper bottom %.4f m above lower bottom, %.4f m below the rim, axis offset "
-      "%.4f m\n",
-      upper_bottom - lower_bottom, lower_rim - upper_bottom, offset);
+      "[ measure ] cup nesting (released %.3f m off axis, yaw %.3f): upper bottom %.4f m above the lower "
+      "bottom, %.4f m below its rim, axis offset %.4f m\n",
+      offset, yaw, upper_bottom - lower_bottom, lower_rim - upper_bottom, axis_offset);
   EXPECT_NEAR(lower_bottom, 0.74, 0.002);
   // Resting on the rim would leave its bottom at the rim or above.
   EXPECT_LT(upper_bottom, lower_rim - 0.05);
   EXPECT_GT(upper_bottom, lower_bottom + 0.005);
-  EXPECT_LT(offset, 0.01);
+  EXPECT_LT(axis_offset, 0.01);
   // Upright: the cup's axis within a few degrees of vertical.
-  mjtNum z_axis[3];
   mjtNum mat[9];
   mju_quat2Mat(mat, upper.q_W.data());
-  z_axis[0] = mat[2];
-  z_axis[1] = mat[5];
-  z_axis[2] = mat[8];
-  EXPECT_GT(z_axis[2], std::cos(0.1));
+  EXPECT_GT(mat[8], std::cos(0.1));
 }
+
+TEST(CupTest, ReleasedAboveAnotherCupNestsInIt) { ExpectNests(0.0, 0.1); }
+
+TEST(CupTest, NestsWhenReleasedOffAxisAndTurnedHalfASegment) { ExpectNests(0.008, M_PI / kCupSegments); }
 
 TEST(BoxTest, BlockDroppedIntoTheBoxStaysInside) {
   const std::string yaml = std::string(kTable) + R"(
