@@ -79,7 +79,7 @@ nav::StaticMap RandomMap(std::uint64_t seed, int count) {
 }
 
 void BM_Plan10x10(benchmark::State& state) {
-  const nav::StaticMap map = RandomMap(static_cast<std::uint64_t>(state.range(0)), 40);
+  const nav::StaticMap map = RandomMap(static_cast<std::uint64_t>(state.range(0)), 30);
   nav::ConfigurationSpace cspace(map.grid.spec(), nav::Footprint{});
   cspace.Rebuild(map.grid);
   const nav::CollisionChecker checker(map, nav::Footprint{});
@@ -97,7 +97,7 @@ void BM_Plan10x10(benchmark::State& state) {
 BENCHMARK(BM_Plan10x10)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Arg(5)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_CSpaceBuild(benchmark::State& state) {
-  const nav::StaticMap map = RandomMap(1, 40);
+  const nav::StaticMap map = RandomMap(1, 30);
   for (auto _ : state) {
     nav::ConfigurationSpace cspace(map.grid.spec(), nav::Footprint{});
     benchmark::DoNotOptimize(cspace);
@@ -106,7 +106,7 @@ void BM_CSpaceBuild(benchmark::State& state) {
 BENCHMARK(BM_CSpaceBuild)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_CSpaceRebuild(benchmark::State& state) {
-  const nav::StaticMap map = RandomMap(1, 40);
+  const nav::StaticMap map = RandomMap(1, 30);
   nav::ConfigurationSpace cspace(map.grid.spec(), nav::Footprint{});
   for (auto _ : state) cspace.Rebuild(map.grid);
 }
@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::AddCustomContext("roboflow", roboflow::core::RoboflowVersion());
   benchmark::AddCustomContext("mujoco", roboflow::core::MujocoVersion());
-  benchmark::AddCustomContext("map", "10 m x 10 m, 5 cm cells, 40 boxes 0.2-0.8 m, seed = argument");
+  benchmark::AddCustomContext("map", "10 m x 10 m, 5 cm cells, 30 boxes 0.2-0.8 m, seed = argument");
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

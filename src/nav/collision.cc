@@ -42,8 +42,11 @@ bool CollisionChecker::Free(const ConvexPolygon& shape, double margin, const std
                             bool with_static, bool with_local) const {
   if (with_static) {
     if (!InsideMap(shape, 0.0)) return false;
+    const Eigen::Vector2d centre = shape.BoundCentre();
+    const double reach = shape.BoundRadius(centre) + margin;
     for (int i : candidates) {
-      if (ConvexDistance(shape, map_->obstacles[i].shape) < margin) return false;
+      if ((centres_[i] - centre).norm() > radii_[i] + reach) continue;
+      if (!Separated(shape, map_->obstacles[i].shape, margin)) return false;
     }
   }
   if (with_local && local_nonempty_) {
@@ -56,7 +59,7 @@ bool CollisionChecker::Free(const ConvexPolygon& shape, double margin, const std
     for (int iy = std::max(0, lo.iy); iy <= std::min(spec.height - 1, hi.iy); ++iy) {
       for (int ix = std::max(0, lo.ix); ix <= std::min(spec.width - 1, hi.ix); ++ix) {
         if (local_->At({ix, iy}) == 0) continue;
-        if (ConvexDistance(shape, CellSquare(spec, ix, iy)) < margin) return false;
+        if (!Separated(shape, CellSquare(spec, ix, iy), margin)) return false;
       }
     }
   }

@@ -138,6 +138,36 @@ double ConvexDistance(const ConvexPolygon& a, const ConvexPolygon& b) {
   return best;
 }
 
+bool Separated(const ConvexPolygon& a, const ConvexPolygon& b, double margin) {
+  if (a.vertices.size() < 3 || b.vertices.size() < 3) return !(ConvexDistance(a, b) < margin);
+  // The distance between convex shapes is at least the gap along any axis;
+  // over the edge normals the largest gap is positive exactly when they are
+  // apart.
+  double best_gap = -std::numeric_limits<double>::infinity();
+  auto axes = [&best_gap](const ConvexPolygon& p, const ConvexPolygon& q) {
+    const size_t n = p.vertices.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d& u = p.vertices[i];
+      const Eigen::Vector2d& w = p.vertices[(i + 1) % n];
+      Eigen::Vector2d normal(w.y() - u.y(), u.x() - w.x());
+      const double length = normal.norm();
+      if (length == 0.0) continue;
+      normal /= length;
+      double max_p = -std::numeric_limits<double>::infinity();
+      for (const auto& v : p.vertices) max_p = std::max(max_p, normal.dot(v));
+      double min_q = std::numeric_limits<double>::infinity();
+      for (const auto& v : q.vertices) min_q = std::min(min_q, normal.dot(v));
+      best_gap = std::max(best_gap, min_q - max_p);
+    }
+  };
+  axes(a, b);
+  if (best_gap >= margin) return true;
+  axes(b, a);
+  if (best_gap >= margin) return true;
+  if (best_gap <= 0.0) return margin <= 0.0;  // overlapping or touching: distance 0
+  return !(ConvexDistance(a, b) < margin);
+}
+
 double Footprint::CircumscribedRadius() const {
   const double x = std::max(std::abs(min_x), std::abs(max_x));
   const double y = std::max(std::abs(min_y), std::abs(max_y));

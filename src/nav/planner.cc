@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
+#include <new>
 #include <queue>
 
 #include <fmt/format.h>
@@ -52,6 +54,8 @@ double Path::Length() const {
 }
 
 Planner::Planner(PlannerOptions options) : options_(options) {}
+
+void Planner::FreeDeleter::operator()(void* memory) const { std::free(memory); }
 
 double Planner::MoveTime(double distance, double turn) const {
   return std::max(distance / options_.max_speed, std::abs(turn) / options_.max_yaw_rate);
@@ -108,10 +112,13 @@ PlanResult Planner::Plan(const ConfigurationSpace& cspace, const CollisionChecke
   const int buckets = cspace.buckets();
   const double bucket_width = cspace.bucket_width();
   const int num_states = spec.size() * buckets;
-  if (static_cast<int>(g_.size()) != num_states) {
-    g_.assign(static_cast<size_t>(num_states), kInfinity);
-    parent_.assign(static_cast<size_t>(num_states), -1);
-    stamp_.assign(static_cast<size_t>(num_states), 0);
+  if (num_states_ != num_states || generation_ >= std::numeric_limits<std::uint32_t>::max() / 2 - 1) {
+    const size_t n = static_cast<size_t>(num_states);
+    g_.reset(static_cast<float*>(std::malloc(n * sizeof(float))));
+    parent_.reset(static_cast<std::int32_t*>(std::malloc(n * sizeof(std::int32_t))));
+    stamp_.reset(static_cast<std::uint32_t*>(std::calloc(n, sizeof(std::uint32_t))));
+    if (!g_ || !parent_ || !stamp_) throw std::bad_alloc();
+    num_states_ = num_states;
     generation_ = 0;
   }
   ++generation_;

@@ -1,6 +1,7 @@
 #include "roboflow/nav/geometry2d.h"
 
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -40,6 +41,23 @@ TEST(ConvexDistanceTest, GapOverlapAndRotation) {
   // A point inside and outside.
   EXPECT_DOUBLE_EQ(ConvexDistance(a, ConvexPolygon{{{0.5, 0.5}}}), 0.0);
   EXPECT_DOUBLE_EQ(ConvexDistance(a, ConvexPolygon{{{0.5, 1.5}}}), 0.5);
+}
+
+// The fast test agrees with the exact distance on random rectangles.
+TEST(ConvexDistanceTest, SeparatedAgreesWithTheDistance) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Footprint box{-0.3, 0.3, -0.2, 0.2};
+  int near = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const ConvexPolygon a = box.At({u(rng), u(rng), 3.0 * u(rng)});
+    const ConvexPolygon b = box.At({u(rng) + 0.5, u(rng), 3.0 * u(rng)});
+    const double margin = 0.1 * (u(rng) + 1.0);
+    const double distance = ConvexDistance(a, b);
+    EXPECT_EQ(Separated(a, b, margin), !(distance < margin)) << i;
+    near += distance > 0.0 && distance < margin;
+  }
+  EXPECT_GT(near, 20);  // the exact fallback was exercised
 }
 
 TEST(FootprintTest, Pr2SquareRadiiAndPlacement) {

@@ -46,6 +46,11 @@ ConvexPolygon AxisAlignedBox(double x0, double y0, double x1, double y1);
 // touch. Exact: separating-axis overlap test, else the closest vertex-edge pair.
 double ConvexDistance(const ConvexPolygon& a, const ConvexPolygon& b);
 
+// Whether the two convex polygons are at least `margin` apart, i.e.
+// !(ConvexDistance(a, b) < margin), answered from the separating axes alone
+// when they settle it (the usual case for far-apart shapes).
+bool Separated(const ConvexPolygon& a, const ConvexPolygon& b, double margin);
+
 // The rectangle a robot base covers on the floor, in its own base frame B
 // (x forward, y left), e.g. the PR2's 0.668 m square centred on
 // base_footprint.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -76,10 +77,19 @@ class Planner {
   std::vector<Pose2d> Shortcut(const std::vector<Pose2d>& raw, const CollisionChecker& checker,
                                const MarginPolicy& margins) const;
 
+  struct FreeDeleter {
+    void operator()(void* memory) const;
+  };
   PlannerOptions options_;
-  std::vector<float> g_;
-  std::vector<std::int32_t> parent_;
-  std::vector<std::uint32_t> stamp_;  // 2 * generation: seen, + 1: closed
+  // One entry per state (cells x buckets, millions). A search touches few of
+  // them, so they are not initialised: g and parent are only read for states
+  // whose stamp says this generation has seen them, and the stamps come from
+  // calloc, whose zero pages the system maps lazily (a vector would write
+  // every byte up front, which costs more than a whole search).
+  std::unique_ptr<float[], FreeDeleter> g_;
+  std::unique_ptr<std::int32_t[], FreeDeleter> parent_;
+  std::unique_ptr<std::uint32_t[], FreeDeleter> stamp_;  // 2 * generation: seen, + 1: closed
+  int num_states_ = 0;
   std::uint32_t generation_ = 0;
   std::vector<float> heuristic_;  // per cell, metres
 };
