@@ -19,6 +19,9 @@ constexpr roboflow::cli::AddCommand kCommands[] = {
     roboflow::cli::AddSceneCommand,
     roboflow::cli::AddDemoCommand,
     roboflow::cli::AddRunCommand,
+    roboflow::cli::AddBatchCommand,
+    roboflow::cli::AddMergeCommand,
+    roboflow::cli::AddCompareCommand,
 };
 
 }  // namespace

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "roboflow/batch/job.h"
+#include "roboflow/batch/record.h"
+#include "roboflow/core/diagnostics.h"
+
+// `roboflow batch`: every job of a suite, each in its own worker process,
+// resumable (docs/batch.md).
+namespace roboflow::batch {
+
+struct BatchOptions {
+  std::filesystem::path suite;
+  std::filesystem::path out;
+  int jobs = 1;  // workers at once
+  Shard shard;
+  std::optional<double> timeout_s = 3600.0;  // per job, wall clock; none when empty
+  bool images = true;                        // pass --images to the worker
+  // The worker's executable and leading arguments; the batch appends
+  // PROGRAM SCENARIO --seed N --out DIR [--similarity M] [--images].
+  std::vector<std::string> worker;
+};
+
+// What a progress display needs after each job.
+struct Progress {
+  const Job* job = nullptr;        // the job just finished; nullptr for the start event
+  const Record* record = nullptr;  // its record
+  int done = 0;                    // jobs of the shard with a record, this run's and earlier ones
+  int total = 0;                   // jobs of the shard
+  int ran = 0;                     // jobs this run has finished
+  int to_run = 0;                  // jobs this run started with to do
+  int ok = 0;                      // of `done`: status ok and not against expectation
+  int failed = 0;                  // of `done`: RecordFailed
+  double elapsed_s = 0.0;          // since this run started
+};
+using ProgressCallback = std::function<void(const Progress&)>;
+
+struct BatchSummary {
+  int exit_code = 0;  // core::ExitCode: 0 all ok, 1 a job failed, 2 folder in use, 3 bad input, 4 internal
+  core::DiagnosticSink diagnostics;  // bad input files
+  std::string error;                 // an internal or I/O error, or why the folder is unusable
+  std::string suite;                 // its name
+  int total = 0;                     // jobs of the shard
+  int already_done = 0;              // skipped: recorded by an earlier run
+  int adopted = 0;                   // finished folders an interrupted run had not yet recorded
+  int ran = 0;                       // run now
+  int ok = 0;                        // status ok, expectation met or none
+  int failed = 0;                    // status not ok or expected false
+  int stale = 0;                     // lines in results.jsonl for jobs no longer in the suite
+  std::size_t repaired_bytes = 0;    // torn last line cut from results.jsonl
+  std::vector<std::string> warnings;
+};
+
+BatchSummary RunBatch(const BatchOptions& options, const ProgressCallback& progress = {});
+
+// Writes progress to a stream: a live, rewritten line when `live` (a
+// terminal), else one line per finished job.
+class ProgressPrinter {
+ public:
+  ProgressPrinter(std::FILE* stream, bool live) : stream_(stream), live_(live) {}
+  void operator()(const Progress& progress);
+  // Ends a live line before other output.
+  void Finish();
+
+ private:
+  std::FILE* stream_;
+  bool live_;
+  bool line_open_ = false;
+};
+
+// The one summary line printed at the end of a batch.
+std::string SummaryLine(const BatchSummary& summary, const std::filesystem::path& out);
+
+}  // namespace roboflow::batch

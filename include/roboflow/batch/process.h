@@ -1,0 +1,70 @@
+#pragma once
+
+#include <signal.h>
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+// Worker processes of a batch: fork + exec, each in its own process group
+// with its own working folder and log, ended by the batch's wall-clock limit.
+namespace roboflow::batch {
+
+struct ProcessSpec {
+  std::vector<std::string> argv;  // argv[0] is the executable's path
+  std::filesystem::path cwd;      // must exist
+  std::filesystem::path log;      // stdout and stderr, created or truncated
+};
+
+struct ProcessExit {
+  int tag = 0;  // as given to Start
+  std::optional<int> exit_code;
+  std::optional<int> signal;
+  bool timed_out = false;  // killed by the pool at its deadline
+  double wall_time = 0.0;  // seconds
+};
+
+// Runs processes concurrently. Each child gets stdin from /dev/null, its own
+// process group (so a timeout kills whatever it started, and a Ctrl-C on the
+// terminal reaches only the coordinator), and PR_SET_PDEATHSIG so that it
+// dies with the coordinator instead of running on as an orphan.
+//
+// SIGCHLD is blocked on the calling thread while the pool exists and waited
+// for with sigtimedwait; use one pool per thread, from the thread that made it.
+class ProcessPool {
+ public:
+  // `timeout_s`: wall-clock limit per process; none when empty.
+  explicit ProcessPool(std::optional<double> timeout_s);
+  ~ProcessPool();  // kills the process group of every child still running and reaps it
+  ProcessPool(const ProcessPool&) = delete;
+  ProcessPool& operator=(const ProcessPool&) = delete;
+
+  // Starts a process; returns an error message when it could not be forked
+  // (a failing exec shows as exit code 127 with the reason in the log).
+  std::optional<std::string> Start(int tag, const ProcessSpec& spec);
+
+  // Waits until at least one child has ended or `max_wait` has passed;
+  // returns the children that ended, in no particular order.
+  std::vector<ProcessExit> Wait(std::chrono::milliseconds max_wait);
+
+  std::size_t running() const { return children_.size(); }
+
+ private:
+  struct Child {
+    pid_t pid = 0;
+    int tag = 0;
+    std::chrono::steady_clock::time_point start;
+    bool killed = false;
+  };
+  std::vector<ProcessExit> Reap();
+  void KillOverdue();
+
+  std::optional<double> timeout_s_;
+  std::vector<Child> children_;
+  sigset_t old_mask_{};
+};
+
+}  // namespace roboflow::batch

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "roboflow/batch/job.h"
+
+// The result record of one job (shared/spec/scenarios.md §4) and the
+// append-only results.jsonl that holds one per line.
+namespace roboflow::batch {
+
+// Keys keep the order they were set in, so records read like the spec.
+using Record = nlohmann::ordered_json;
+
+// "ok", "timeout", "sim_error", "error", "crash".
+bool IsStatus(std::string_view status);
+
+// How a worker process ended and what it left behind.
+struct WorkerOutcome {
+  std::optional<Record> result;  // the worker's result.json, when it wrote a readable one
+  std::string result_error;      // why result.json is missing or unreadable
+  std::optional<int> exit_code;  // when it exited
+  std::optional<int> signal;     // when a signal ended it
+  bool timed_out = false;        // the batch killed it at its wall-clock limit
+  double timeout_s = 0.0;
+  double wall_time = 0.0;  // seconds from start to end, measured by the batch
+  std::string log_tail;    // last lines of worker.log
+  bool has_trace = false;  // trace.jsonl exists in the job's folder
+};
+
+// The record the batch keeps for `job`: the worker's fields in spec order
+// (with any extra fields it added after them), the batch-level fields (job,
+// suite, program, scenario, seed, sweep, trace) set from the job, and
+// status/error overridden when the worker crashed, timed out or left no
+// usable result. Adds `worker`: {exit_code, signal, log}.
+Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& outcome);
+
+// `sweep` of a record: {"similarity": v} or {} without a sweep.
+Record SweepJson(const std::optional<double>& similarity);
+
+// The record on one line, without the newline.
+std::string RecordLine(const Record& record);
+
+struct ResultsFile {
+  std::vector<Record> records;        // every complete, readable line, in file order
+  std::size_t torn_bytes = 0;         // bytes after the last newline (a line cut by a kill)
+  std::vector<std::string> problems;  // "results.jsonl:LINE: ..." for unreadable complete lines
+};
+
+// Reads results.jsonl (missing file: no records). With `repair`, a torn last
+// line is cut off the file itself so that the next append starts a line.
+// Throws std::system_error when the file exists but cannot be read or cut.
+ResultsFile ReadResults(const std::filesystem::path& file, bool repair);
+
+// Appends the record as one line with a single write(2), then fsync: a kill
+// at any moment leaves either the whole line or a torn tail that ReadResults
+// repairs. Throws std::system_error.
+void AppendRecord(const std::filesystem::path& file, const Record& record);
+
+// Field access that tolerates absent keys and nulls.
+std::optional<std::string> StringField(const Record& record, std::string_view key);
+std::optional<bool> BoolField(const Record& record, std::string_view key);
+std::optional<double> NumberField(const Record& record, std::string_view key);
+
+// A job's record failed its check: status not ok, or `expected` false.
+bool RecordFailed(const Record& record);
+
+}  // namespace roboflow::batch

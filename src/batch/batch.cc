@@ -1,0 +1,348 @@
+// The batch coordinator: plans the suite, skips finished jobs, runs the rest
+// in a pool of worker processes and records each as it ends.
+
+#include "roboflow/batch/batch.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <map>
+#include <set>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "durable.h"
+#include "roboflow/batch/output.h"
+#include "roboflow/batch/process.h"
+#include "roboflow/core/exit_codes.h"
+
+namespace roboflow::batch {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::string_view kTempPrefix = ".tmp-";
+constexpr int kLogTailLines = 20;
+constexpr std::size_t kLogTailBytes = 4096;
+// How often a live progress line is redrawn while no job ends.
+constexpr std::chrono::milliseconds kTick{250};
+
+// An exclusive flock on DIR/.lock for the batch's lifetime, so that two
+// coordinators never append to one results.jsonl. The kernel drops it when
+// the process dies, however it dies.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir) {
+    const fs::path file = dir / ".lock";
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "cannot open " + file.string());
+    held_ = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  bool held() const { return held_; }
+
+ private:
+  int fd_ = -1;
+  bool held_ = false;
+};
+
+// A job's folder as its worker left it, read back into a WorkerOutcome.
+WorkerOutcome ReadOutcome(const fs::path& folder, const ProcessExit& exit, std::optional<double> timeout_s) {
+  WorkerOutcome outcome;
+  outcome.exit_code = exit.exit_code;
+  outcome.signal = exit.timed_out ? std::nullopt : exit.signal;
+  outcome.timed_out = exit.timed_out;
+  outcome.timeout_s = timeout_s.value_or(0.0);
+  outcome.wall_time = exit.wall_time;
+  std::error_code error;
+  const fs::path result = folder / "result.json";
+  if (fs::is_regular_file(result, error)) {
+    std::string text;
+    try {
+      text = durable::ReadFile(result);
+    } catch (const std::exception& exception) {
+      outcome.result_error = exception.what();
+    }
+    Record parsed = Record::parse(text, nullptr, false);
+    if (parsed.is_discarded()) {
+      outcome.result_error = "result.json is not valid JSON";
+    } else if (!parsed.is_object()) {
+      outcome.result_error = "result.json is not a JSON object";
+    } else {
+      outcome.result = std::move(parsed);
+    }
+  } else {
+    outcome.result_error = "no result.json";
+  }
+  outcome.has_trace = fs::is_regular_file(folder / "trace.jsonl", error);
+  outcome.log_tail = durable::ReadTail(folder / "worker.log", kLogTailLines, kLogTailBytes);
+  return outcome;
+}
+
+std::string Clock2(double seconds) {
+  const long long total = static_cast<long long>(seconds + 0.5);
+  if (total >= 3600) return fmt::format("{}:{:02}:{:02}", total / 3600, total / 60 % 60, total % 60);
+  return fmt::format("{:02}:{:02}", total / 60, total % 60);
+}
+
+class Coordinator {
+ public:
+  Coordinator(const BatchOptions& options, const ProgressCallback& progress)
+      : options_(options), progress_(progress), out_(fs::absolute(options.out).lexically_normal()) {}
+
+  BatchSummary Run() {
+    PlanResult planned = PlanSuite(options_.suite);
+    summary_.diagnostics = planned.diagnostics;
+    if (!planned.plan) {
+      summary_.exit_code = core::kExitBadInput;
+      return summary_;
+    }
+    manifest_.plan = std::move(*planned.plan);
+    manifest_.shard = options_.shard;
+    summary_.suite = manifest_.plan.suite;
+    jobs_ = ScopeJobs(manifest_);
+    summary_.total = static_cast<int>(jobs_.size());
+
+    fs::create_directories(out_ / "jobs");
+    FolderLock lock(out_);
+    if (!lock.held()) {
+      summary_.exit_code = core::kExitBadCommandLine;
+      summary_.error =
+          fmt::format("{} is in use by another roboflow batch (its .lock is held)", options_.out.string());
+      return summary_;
+    }
+    durable::WriteFile(out_ / "suite.yaml", ManifestYaml(manifest_));
+    LoadRecords();
+    RemoveTemporaryFolders();
+    Adopt();
+
+    std::vector<const Job*> pending;
+    for (const Job& job : jobs_) {
+      if (!records_.contains(job.id)) pending.push_back(&job);
+    }
+    to_run_ = static_cast<int>(pending.size());
+    start_ = Clock::now();
+    Report(nullptr, nullptr);
+    RunPending(pending);
+
+    WriteOutputs(out_, manifest_, jobs_, records_);
+    for (const Job& job : jobs_) {
+      auto found = records_.find(job.id);
+      if (found == records_.end()) continue;
+      (RecordFailed(found->second) ? summary_.failed : summary_.ok)++;
+    }
+    summary_.exit_code = summary_.failed > 0 ? core::kExitCheckFailed : core::kExitOk;
+    return summary_;
+  }
+
+ private:
+  fs::path ResultsPath() const { return out_ / "results.jsonl"; }
+  fs::path JobsPath() const { return out_ / "jobs"; }
+
+  void LoadRecords() {
+    ResultsFile results = ReadResults(ResultsPath(), true);
+    summary_.repaired_bytes = results.torn_bytes;
+    if (results.torn_bytes > 0) {
+      summary_.warnings.push_back(
+          fmt::format("{}: cut a torn last line of {} bytes (the previous run was killed while appending)",
+                      ResultsPath().string(), results.torn_bytes));
+    }
+    for (std::string& problem : results.problems) summary_.warnings.push_back(std::move(problem));
+    std::set<std::string> ids;
+    for (const Job& job : manifest_.plan.jobs) ids.insert(job.id);
+    std::set<std::string> in_scope;
+    for (const Job& job : jobs_) in_scope.insert(job.id);
+    for (Record& record : results.records) {
+      const std::string id = *StringField(record, "job");
+      if (!ids.contains(id)) {
+        ++summary_.stale;
+        continue;
+      }
+      if (in_scope.contains(id) && !records_.contains(id)) {
+        records_.emplace(id, std::move(record));
+        ++summary_.already_done;
+      }
+    }
+  }
+
+  // Folders of workers an earlier, killed coordinator left behind.
+  void RemoveTemporaryFolders() {
+    for (const fs::directory_entry& entry : fs::directory_iterator(JobsPath())) {
+      if (entry.path().filename().string().starts_with(kTempPrefix)) fs::remove_all(entry.path());
+    }
+  }
+
+  // A coordinator killed between renaming a job's folder into place and
+  // appending its line leaves a finished job without a record; its
+  // result.json was synced before the rename, so it is whole.
+  void Adopt() {
+    for (const Job& job : jobs_) {
+      if (records_.contains(job.id)) continue;
+      const fs::path file = JobsPath() / job.id / "result.json";
+      std::error_code error;
+      if (!fs::is_regular_file(file, error)) continue;
+      Record record = Record::parse(durable::ReadFile(file), nullptr, false);
+      if (record.is_discarded() || !record.is_object() || StringField(record, "job") != job.id ||
+          !IsStatus(StringField(record, "status").value_or(""))) {
+        continue;  // not a record this batch wrote: the job runs again
+      }
+      AppendRecord(ResultsPath(), record);
+      records_.emplace(job.id, std::move(record));
+      ++summary_.adopted;
+    }
+  }
+
+  std::vector<std::string> WorkerArguments(const Job& job, const fs::path& folder) const {
+    std::vector<std::string> argv = options_.worker;
+    argv.push_back(job.program_path.string());
+    argv.push_back(job.scenario_path.string());
+    argv.push_back("--seed");
+    argv.push_back(std::to_string(job.seed));
+    argv.push_back("--out");
+    argv.push_back(folder.string());
+    if (job.similarity) {
+      argv.push_back("--similarity");
+      argv.push_back(FormatNumber(*job.similarity));
+    }
+    if (options_.images) argv.push_back("--images");
+    return argv;
+  }
+
+  fs::path TemporaryFolder(const Job& job) const {
+    return JobsPath() / fmt::format("{}{}-{}", kTempPrefix, job.id, ::getpid());
+  }
+
+  void RunPending(const std::vector<const Job*>& pending) {
+    ProcessPool pool(options_.timeout_s);
+    size_t next = 0;
+    while (next < pending.size() || pool.running() > 0) {
+      while (pool.running() < static_cast<size_t>(std::max(options_.jobs, 1)) && next < pending.size()) {
+        const Job& job = *pending[next];
+        const fs::path folder = TemporaryFolder(job);
+        fs::remove_all(folder);
+        fs::create_directories(folder);
+        ProcessSpec spec{WorkerArguments(job, folder), folder, folder / "worker.log"};
+        if (std::optional<std::string> error = pool.Start(static_cast<int>(next), spec))
+          throw std::runtime_error(*error);
+        ++next;
+      }
+      const std::vector<ProcessExit> ended = pool.Wait(kTick);
+      for (const ProcessExit& exit : ended) Finish(*pending[static_cast<size_t>(exit.tag)], exit);
+      if (ended.empty()) Report(nullptr, nullptr);
+    }
+  }
+
+  void Finish(const Job& job, const ProcessExit& exit) {
+    const fs::path folder = TemporaryFolder(job);
+    const Record record =
+        MakeRecord(job, manifest_.plan.suite, ReadOutcome(folder, exit, options_.timeout_s));
+    durable::WriteFile(folder / "result.json",
+                       record.dump(2, ' ', false, Record::error_handler_t::replace) + "\n");
+    durable::SyncTree(folder);
+    const fs::path final_folder = JobsPath() / job.id;
+    fs::remove_all(final_folder);  // an attempt whose result.json was unusable
+    fs::rename(folder, final_folder);
+    durable::Sync(JobsPath());
+    AppendRecord(ResultsPath(), record);
+    const Record& kept = records_.insert_or_assign(job.id, record).first->second;
+    ++summary_.ran;
+    Report(&job, &kept);
+  }
+
+  void Report(const Job* job, const Record* record) {
+    if (!progress_) return;
+    Progress progress;
+    progress.job = job;
+    progress.record = record;
+    progress.total = static_cast<int>(jobs_.size());
+    progress.ran = summary_.ran;
+    progress.to_run = to_run_;
+    for (const auto& [id, kept] : records_) {
+      ++progress.done;
+      (RecordFailed(kept) ? progress.failed : progress.ok)++;
+    }
+    progress.elapsed_s = std::chrono::duration<double>(Clock::now() - start_).count();
+    progress_(progress);
+  }
+
+  const BatchOptions& options_;
+  const ProgressCallback& progress_;
+  // Absolute: workers run in their own folders.
+  const fs::path out_;
+  BatchSummary summary_;
+  Manifest manifest_;
+  std::vector<Job> jobs_;                  // of the shard
+  std::map<std::string, Record> records_;  // of the shard's jobs, by id
+  int to_run_ = 0;
+  Clock::time_point start_ = Clock::now();
+};
+
+}  // namespace
+
+BatchSummary RunBatch(const BatchOptions& options, const ProgressCallback& progress) {
+  try {
+    return Coordinator(options, progress).Run();
+  } catch (const std::exception& exception) {
+    BatchSummary summary;
+    summary.exit_code = core::kExitInternalError;
+    summary.error = exception.what();
+    return summary;
+  }
+}
+
+void ProgressPrinter::operator()(const Progress& progress) {
+  if (live_) {
+    std::string eta = "?";
+    if (progress.ran > 0 && progress.to_run >= progress.ran)
+      eta = Clock2(progress.elapsed_s / progress.ran * (progress.to_run - progress.ran));
+    std::fprintf(stream_, "\r\033[Kbatch: %d/%d done, %d ok, %d failed, %s elapsed, ETA %s", progress.done,
+                 progress.total, progress.ok, progress.failed, Clock2(progress.elapsed_s).c_str(),
+                 eta.c_str());
+    std::fflush(stream_);
+    line_open_ = true;
+    return;
+  }
+  if (progress.job == nullptr || progress.record == nullptr) return;
+  const Job& job = *progress.job;
+  const Record& record = *progress.record;
+  auto text = [&record](std::string_view key) {
+    auto found = record.find(std::string(key));
+    if (found == record.end() || found->is_null()) return std::string("null");
+    return found->is_string() ? found->get<std::string>() : found->dump();
+  };
+  std::string line = fmt::format("[{}/{}] {} {} result={} goal={} expected={}: {} on {} seed {}",
+                                 progress.done, progress.total, job.id, text("status"), text("result"),
+                                 text("goal"), text("expected"), job.program, job.scenario, job.seed);
+  if (job.similarity) line += " similarity " + FormatNumber(*job.similarity);
+  if (auto wall = NumberField(record, "wall_time")) line += fmt::format(" ({:.1f} s)", *wall);
+  if (auto error = StringField(record, "error")) line += ": " + error->substr(0, error->find('\n'));
+  std::fprintf(stream_, "%s\n", line.c_str());
+  std::fflush(stream_);
+}
+
+void ProgressPrinter::Finish() {
+  if (line_open_) std::fprintf(stream_, "\n");
+  line_open_ = false;
+}
+
+std::string SummaryLine(const BatchSummary& summary, const fs::path& out) {
+  std::string line = fmt::format(
+      "batch {}: {} jobs, {} ok, {} failed ({} run now, {} done before, {} recovered); results in {}",
+      summary.suite, summary.total, summary.ok, summary.failed, summary.ran, summary.already_done,
+      summary.adopted, out.string());
+  if (summary.stale > 0)
+    line += fmt::format("; {} records of jobs no longer in the suite ignored", summary.stale);
+  return line;
+}
+
+}  // namespace roboflow::batch

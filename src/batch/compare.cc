@@ -1,0 +1,292 @@
+// Regression diff of two batch folders.
+
+#include "roboflow/batch/compare.h"
+
+#include <set>
+
+#include <fmt/format.h>
+
+#include "roboflow/batch/output.h"
+
+namespace roboflow::batch {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Key(const Record& record) {
+  auto text = [&record](std::string_view key) {
+    auto found = record.find(std::string(key));
+    return found == record.end() ? std::string("null") : RecordLine(*found);
+  };
+  return text("program") + '\x1f' + text("scenario") + '\x1f' + text("seed") + '\x1f' + text("sweep");
+}
+
+std::string Show(const Record& record, std::string_view key) {
+  auto found = record.find(std::string(key));
+  if (found == record.end() || found->is_null()) return "null";
+  if (found->is_string()) return found->get<std::string>();
+  return RecordLine(*found);
+}
+
+std::map<std::string, long long> Edges(const Record& record) {
+  std::map<std::string, long long> edges;
+  auto found = record.find("edges");
+  if (found == record.end() || !found->is_object()) return edges;
+  for (auto it = found->begin(); it != found->end(); ++it) {
+    if (it.value().is_number_integer()) edges[it.key()] = it.value().get<long long>();
+  }
+  return edges;
+}
+
+// Records in job order, keyed by what they ran.
+std::vector<std::pair<std::string, const Record*>> Keyed(const BatchDir& batch) {
+  std::vector<std::pair<std::string, const Record*>> keyed;
+  for (const Job& job : batch.manifest.plan.jobs) {
+    auto found = batch.records.find(job.id);
+    if (found != batch.records.end()) keyed.emplace_back(Key(found->second), &found->second);
+  }
+  return keyed;
+}
+
+void Describe(JobComparison& job) {
+  const Record& before = *job.baseline;
+  const Record& after = *job.current;
+  const std::string status_before = Show(before, "status");
+  const std::string status_after = Show(after, "status");
+  if (status_before != status_after) {
+    const std::string text = fmt::format("status {} -> {}", status_before, status_after);
+    if (status_before == "ok") {
+      job.regressions.push_back(text);
+    } else if (status_after == "ok") {
+      job.improvements.push_back(text);
+    } else {
+      job.other_changes.push_back(text);
+    }
+  }
+  const std::string goal_before = Show(before, "goal");
+  const std::string goal_after = Show(after, "goal");
+  if (goal_before != goal_after) {
+    const std::string text = fmt::format("goal {} -> {}", goal_before, goal_after);
+    if (goal_before == "pass" && goal_after == "fail") {
+      job.regressions.push_back(text);
+    } else if (goal_before == "fail" && goal_after == "pass") {
+      job.improvements.push_back(text);
+    } else {
+      job.other_changes.push_back(text);
+    }
+  }
+  const std::string expected_before = Show(before, "expected");
+  const std::string expected_after = Show(after, "expected");
+  if (expected_before != expected_after) {
+    const std::string text = fmt::format("expected {} -> {}", expected_before, expected_after);
+    if (expected_before == "true" && expected_after == "false") {
+      job.regressions.push_back(text);
+    } else if (expected_before == "false" && expected_after == "true") {
+      job.improvements.push_back(text);
+    } else {
+      job.other_changes.push_back(text);
+    }
+  }
+  const std::string result_before = Show(before, "result");
+  const std::string result_after = Show(after, "result");
+  if (result_before != result_after)
+    job.other_changes.push_back(fmt::format("result {} -> {}", result_before, result_after));
+
+  const std::map<std::string, long long> edges_before = Edges(before);
+  const std::map<std::string, long long> edges_after = Edges(after);
+  std::set<std::string> keys;
+  for (const auto& [key, count] : edges_before) keys.insert(key);
+  for (const auto& [key, count] : edges_after) keys.insert(key);
+  for (const std::string& key : keys) {
+    const long long b = edges_before.contains(key) ? edges_before.at(key) : 0;
+    const long long a = edges_after.contains(key) ? edges_after.at(key) : 0;
+    if (a == b) continue;
+    job.edges[key] = {b, a};
+    if (b > 0 && a == 0) job.edges_lost.push_back(key);
+    if (b == 0 && a > 0) job.edges_gained.push_back(key);
+  }
+
+  if (!job.regressions.empty()) {
+    job.change = Change::kRegressed;
+  } else if (!job.improvements.empty()) {
+    job.change = Change::kImproved;
+  } else if (!job.other_changes.empty() || !job.edges.empty()) {
+    job.change = Change::kChanged;
+  } else {
+    job.change = Change::kUnchanged;
+  }
+}
+
+JobComparison FromRecord(const Record& record) {
+  JobComparison job;
+  job.program = Show(record, "program");
+  job.scenario = Show(record, "scenario");
+  if (auto seed = record.find("seed"); seed != record.end() && seed->is_number_unsigned())
+    job.seed = seed->get<std::uint64_t>();
+  if (auto sweep = record.find("sweep"); sweep != record.end() && sweep->is_object()) job.sweep = *sweep;
+  return job;
+}
+
+std::string SweepText(const Record& sweep) {
+  std::string text;
+  for (auto it = sweep.begin(); it != sweep.end(); ++it) {
+    text += fmt::format(
+        " {} {}", it.key(),
+        it.value().is_number_float() ? FormatNumber(it.value().get<double>()) : RecordLine(it.value()));
+  }
+  return text;
+}
+
+nlohmann::ordered_json Brief(const std::optional<Record>& record) {
+  if (!record) return nullptr;
+  nlohmann::ordered_json brief;
+  for (std::string_view key : {"job", "status", "result", "goal", "expected"}) {
+    auto found = record->find(std::string(key));
+    brief[std::string(key)] = found == record->end() ? nlohmann::ordered_json(nullptr) : *found;
+  }
+  return brief;
+}
+
+}  // namespace
+
+std::string_view ChangeName(Change change) {
+  switch (change) {
+    case Change::kUnchanged:
+      return "unchanged";
+    case Change::kChanged:
+      return "changed";
+    case Change::kImproved:
+      return "improved";
+    case Change::kRegressed:
+      return "regressed";
+    case Change::kAdded:
+      return "added";
+    case Change::kRemoved:
+      return "removed";
+  }
+  return "unknown";
+}
+
+std::optional<Comparison> CompareBatches(const fs::path& baseline, const fs::path& current,
+                                         std::string& error) {
+  std::optional<BatchDir> before = LoadBatchDir(baseline, error);
+  if (!before) return std::nullopt;
+  std::optional<BatchDir> after = LoadBatchDir(current, error);
+  if (!after) return std::nullopt;
+
+  Comparison comparison;
+  const auto keyed_before = Keyed(*before);
+  const auto keyed_after = Keyed(*after);
+  std::map<std::string, const Record*> after_by_key;
+  for (const auto& [key, record] : keyed_after) after_by_key.emplace(key, record);
+  std::set<std::string> matched;
+  for (const auto& [key, record] : keyed_before) {
+    JobComparison job = FromRecord(*record);
+    job.baseline = *record;
+    auto found = after_by_key.find(key);
+    if (found == after_by_key.end()) {
+      job.change = Change::kRemoved;
+    } else {
+      job.current = *found->second;
+      matched.insert(key);
+      Describe(job);
+    }
+    comparison.jobs.push_back(std::move(job));
+  }
+  for (const auto& [key, record] : keyed_after) {
+    if (matched.contains(key)) continue;
+    JobComparison job = FromRecord(*record);
+    job.current = *record;
+    job.change = Change::kAdded;
+    comparison.jobs.push_back(std::move(job));
+  }
+  for (const JobComparison& job : comparison.jobs) {
+    switch (job.change) {
+      case Change::kUnchanged:
+        ++comparison.unchanged;
+        break;
+      case Change::kChanged:
+        ++comparison.changed;
+        break;
+      case Change::kImproved:
+        ++comparison.improved;
+        break;
+      case Change::kRegressed:
+        ++comparison.regressed;
+        break;
+      case Change::kAdded:
+        ++comparison.added;
+        break;
+      case Change::kRemoved:
+        ++comparison.removed;
+        break;
+    }
+  }
+  return comparison;
+}
+
+std::string ComparisonTable(const Comparison& comparison, bool all) {
+  std::string table;
+  for (const JobComparison& job : comparison.jobs) {
+    if (!all && job.change == Change::kUnchanged) continue;
+    std::string name(ChangeName(job.change));
+    for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    table += fmt::format("{:<10} {}  {}  seed {}{}\n", name, job.program, job.scenario, job.seed,
+                         SweepText(job.sweep));
+    std::vector<std::string> details;
+    details.insert(details.end(), job.regressions.begin(), job.regressions.end());
+    details.insert(details.end(), job.improvements.begin(), job.improvements.end());
+    details.insert(details.end(), job.other_changes.begin(), job.other_changes.end());
+    if (!job.edges_lost.empty())
+      details.push_back("edges no longer taken: " + fmt::format("{}", fmt::join(job.edges_lost, ", ")));
+    if (!job.edges_gained.empty())
+      details.push_back("edges newly taken: " + fmt::format("{}", fmt::join(job.edges_gained, ", ")));
+    const size_t counted = job.edges.size() - job.edges_lost.size() - job.edges_gained.size();
+    if (counted > 0) {
+      std::vector<std::string> counts;
+      for (const auto& [edge, delta] : job.edges) {
+        if (delta.baseline > 0 && delta.current > 0)
+          counts.push_back(fmt::format("{} {} -> {}", edge, delta.baseline, delta.current));
+      }
+      details.push_back("edge counts: " + fmt::format("{}", fmt::join(counts, ", ")));
+    }
+    if (job.change == Change::kRemoved) details.push_back("only in the baseline");
+    if (job.change == Change::kAdded) details.push_back("only in the new folder");
+    for (const std::string& detail : details) table += "           " + detail + "\n";
+  }
+  table += fmt::format("{} jobs: {} regressed, {} improved, {} changed, {} unchanged, {} added, {} removed\n",
+                       comparison.jobs.size(), comparison.regressed, comparison.improved, comparison.changed,
+                       comparison.unchanged, comparison.added, comparison.removed);
+  return table;
+}
+
+nlohmann::ordered_json ComparisonJson(const Comparison& comparison) {
+  nlohmann::ordered_json json;
+  json["summary"] = {{"jobs", comparison.jobs.size()},    {"regressed", comparison.regressed},
+                     {"improved", comparison.improved},   {"changed", comparison.changed},
+                     {"unchanged", comparison.unchanged}, {"added", comparison.added},
+                     {"removed", comparison.removed}};
+  json["jobs"] = nlohmann::ordered_json::array();
+  for (const JobComparison& job : comparison.jobs) {
+    nlohmann::ordered_json item;
+    item["change"] = ChangeName(job.change);
+    item["program"] = job.program;
+    item["scenario"] = job.scenario;
+    item["seed"] = job.seed;
+    item["sweep"] = job.sweep;
+    item["baseline"] = Brief(job.baseline);
+    item["new"] = Brief(job.current);
+    item["regressions"] = job.regressions;
+    item["improvements"] = job.improvements;
+    item["changes"] = job.other_changes;
+    nlohmann::ordered_json edges = nlohmann::ordered_json::object();
+    for (const auto& [edge, delta] : job.edges) edges[edge] = {delta.baseline, delta.current};
+    item["edges"] = edges;
+    item["edges_lost"] = job.edges_lost;
+    item["edges_gained"] = job.edges_gained;
+    json["jobs"].push_back(std::move(item));
+  }
+  return json;
+}
+
+}  // namespace roboflow::batch

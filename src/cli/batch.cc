@@ -1,0 +1,120 @@
+// `roboflow batch SUITE [--jobs N] [--out DIR] [--shard K/N] [--timeout S]
+// [--no-images]`: every job of the suite, each in its own worker process
+// (`roboflow run`), resumable; writes results.jsonl, summary.csv and
+// report.html into DIR (docs/batch.md). Exit 0 when every job ended with
+// status ok and met its expectation, 1 when any did not, 2 for a bad command
+// line or a folder another batch is using, 3 for a bad suite, program or
+// scenario, 4 for an internal error.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "command.h"
+#include "roboflow/batch/batch.h"
+#include "roboflow/core/exit_codes.h"
+
+namespace roboflow::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  std::string suite;
+  int jobs = 1;
+  std::string out;
+  std::string shard = "1/1";
+  double timeout = 3600.0;
+  bool no_images = false;
+};
+
+// The worker command: this very executable's `run`. ROBOFLOW_BATCH_WORKER
+// (for tests, deliberately not in --help) names another executable that
+// takes the same arguments.
+std::vector<std::string> WorkerCommand() {
+  if (const char* worker = std::getenv("ROBOFLOW_BATCH_WORKER"); worker != nullptr && *worker != '\0')
+    return {worker, "run"};
+  return {fs::read_symlink("/proc/self/exe").string(), "run"};
+}
+
+// "suites/paper.suite.yaml" -> "results/paper".
+std::string DefaultOut(const std::string& suite) {
+  std::string name = fs::path(suite).filename().string();
+  for (std::string_view suffix : {".suite.yaml", ".yaml"}) {
+    if (name.size() > suffix.size() && name.ends_with(suffix)) {
+      name.resize(name.size() - suffix.size());
+      break;
+    }
+  }
+  return (fs::path("results") / name).string();
+}
+
+int Run(const Options& options) {
+  std::string error;
+  const std::optional<batch::Shard> shard = batch::ParseShard(options.shard, error);
+  if (!shard) {
+    std::cerr << "roboflow batch: " << error << '\n';
+    return core::kExitBadCommandLine;
+  }
+  batch::BatchOptions batch_options;
+  batch_options.suite = options.suite;
+  batch_options.out = options.out.empty() ? DefaultOut(options.suite) : options.out;
+  batch_options.jobs = options.jobs;
+  batch_options.shard = *shard;
+  if (options.timeout > 0.0) {
+    batch_options.timeout_s = options.timeout;
+  } else {
+    batch_options.timeout_s.reset();
+  }
+  batch_options.images = !options.no_images;
+  batch_options.worker = WorkerCommand();
+
+  batch::ProgressPrinter printer(stderr, ::isatty(STDERR_FILENO) == 1);
+  const batch::BatchSummary summary =
+      batch::RunBatch(batch_options, [&printer](const batch::Progress& progress) { printer(progress); });
+  printer.Finish();
+  std::cerr << summary.diagnostics.FormatAll();
+  for (const std::string& warning : summary.warnings)
+    std::cerr << "roboflow batch: warning: " << warning << '\n';
+  if (!summary.error.empty()) {
+    std::cerr << "roboflow batch: " << summary.error << '\n';
+    return summary.exit_code;
+  }
+  if (summary.exit_code == core::kExitBadInput) return summary.exit_code;
+  std::cerr << batch::SummaryLine(summary, batch_options.out) << '\n';
+  return summary.exit_code;
+}
+
+}  // namespace
+
+void AddBatchCommand(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<Options>();
+  options->jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  CLI::App* command =
+      app.add_subcommand("batch", "Run every job of a suite, each in its own worker process; resumable");
+  command->add_option("SUITE", options->suite, "the *.suite.yaml file")->required();
+  command->add_option("-j,--jobs", options->jobs, "workers at once (default: the number of cores)")
+      ->check(CLI::Range(1, 1024));
+  command->add_option(
+      "-o,--out", options->out,
+      "output folder (default: results/<suite file name>); rerunning into it skips finished jobs");
+  command->add_option("--shard", options->shard, "run only share K of N: jobs whose index mod N is K-1");
+  command
+      ->add_option("--timeout", options->timeout,
+                   "wall-clock limit per job in seconds; the worker is killed and the job gets status "
+                   "timeout (0: no limit; default 3600)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_flag("--no-images", options->no_images,
+                    "do not ask workers for trace images (the report then shows none)");
+  command->callback([options, &context] { context.exit_code = Run(*options); });
+}
+
+}  // namespace roboflow::cli

@@ -1,0 +1,23 @@
+# A stand-in for `roboflow run` that the batch tests run as their worker
+# (ROBOFLOW_BATCH_WORKER): same arguments, spec-shaped result.json,
+# faults on request.
+add_executable(batch_test_worker test_worker.cc)
+target_link_libraries(batch_test_worker PRIVATE roboflow::lang roboflow::interpreter yaml-cpp
+  nlohmann_json::nlohmann_json roboflow_warnings)
+
+# The library's parts, in process.
+roboflow_add_test(batch_test
+  SOURCES job_test.cc record_test.cc report_test.cc process_test.cc output_test.cc compare_test.cc merge_test.cc
+  DEPS roboflow::batch roboflow::core nlohmann_json::nlohmann_json
+  TIMEOUT 120)
+
+# `roboflow batch`, `merge` and `compare` run as processes, with the test
+# worker, so exit codes, signals, kills and streams are the real ones.
+roboflow_add_test(batch_command_test
+  SOURCES batch_test.cc
+  DEPS roboflow::batch roboflow::core nlohmann_json::nlohmann_json
+  TIMEOUT 300)
+add_dependencies(batch_command_test roboflow batch_test_worker)
+target_compile_definitions(batch_command_test PRIVATE
+  ROBOFLOW_BIN="$<TARGET_FILE:roboflow>"
+  TEST_WORKER_BIN="$<TARGET_FILE:batch_test_worker>")

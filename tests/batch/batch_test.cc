@@ -1,0 +1,552 @@
+// `roboflow batch`, `merge` and `compare` end to end: the built binary
+// (ROBOFLOW_BIN) runs as a child process with the test worker
+// (TEST_WORKER_BIN) standing in for `roboflow run`.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <map>
+#include <set>
+#include <thread>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "csv.h"
+#include "fixture.h"
+#include "roboflow/batch/job.h"
+#include "roboflow/batch/record.h"
+#include "roboflow/batch/report.h"
+
+extern char** environ;
+
+namespace roboflow::batch {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::Lines;
+using ::testing::Not;
+using testing::ReadText;
+using testing::Scratch;
+
+using Environment = std::map<std::string, std::string>;
+
+struct Ran {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Starts `roboflow ARGS...` in `dir` with stdout/stderr to files there, the
+// test worker as its worker and `extra` added to the environment.
+pid_t Spawn(const Scratch& dir, const std::vector<std::string>& args, const Environment& extra) {
+  Environment environment;
+  for (char** entry = environ; *entry != nullptr; ++entry) {
+    const std::string text = *entry;
+    const size_t equals = text.find('=');
+    if (equals != std::string::npos && !text.starts_with("ROBOFLOW_TEST"))
+      environment[text.substr(0, equals)] = text.substr(equals + 1);
+  }
+  environment["ROBOFLOW_BATCH_WORKER"] = TEST_WORKER_BIN;
+  for (const auto& [key, value] : extra) environment[key] = value;
+  std::vector<std::string> env_strings;
+  for (const auto& [key, value] : environment) env_strings.push_back(key + "=" + value);
+  std::vector<char*> envp;
+  for (std::string& text : env_strings) envp.push_back(text.data());
+  envp.push_back(nullptr);
+  std::vector<std::string> argv_strings{ROBOFLOW_BIN};
+  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& text : argv_strings) argv.push_back(text.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.path().c_str());
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, (dir / "stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  posix_spawn_file_actions_addopen(&actions, 2, (dir / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  pid_t pid = 0;
+  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  EXPECT_EQ(error, 0) << "cannot spawn " << ROBOFLOW_BIN;
+  return pid;
+}
+
+Ran Finish(const Scratch& dir, pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  Ran ran;
+  ran.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  ran.out = ReadText(dir / "stdout.txt");
+  ran.err = ReadText(dir / "stderr.txt");
+  return ran;
+}
+
+Ran Roboflow(const Scratch& dir, const std::vector<std::string>& args, const Environment& extra = {}) {
+  return Finish(dir, Spawn(dir, args, extra));
+}
+
+// Workers sleep a little so that several run at once; milliseconds, so the
+// whole file stays fast.
+const Environment kQuick = {{"ROBOFLOW_TEST_WORKER_SLEEP_MS", "5"}};
+
+Environment With(Environment environment, const std::string& key, const std::string& value) {
+  environment[key] = value;
+  return environment;
+}
+
+std::vector<Record> Records(const std::filesystem::path& out) {
+  return ReadResults(out / "results.jsonl", false).records;
+}
+
+std::map<std::string, Record> ById(const std::filesystem::path& out) {
+  std::map<std::string, Record> by_id;
+  for (Record& record : Records(out)) {
+    const std::string id = record["job"];
+    EXPECT_TRUE(by_id.emplace(id, std::move(record)).second) << "job " << id << " recorded twice";
+  }
+  return by_id;
+}
+
+std::vector<Job> PlannedJobs(const std::filesystem::path& suite) {
+  const PlanResult planned = PlanSuite(suite);
+  EXPECT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
+  return planned.plan ? planned.plan->jobs : std::vector<Job>{};
+}
+
+bool Alive(pid_t pid) {
+  if (::kill(pid, 0) != 0) return false;
+  const std::string stat = ReadText("/proc/" + std::to_string(pid) + "/stat");
+  const size_t paren = stat.rfind(')');
+  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
+}
+
+void ExpectAllDead(const std::filesystem::path& pid_dir) {
+  ASSERT_TRUE(std::filesystem::is_directory(pid_dir));
+  int pids = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(pid_dir)) {
+    const pid_t pid = std::stoi(entry.path().filename().string());
+    ++pids;
+    for (int i = 0; i < 100 && Alive(pid); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    EXPECT_FALSE(Alive(pid)) << "worker process " << pid << " outlived its job";
+  }
+  EXPECT_GT(pids, 0);
+}
+
+std::vector<std::string> TemporaryFolders(const std::filesystem::path& out) {
+  std::vector<std::string> found;
+  for (const auto& entry : std::filesystem::directory_iterator(out / "jobs")) {
+    if (entry.path().filename().string().starts_with(".tmp-")) found.push_back(entry.path().string());
+  }
+  return found;
+}
+
+// Every planned job recorded exactly once, with a whole folder of its own.
+void ExpectCompleteOnce(const std::filesystem::path& out, const std::vector<Job>& jobs) {
+  const std::vector<Record> records = Records(out);
+  std::multiset<std::string> ids;
+  for (const Record& record : records) ids.insert(record["job"].get<std::string>());
+  EXPECT_EQ(records.size(), jobs.size());
+  for (const Job& job : jobs) {
+    EXPECT_EQ(ids.count(job.id), 1u) << job.id;
+    const Record folder = Record::parse(ReadText(out / "jobs" / job.id / "result.json"), nullptr, false);
+    EXPECT_EQ(folder.value("job", ""), job.id);
+  }
+  EXPECT_THAT(TemporaryFolders(out), ::testing::IsEmpty());
+}
+
+TEST(BatchCommandTest, RunsEveryJobAndWritesEveryOutput) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const Ran ran = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out", "--jobs", "2"}, kQuick);
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  ExpectCompleteOnce(dir / "out", jobs);
+  const std::map<std::string, Record> records = ById(dir / "out");
+
+  const Record& first = records.at(jobs[0].id);
+  EXPECT_EQ(first["suite"], "small");
+  EXPECT_EQ(first["program"], "programs/pick_block.flow.yaml");
+  EXPECT_EQ(first["scenario"], "scenarios/a.scenario.yaml");
+  EXPECT_EQ(first["seed"], 0);
+  EXPECT_EQ(first["sweep"], Record::object());
+  EXPECT_EQ(first["status"], "ok");
+  EXPECT_EQ(first["result"], "success");
+  EXPECT_EQ(first["goal"], "pass");
+  EXPECT_EQ(first["expected"], true);
+  EXPECT_EQ(first["edges"], Record({{"main/look.done", 1}, {"main/pick.success", 1}}));
+  EXPECT_EQ(first["trace"], "jobs/" + jobs[0].id + "/trace.jsonl");
+  EXPECT_EQ(first["worker"]["exit_code"], 0);
+  EXPECT_EQ(first["test_worker"], true);                      // the worker's own extra field survives
+  EXPECT_TRUE(records.at(jobs[4].id)["expected"].is_null());  // scenario c has no expectation
+  const Record& swept = records.at(jobs[6].id);
+  EXPECT_EQ(swept["sweep"], Record({{"similarity", 0.05}}));
+  EXPECT_EQ(swept["seed"], 5);
+
+  // What the worker was asked to do, and where.
+  const std::filesystem::path folder = dir / "out/jobs" / jobs[6].id;
+  const std::string log = ReadText(folder / "worker.log");
+  EXPECT_THAT(log, HasSubstr("test_worker: run " + jobs[6].program_path.string() + " " +
+                             jobs[6].scenario_path.string() + " --seed 5 --out "));
+  EXPECT_THAT(log, HasSubstr(" --similarity 0.05 --images\n"));
+  EXPECT_TRUE(std::filesystem::exists(folder / "trace.jsonl"));
+  EXPECT_TRUE(std::filesystem::exists(folder / "images/step_001.png"));
+  EXPECT_EQ(Record::parse(ReadText(folder / "result.json")), records.at(jobs[6].id));
+
+  EXPECT_THAT(ReadText(dir / "out/suite.yaml"), HasSubstr("batch:\n  suite_file: " + suite.string()));
+  EXPECT_EQ(testing::ParseCsv(ReadText(dir / "out/summary.csv")).size(), jobs.size() + 1);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/report.html"));
+
+  // Not a terminal: one line per finished job, then the summary.
+  const std::vector<std::string> lines = Lines(ran.err);
+  ASSERT_EQ(lines.size(), jobs.size() + 1) << ran.err;
+  for (size_t i = 0; i < jobs.size(); ++i)
+    EXPECT_THAT(lines[i], HasSubstr("[" + std::to_string(i + 1) + "/8] ")) << lines[i];
+  EXPECT_THAT(ran.err,
+              HasSubstr(" ok result=success goal=pass expected=true: programs/pick_block.flow.yaml on "
+                        "scenarios/a.scenario.yaml seed 5 similarity 0.05 ("));
+  EXPECT_EQ(lines.back(),
+            "batch small: 8 jobs, 8 ok, 0 failed (8 run now, 0 done before, 0 recovered); results "
+            "in out");
+  EXPECT_EQ(ran.out, "");
+}
+
+TEST(BatchCommandTest, RerunSkipsFinishedJobsAndRunsOnlyChangedOnes) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  ASSERT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"}, kQuick).exit_code, 0);
+  const std::string results = ReadText(dir / "out/results.jsonl");
+
+  Ran again = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"}, kQuick);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.err,
+            "batch small: 8 jobs, 8 ok, 0 failed (0 run now, 8 done before, 0 recovered); results in "
+            "out\n");
+  EXPECT_EQ(ReadText(dir / "out/results.jsonl"), results);
+
+  // A changed scenario file gives its jobs new ids: only they run again.
+  dir.Write("scenarios/b.scenario.yaml", testing::ScenarioText("b", true) + "# moved the bin\n");
+  again = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"}, kQuick);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.err,
+              HasSubstr("8 jobs, 8 ok, 0 failed (2 run now, 6 done before, 0 recovered); results in "
+                        "out; 2 records of jobs no longer in the suite ignored\n"));
+  EXPECT_EQ(Records(dir / "out").size(), 10u);
+  EXPECT_EQ(testing::ParseCsv(ReadText(dir / "out/summary.csv")).size(), 9u);
+}
+
+TEST(BatchCommandTest, CrashedWorkerIsRecordedAndTheOthersComplete) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const Ran ran = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out", "--jobs", "2"},
+                           With(kQuick, "ROBOFLOW_TEST_FAULT", "crash@b.scenario.yaml"));
+  EXPECT_EQ(ran.exit_code, 1) << ran.err;
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  ExpectCompleteOnce(dir / "out", jobs);
+  const std::map<std::string, Record> records = ById(dir / "out");
+  for (const Job& job : jobs) {
+    const Record& record = records.at(job.id);
+    if (job.scenario == "scenarios/b.scenario.yaml") {
+      EXPECT_EQ(record["status"], "crash");
+      EXPECT_EQ(record["worker"]["signal"], SIGABRT);
+      EXPECT_EQ(record["expected"], false);
+      const std::string error = record["error"];
+      EXPECT_THAT(error, HasSubstr("worker died from SIGABRT (Aborted); last lines of worker.log:\n"));
+      EXPECT_THAT(error, HasSubstr("test_worker: injected crash, aborting"));
+    } else {
+      EXPECT_EQ(record["status"], "ok") << job.scenario;
+    }
+  }
+  EXPECT_THAT(ran.err, HasSubstr("batch small: 8 jobs, 6 ok, 2 failed (8 run now"));
+  EXPECT_THAT(ran.err,
+              HasSubstr(" crash result=null goal=null expected=false: programs/pick_block.flow.yaml on "
+                        "scenarios/b.scenario.yaml seed 1"));
+}
+
+TEST(BatchCommandTest, WorkerExitingWithoutAResultIsAnError) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const Ran ran = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"},
+                           With(kQuick, "ROBOFLOW_TEST_FAULT", "exit@c.scenario.yaml#1"));
+  EXPECT_EQ(ran.exit_code, 1) << ran.err;
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  const Record record = ById(dir / "out").at(jobs[5].id);
+  EXPECT_EQ(record["status"], "error");
+  EXPECT_TRUE(record["expected"].is_null());
+  EXPECT_THAT(
+      record["error"].get<std::string>(),
+      HasSubstr("worker exited with code 4 without a usable result.json (no result.json); last lines of "
+                "worker.log:\n"));
+  EXPECT_THAT(record["error"].get<std::string>(), HasSubstr("test_worker: injected exit without a result"));
+}
+
+TEST(BatchCommandTest, JobOverItsTimeoutIsKilledWithEverythingItStarted) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  std::filesystem::create_directories(dir / "pids");
+  Environment environment = With(kQuick, "ROBOFLOW_TEST_FAULT", "hang@a.scenario.yaml#0");
+  environment["ROBOFLOW_TEST_WORKER_PID_DIR"] = (dir / "pids").string();
+  const Ran ran = Roboflow(
+      dir, {"batch", "suite.suite.yaml", "--out", "out", "--jobs", "2", "--timeout", "3"}, environment);
+  EXPECT_EQ(ran.exit_code, 1) << ran.err;
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  const std::map<std::string, Record> records = ById(dir / "out");
+  const Record& hung = records.at(jobs[0].id);
+  EXPECT_EQ(hung["status"], "timeout");
+  EXPECT_THAT(
+      hung["error"].get<std::string>(),
+      HasSubstr("wall-clock limit of 3 s (--timeout) exceeded: the batch killed the worker; last lines "
+                "of worker.log:\n"));
+  EXPECT_THAT(hung["error"].get<std::string>(), HasSubstr("test_worker: injected hang"));
+  EXPECT_GE(hung["wall_time"].get<double>(), 3.0);
+  for (size_t i = 1; i < jobs.size(); ++i) EXPECT_EQ(records.at(jobs[i].id)["status"], "ok");
+  ExpectAllDead(dir / "pids");  // the hung worker and the child it forked
+}
+
+TEST(BatchCommandTest, KilledCoordinatorLosesNoFinishedJobAndRecordsEachOnce) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  std::filesystem::create_directories(dir / "pids");
+  Environment environment = {{"ROBOFLOW_TEST_WORKER_SLEEP_MS", "40"},
+                             {"ROBOFLOW_TEST_WORKER_PID_DIR", (dir / "pids").string()}};
+  const std::vector<std::string> command = {"batch", "suite.suite.yaml", "--out", "out", "--jobs", "2"};
+
+  // First a kill once some jobs are recorded, so the batch is surely mid-way.
+  pid_t pid = Spawn(dir, command, environment);
+  for (int i = 0; i < 5000 && Lines(ReadText(dir / "out/results.jsonl")).size() < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ::kill(pid, SIGKILL);
+  Finish(dir, pid);
+  const size_t after_first_kill = Records(dir / "out").size();
+  EXPECT_GE(after_first_kill, 2u);
+  EXPECT_LT(after_first_kill, jobs.size());
+  ExpectAllDead(dir / "pids");  // workers die with their coordinator (PR_SET_PDEATHSIG)
+
+  // Then kills at assorted moments of later runs: startup, adoption, mid-job.
+  for (int delay_ms : {0, 5, 15, 30, 45, 60, 80}) {
+    pid = Spawn(dir, command, environment);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(pid, SIGKILL);
+    Finish(dir, pid);
+    std::set<std::string> ids;
+    for (const Record& record : Records(dir / "out"))
+      EXPECT_TRUE(ids.insert(record["job"].get<std::string>()).second) << "recorded twice after a kill";
+  }
+
+  const Ran last = Roboflow(dir, command, environment);
+  EXPECT_EQ(last.exit_code, 0) << last.err;
+  ExpectCompleteOnce(dir / "out", jobs);
+  EXPECT_THAT(last.err, HasSubstr("batch small: 8 jobs, 8 ok, 0 failed ("));
+}
+
+TEST(BatchCommandTest, TornLastLineIsRepairedAndItsJobRecoveredFromItsFolder) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  ASSERT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"}, kQuick).exit_code, 0);
+  // A kill in the middle of the last append.
+  const std::string text = ReadText(dir / "out/results.jsonl");
+  const size_t last_start = text.rfind('\n', text.size() - 2) + 1;
+  const size_t torn = (text.size() - last_start) / 2;
+  std::filesystem::resize_file(dir / "out/results.jsonl", last_start + torn);
+
+  const Ran ran = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"}, kQuick);
+  EXPECT_EQ(ran.exit_code, 0) << ran.err;
+  EXPECT_THAT(ran.err, HasSubstr("roboflow batch: warning: " + (dir / "out/results.jsonl").string() +
+                                 ": cut a torn last line of " + std::to_string(torn) +
+                                 " bytes (the previous run was killed while appending)\n"));
+  EXPECT_THAT(ran.err, HasSubstr("(0 run now, 7 done before, 1 recovered)"));
+  ExpectCompleteOnce(dir / "out", PlannedJobs(suite));
+  EXPECT_EQ(ReadText(dir / "out/results.jsonl").size(), text.size());
+}
+
+// The record without what legitimately differs between two runs.
+Record Verdict(Record record) {
+  for (const char* key : {"wall_time", "worker", "test_worker"}) record.erase(key);
+  return record;
+}
+
+TEST(BatchCommandTest, ShardsMergedEqualOneFullRun) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const Environment environment = With(kQuick, "ROBOFLOW_TEST_WORKER_GOAL_FAIL", "c.scenario.yaml#1");
+  ASSERT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "full"}, environment).exit_code, 0);
+  for (int k = 1; k <= 3; ++k) {
+    const std::string shard = std::to_string(k) + "/3";
+    const Ran ran = Roboflow(
+        dir, {"batch", "suite.suite.yaml", "--out", "s" + std::to_string(k), "--shard", shard}, environment);
+    EXPECT_EQ(ran.exit_code, 0) << ran.err;
+    EXPECT_EQ(Records(dir / ("s" + std::to_string(k))).size(), k == 3 ? 2u : 3u);
+  }
+  const Ran merged = Roboflow(dir, {"merge", "s1", "s2", "s3", "-o", "merged"});
+  EXPECT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(merged.err,
+            "merge: 8 jobs, 8 recorded, 0 missing, 0 duplicate records dropped; results in merged\n");
+
+  const std::map<std::string, Record> full = ById(dir / "full");
+  const std::map<std::string, Record> combined = ById(dir / "merged");
+  ASSERT_EQ(combined.size(), full.size());
+  for (const auto& [id, record] : full) {
+    ASSERT_TRUE(combined.contains(id)) << id;
+    EXPECT_EQ(Verdict(combined.at(id)), Verdict(record)) << id;
+    EXPECT_TRUE(std::filesystem::exists(dir / "merged/jobs" / id / "trace.jsonl"));
+  }
+  // summary.csv agrees but for the measured wall time.
+  auto rows = [](const std::filesystem::path& file) {
+    auto table = testing::ParseCsv(ReadText(file));
+    for (auto& row : table) row.erase(row.begin() + 11);
+    return table;
+  };
+  EXPECT_EQ(rows(dir / "merged/summary.csv"), rows(dir / "full/summary.csv"));
+
+  const Ran partial = Roboflow(dir, {"merge", "s1", "s2", "-o", "partial"});
+  EXPECT_EQ(partial.exit_code, 1);
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  EXPECT_EQ(partial.err,
+            "missing: " + jobs[2].id +
+                " programs/pick_block.flow.yaml on scenarios/b.scenario.yaml "
+                "seed 0\nmissing: " +
+                jobs[5].id +
+                " programs/pick_block.flow.yaml on "
+                "scenarios/c.scenario.yaml seed 1\nmerge: 8 jobs, 6 recorded, 2 missing, 0 duplicate "
+                "records dropped; results in partial\n");
+}
+
+TEST(BatchCommandTest, CompareFindsARegressionAndExitsOne) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  ASSERT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "baseline"}, kQuick).exit_code, 0);
+  const Ran worse = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "new"},
+                             With(kQuick, "ROBOFLOW_TEST_WORKER_GOAL_FAIL", "b.scenario.yaml"));
+  EXPECT_EQ(worse.exit_code, 1);
+
+  const Ran compared = Roboflow(dir, {"compare", "baseline", "new"});
+  EXPECT_EQ(compared.exit_code, 1) << compared.err;
+  EXPECT_THAT(compared.out,
+              HasSubstr("REGRESSED  programs/pick_block.flow.yaml  scenarios/b.scenario.yaml  seed 0\n"
+                        "           goal pass -> fail\n           expected true -> false\n"
+                        "           result success -> failure\n"
+                        "           edges no longer taken: main/pick.success\n"
+                        "           edges newly taken: main/pick.failure\n"));
+  EXPECT_THAT(compared.out,
+              HasSubstr("8 jobs: 2 regressed, 0 improved, 0 changed, 6 unchanged, 0 added, 0 removed\n"));
+  EXPECT_EQ(compared.err, "compare: 2 regressed, 0 improved, 0 changed, 6 unchanged, 0 added, 0 removed\n");
+
+  const Ran json = Roboflow(dir, {"compare", "baseline", "new", "--json"});
+  EXPECT_EQ(json.exit_code, 1);
+  const Record parsed = Record::parse(json.out, nullptr, false);
+  ASSERT_FALSE(parsed.is_discarded()) << json.out;
+  EXPECT_EQ(parsed["summary"]["regressed"], 2);
+
+  // The other way round the same jobs improved; a folder against itself is clean.
+  EXPECT_EQ(Roboflow(dir, {"compare", "new", "baseline"}).exit_code, 0);
+  EXPECT_EQ(Roboflow(dir, {"compare", "baseline", "baseline"}).exit_code, 0);
+}
+
+TEST(BatchCommandTest, CompareMatchesJobsAcrossFileEdits) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  ASSERT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "baseline"}, kQuick).exit_code, 0);
+  const std::vector<Job> before = PlannedJobs(suite);
+  dir.Write("programs/pick_block.flow.yaml", std::string(testing::kProgram) + "# reworded nothing\n");
+  const std::vector<Job> after = PlannedJobs(suite);
+  for (size_t i = 0; i < before.size(); ++i) ASSERT_NE(before[i].id, after[i].id);
+  ASSERT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "new"}, kQuick).exit_code, 0);
+  const Ran compared = Roboflow(dir, {"compare", "baseline", "new"});
+  EXPECT_EQ(compared.exit_code, 0) << compared.err;
+  EXPECT_EQ(compared.out, "8 jobs: 0 regressed, 0 improved, 0 changed, 8 unchanged, 0 added, 0 removed\n");
+}
+
+TEST(BatchCommandTest, SummaryCsvQuotesErrorTexts) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  const std::string error = "gripper slipped, \"twice\"\nthen gave up";
+  ASSERT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"},
+                     With(kQuick, "ROBOFLOW_TEST_WORKER_ERROR_TEXT", error))
+                .exit_code,
+            0);
+  const auto rows = testing::ParseCsv(ReadText(dir / "out/summary.csv"));
+  ASSERT_EQ(rows.size(), 9u);
+  for (size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 14u);
+    EXPECT_EQ(rows[i][13], error);
+    EXPECT_EQ(rows[i][5], "ok");
+  }
+}
+
+TEST(BatchCommandTest, ReportIsOneSelfContainedFile) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const Ran ran = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"},
+                           With(kQuick, "ROBOFLOW_TEST_WORKER_GOAL_FAIL", "b.scenario.yaml#1"));
+  EXPECT_EQ(ran.exit_code, 1) << ran.err;
+  std::set<std::string> top;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "out"))
+    top.insert(entry.path().filename());
+  EXPECT_EQ(top, (std::set<std::string>{".lock", "jobs", "report.html", "results.jsonl", "suite.yaml",
+                                        "summary.csv"}));
+  const std::string html = ReadText(dir / "out/report.html");
+  EXPECT_THAT(testing::ExternalReferences(html), ::testing::IsEmpty());
+  EXPECT_THAT(html, HasSubstr("<svg"));
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  EXPECT_THAT(html, HasSubstr("<section class=\"job\" id=\"fail-" + jobs[3].id + "\">"));
+  // Its trace images, embedded; the passing jobs' are not.
+  const std::string png = ReadText(dir / "out/jobs" / jobs[3].id / "images/step_001.png");
+  EXPECT_THAT(html, HasSubstr("data:image/png;base64," + Base64(png)));
+  EXPECT_EQ(std::count(html.begin(), html.end(), '\n') > 0, true);
+  size_t images = 0;
+  for (size_t at = html.find("data:image/png"); at != std::string::npos;
+       at = html.find("data:image/png", at + 1))
+    ++images;
+  EXPECT_EQ(images, 2u);  // look and pick of the one failed job
+}
+
+TEST(BatchCommandTest, BadInputsGiveTheirExitCodesAndMessages) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  dir.Write("bad.suite.yaml",
+            "roboflow_suite: 1\nname: bad\nentries:\n  - program: programs/pick_block.flow.yaml\n"
+            "    scenarios: [scenarios/none*.scenario.yaml]\n");
+  Ran ran = Roboflow(dir, {"batch", "bad.suite.yaml", "--out", "out"});
+  EXPECT_EQ(ran.exit_code, 3);
+  EXPECT_THAT(ran.err,
+              HasSubstr("bad.suite.yaml:5:17: error[suite]: scenario pattern 'scenarios/none*.scenario.yaml' "
+                        "matches no file"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+
+  ran = Roboflow(dir, {"batch", "suite.suite.yaml", "--shard", "4/3"});
+  EXPECT_EQ(ran.exit_code, 2);
+  EXPECT_EQ(ran.err, "roboflow batch: --shard 4/3: need 1 <= K <= N <= 100000\n");
+  EXPECT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--jobs", "0"}).exit_code, 2);
+  EXPECT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--timeout", "-1"}).exit_code, 2);
+
+  ran = Roboflow(dir, {"compare", "nowhere", "nowhere"});
+  EXPECT_EQ(ran.exit_code, 3);
+  EXPECT_EQ(ran.err, "roboflow compare: nowhere: not a folder\n");
+  ran = Roboflow(dir, {"merge", "nowhere", "-o", "m"});
+  EXPECT_EQ(ran.exit_code, 3);
+}
+
+TEST(BatchCommandTest, AFolderInUseByAnotherBatchIsRefused) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  std::filesystem::create_directories(dir / "out");
+  const int fd = ::open((dir / "out/.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_EQ(::flock(fd, LOCK_EX), 0);
+  const Ran ran = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"}, kQuick);
+  ::close(fd);
+  EXPECT_EQ(ran.exit_code, 2);
+  EXPECT_EQ(ran.err, "roboflow batch: out is in use by another roboflow batch (its .lock is held)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/results.jsonl"));
+}
+
+}  // namespace
+}  // namespace roboflow::batch

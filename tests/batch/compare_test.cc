@@ -1,0 +1,154 @@
+#include "roboflow/batch/compare.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "batch_dirs.h"
+
+namespace roboflow::batch {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using testing::Scratch;
+
+// The same suite after its files changed: every job has a new id.
+Manifest Renumbered(Manifest manifest) {
+  for (Job& job : manifest.plan.jobs) job.id = "new" + job.id.substr(3);
+  return manifest;
+}
+
+class CompareTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    baseline_manifest_ = testing::SuiteManifest(dir_);
+    current_manifest_ = Renumbered(baseline_manifest_);
+    const std::vector<Job>& before = baseline_manifest_.plan.jobs;
+    const std::vector<Job>& after = current_manifest_.plan.jobs;
+    for (int i = 0; i < 7; ++i) baseline_.push_back(testing::OkRecord(before[static_cast<size_t>(i)]));
+    baseline_[4]["goal"] = "fail";
+    baseline_[4]["expected"] = false;
+    for (int i : {0, 1, 2, 3, 4, 5, 7}) current_.push_back(testing::OkRecord(after[static_cast<size_t>(i)]));
+    // 1: the goal now fails against its expectation.
+    current_[1]["result"] = "failure";
+    current_[1]["goal"] = "fail";
+    current_[1]["expected"] = false;
+    // 2: the worker crashed.
+    current_[2]["status"] = "crash";
+    current_[2]["result"] = nullptr;
+    current_[2]["goal"] = nullptr;
+    current_[2]["expected"] = false;
+    // 3: same verdict by another path.
+    current_[3]["edges"] = Record{{"main/look.done", 2}, {"main/pick.not_found", 1}};
+    // 4: fixed.
+    current_[4]["expected"] = true;
+    // 5: unchanged. Job 6 only in the baseline, 7 only in the new folder.
+  }
+
+  std::optional<Comparison> Compare() {
+    testing::WriteBatchDir(dir_ / "baseline", baseline_manifest_, baseline_);
+    testing::WriteBatchDir(dir_ / "new", current_manifest_, current_);
+    std::string error;
+    std::optional<Comparison> comparison = CompareBatches(dir_ / "baseline", dir_ / "new", error);
+    EXPECT_TRUE(comparison) << error;
+    return comparison;
+  }
+
+  Scratch dir_;
+  Manifest baseline_manifest_;
+  Manifest current_manifest_;
+  std::vector<Record> baseline_;
+  std::vector<Record> current_;
+};
+
+TEST_F(CompareTest, MatchesJobsByWhatTheyRanNotById) {
+  const std::optional<Comparison> comparison = Compare();
+  ASSERT_TRUE(comparison);
+  ASSERT_EQ(comparison->jobs.size(), 8u);
+  EXPECT_EQ(comparison->jobs[0].change, Change::kUnchanged);
+  EXPECT_EQ(comparison->jobs[0].baseline->at("job"), baseline_manifest_.plan.jobs[0].id);
+  EXPECT_EQ(comparison->jobs[0].current->at("job"), current_manifest_.plan.jobs[0].id);
+  EXPECT_EQ(comparison->unchanged, 2);
+}
+
+TEST_F(CompareTest, FindsEachKindOfRegression) {
+  const std::optional<Comparison> comparison = Compare();
+  ASSERT_TRUE(comparison);
+  EXPECT_EQ(comparison->regressed, 2);
+  const JobComparison& goal = comparison->jobs[1];
+  EXPECT_EQ(goal.change, Change::kRegressed);
+  EXPECT_THAT(goal.regressions, ElementsAre("goal pass -> fail", "expected true -> false"));
+  EXPECT_THAT(goal.other_changes, ElementsAre("result success -> failure"));
+  const JobComparison& crash = comparison->jobs[2];
+  EXPECT_EQ(crash.change, Change::kRegressed);
+  EXPECT_THAT(crash.regressions, ElementsAre("status ok -> crash", "expected true -> false"));
+  EXPECT_THAT(crash.other_changes, ElementsAre("goal pass -> null", "result success -> null"));
+}
+
+TEST_F(CompareTest, ReportsEdgeCoverageImprovementsAndMembership) {
+  const std::optional<Comparison> comparison = Compare();
+  ASSERT_TRUE(comparison);
+  const JobComparison& edges = comparison->jobs[3];
+  EXPECT_EQ(edges.change, Change::kChanged);
+  EXPECT_THAT(edges.edges_lost, ElementsAre("main/pick.success"));
+  EXPECT_THAT(edges.edges_gained, ElementsAre("main/pick.not_found"));
+  EXPECT_EQ(edges.edges.at("main/look.done").baseline, 1);
+  EXPECT_EQ(edges.edges.at("main/look.done").current, 2);
+  EXPECT_EQ(comparison->jobs[4].change, Change::kImproved);
+  EXPECT_THAT(comparison->jobs[4].improvements, ElementsAre("goal fail -> pass", "expected false -> true"));
+  EXPECT_EQ(comparison->jobs[6].change, Change::kRemoved);
+  EXPECT_EQ(comparison->jobs[7].change, Change::kAdded);
+  EXPECT_EQ(comparison->jobs[7].scenario, "scenarios/a.scenario.yaml");
+  EXPECT_EQ(comparison->jobs[7].sweep, Record({{"similarity", 0.1}}));
+}
+
+TEST_F(CompareTest, TableListsChangedJobsWithReasons) {
+  const std::optional<Comparison> comparison = Compare();
+  ASSERT_TRUE(comparison);
+  const std::string table = ComparisonTable(*comparison, false);
+  EXPECT_THAT(table, HasSubstr("REGRESSED  programs/pick_block.flow.yaml  scenarios/a.scenario.yaml  seed 1\n"
+                               "           goal pass -> fail\n           expected true -> false\n"
+                               "           result success -> failure\n"));
+  EXPECT_THAT(table, HasSubstr("CHANGED    programs/pick_block.flow.yaml  scenarios/b.scenario.yaml  seed 1\n"
+                               "           edges no longer taken: main/pick.success\n"
+                               "           edges newly taken: main/pick.not_found\n"
+                               "           edge counts: main/look.done 1 -> 2\n"));
+  EXPECT_THAT(table, HasSubstr("ADDED      programs/pick_block.flow.yaml  scenarios/a.scenario.yaml  seed 5 "
+                               "similarity 0.1\n           only in the new folder\n"));
+  EXPECT_THAT(table, ::testing::Not(HasSubstr("UNCHANGED")));
+  EXPECT_THAT(table,
+              HasSubstr("8 jobs: 2 regressed, 1 improved, 1 changed, 2 unchanged, 1 added, 1 removed\n"));
+  EXPECT_THAT(ComparisonTable(*comparison, true), HasSubstr("UNCHANGED  "));
+}
+
+TEST_F(CompareTest, JsonHasSummaryAndPerJobDetails) {
+  const std::optional<Comparison> comparison = Compare();
+  ASSERT_TRUE(comparison);
+  const nlohmann::ordered_json json = ComparisonJson(*comparison);
+  EXPECT_EQ(json["summary"]["regressed"], 2);
+  EXPECT_EQ(json["jobs"].size(), 8u);
+  EXPECT_EQ(json["jobs"][2]["change"], "regressed");
+  EXPECT_EQ(json["jobs"][2]["baseline"]["status"], "ok");
+  EXPECT_EQ(json["jobs"][2]["new"]["status"], "crash");
+  EXPECT_EQ(json["jobs"][3]["edges"]["main/look.done"], nlohmann::ordered_json({1, 2}));
+  EXPECT_TRUE(json["jobs"][6]["new"].is_null());
+}
+
+TEST_F(CompareTest, AFolderAgainstItselfHasNoChange) {
+  testing::WriteBatchDir(dir_ / "baseline", baseline_manifest_, baseline_);
+  std::string error;
+  const std::optional<Comparison> comparison = CompareBatches(dir_ / "baseline", dir_ / "baseline", error);
+  ASSERT_TRUE(comparison) << error;
+  EXPECT_EQ(comparison->unchanged, 7);
+  EXPECT_EQ(comparison->regressed + comparison->changed + comparison->added + comparison->removed, 0);
+}
+
+TEST(CompareErrorTest, NamesTheFolderThatIsNotABatchOutput) {
+  Scratch dir;
+  std::string error;
+  EXPECT_FALSE(CompareBatches(dir / "nope", dir.path(), error));
+  EXPECT_EQ(error, (dir / "nope").string() + ": not a folder");
+}
+
+}  // namespace
+}  // namespace roboflow::batch

@@ -1,0 +1,161 @@
+#pragma once
+
+// Shared by the batch tests: a scratch folder per test and a small suite of
+// valid programs and scenarios to expand and run.
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace roboflow::batch::testing {
+
+inline std::string ReadText(const std::filesystem::path& file) {
+  std::ifstream stream(file, std::ios::binary);
+  std::ostringstream text;
+  text << stream.rdbuf();
+  return text.str();
+}
+
+inline std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream stream(text);
+  std::string line;
+  while (std::getline(stream, line)) lines.push_back(line);
+  return lines;
+}
+
+// A fresh folder for the running test, removed when it ends.
+class Scratch {
+ public:
+  Scratch() {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ =
+        std::filesystem::temp_directory_path() / ("roboflow_batch_" + std::string(test->test_suite_name()) +
+                                                  "_" + test->name() + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~Scratch() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& relative) const { return path_ / relative; }
+
+  std::filesystem::path Write(const std::string& relative, const std::string& text) const {
+    const std::filesystem::path file = path_ / relative;
+    std::filesystem::create_directories(file.parent_path());
+    std::ofstream(file, std::ios::binary) << text;
+    return file;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline std::string ActionText(const std::string& name) {
+  return "roboflow_action: 1\nname: " + name +
+         "\narm: right\nlandmarks:\n  block: {dims: [0.05, 0.05, 0.05]}\nsteps:\n"
+         "  - {frame: block, position: [0, 0, 0.1], orientation: [1, 0, 0, 0], gripper: open}\n"
+         "  - {frame: block, position: [0, 0, 0.0], orientation: [1, 0, 0, 0], gripper: closed}\n";
+}
+
+// look -> pick -> (success: done | otherwise: stuck); its first outputs
+// reach `done`, its last ones `stuck`.
+inline constexpr const char* kProgram = R"(roboflow: 1
+name: pick_block
+main: main
+imports: [helpers.flow.yaml]
+graphs:
+  main:
+    start: look
+    nodes:
+      look:
+        look_at: {pan: 0.0, tilt: 0.9}
+        next: pick
+      pick:
+        manipulate: {action: pick_block}
+        outputs: {success: done, not_found: stuck, unreachable: stuck, failure: stuck}
+      done: success
+      stuck: failure
+)";
+
+inline constexpr const char* kHelpers = R"(roboflow: 1
+name: helpers
+main: glance
+graphs:
+  glance:
+    start: look
+    nodes:
+      look:
+        look_at: {pan: 0.3, tilt: 0.5}
+        next: done
+      done: success
+)";
+
+inline std::string ScenarioText(const std::string& name, bool expect) {
+  std::string text = "roboflow_scenario: 1\nname: " + name +
+                     "\nseed: 0\nrobot:\n  base: [0.0, 0.0, 0.0]\n  torso: 0.2\n  arms: untucked\n"
+                     "  head: [0.0, 0.75]\nworld:\n  furniture:\n"
+                     "    - {type: table, name: table_1, pos: [0.85, 0.0], size: [0.6, 1.2, 0.74]}\n"
+                     "  objects:\n"
+                     "    - {type: block, name: b1, surface: table_1, at: [-0.12, 0.10], size: [0.05, 0.05, "
+                     "0.05], color: red}\n"
+                     "    - {type: box, name: bin, surface: table_1, at: [0.02, -0.32], size: [0.22, 0.30, "
+                     "0.12], color: blue}\n"
+                     "locations:\n  table_1: [0.0, 0.0, 0.0]\ngoal:\n  - {inside: [b1, bin]}\n";
+  if (expect) text += "expect: {program: success, goal: pass}\n";
+  return text;
+}
+
+// suite.suite.yaml with two entries: pick_block on scenarios/*.scenario.yaml
+// (a, b, c) x seeds 0..1, then pick_block on a with a two-value sweep: 8 jobs.
+inline std::filesystem::path WriteSuite(const Scratch& dir) {
+  dir.Write("programs/pick_block.flow.yaml", kProgram);
+  dir.Write("programs/helpers.flow.yaml", kHelpers);
+  dir.Write("programs/actions/pick_block.action.yaml", ActionText("pick_block"));
+  dir.Write("scenarios/a.scenario.yaml", ScenarioText("a", true));
+  dir.Write("scenarios/b.scenario.yaml", ScenarioText("b", true));
+  dir.Write("scenarios/c.scenario.yaml", ScenarioText("c", false));
+  return dir.Write("suite.suite.yaml", R"(roboflow_suite: 1
+name: small
+entries:
+  - program: programs/pick_block.flow.yaml
+    scenarios: [scenarios/*.scenario.yaml]
+    seeds: 2
+  - program: programs/pick_block.flow.yaml
+    scenarios: [scenarios/a.scenario.yaml]
+    seeds: [5]
+    sweep: {similarity: [0.05, 0.1]}
+)");
+}
+
+inline constexpr int kSuiteJobs = 8;
+
+// Every reference a browser would follow out of the page.
+inline std::vector<std::string> ExternalReferences(const std::string& html) {
+  std::vector<std::string> found;
+  const std::regex attribute(R"((?:src|href|xlink:href|action|poster|data)\s*=\s*["']([^"']*)["'])",
+                             std::regex::icase);
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), attribute); it != std::sregex_iterator();
+       ++it) {
+    const std::string target = (*it)[1];
+    if (!target.starts_with("#") && !target.starts_with("data:")) found.push_back(it->str());
+  }
+  for (const char* pattern :
+       {"<link", "<script", "@import", "url(", "<iframe", "<object", "<embed", "<!DOCTYPE svg"})
+    if (html.find(pattern) != std::string::npos) found.push_back(pattern);
+  return found;
+}
+
+}  // namespace roboflow::batch::testing

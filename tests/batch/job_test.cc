@@ -1,0 +1,225 @@
+#include "roboflow/batch/job.h"
+
+#include <set>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "fixture.h"
+
+namespace roboflow::batch {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::Scratch;
+
+TEST(Fnv1a64Test, MatchesPublishedVectors) {
+  // From the FNV reference test suite (isthe.com/chongo/tech/comp/fnv).
+  EXPECT_EQ(Fnv1a64(""), 0xcbf29ce484222325ull);
+  EXPECT_EQ(Fnv1a64("a"), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(Fnv1a64("foobar"), 0x85944171f73967e8ull);
+}
+
+JobIdInput SampleInput() {
+  JobIdInput input;
+  input.program = "blocks/blocks.flow.yaml";
+  input.scenario = "blocks/three.scenario.yaml";
+  input.seed = 1;
+  input.similarity = 0.075;
+  input.files = {{"blocks/blocks.flow.yaml", "roboflow: 1\n"}, {"blocks/three.scenario.yaml", "x: 1\n"}};
+  return input;
+}
+
+TEST(JobIdTest, IsTwelveHexDigitsAndStable) {
+  const std::string id = JobId(SampleInput());
+  EXPECT_EQ(id.size(), 12u);
+  EXPECT_EQ(id.find_first_not_of("0123456789abcdef"), std::string::npos);
+  EXPECT_EQ(JobId(SampleInput()), id);
+  // Pinned: a change of the hashed byte string would re-run every finished
+  // job of every batch folder, so it must be deliberate (docs/batch.md).
+  EXPECT_EQ(id, "04eb2bbd65c4");
+}
+
+TEST(JobIdTest, ChangesWithEveryInput) {
+  const std::string base = JobId(SampleInput());
+  std::set<std::string> ids{base};
+  auto vary = [&](auto change) {
+    JobIdInput input = SampleInput();
+    change(input);
+    const std::string id = JobId(input);
+    EXPECT_NE(id, base);
+    EXPECT_TRUE(ids.insert(id).second) << id;
+  };
+  vary([](JobIdInput& in) { in.program = "blocks/other.flow.yaml"; });
+  vary([](JobIdInput& in) { in.scenario = "blocks/two.scenario.yaml"; });
+  vary([](JobIdInput& in) { in.seed = 2; });
+  vary([](JobIdInput& in) { in.similarity = 0.05; });
+  vary([](JobIdInput& in) { in.similarity.reset(); });
+  vary([](JobIdInput& in) { in.files[0].contents += "# comment\n"; });
+  vary([](JobIdInput& in) { in.files[1].name = "blocks/renamed.scenario.yaml"; });
+  vary([](JobIdInput& in) { in.files.push_back({"blocks/actions/a.action.yaml", ""}); });
+}
+
+TEST(JobIdTest, FieldsAreLengthPrefixed) {
+  JobIdInput a = SampleInput();
+  JobIdInput b = SampleInput();
+  a.files = {{"ab", "c"}};
+  b.files = {{"a", "bc"}};
+  EXPECT_NE(JobId(a), JobId(b));
+}
+
+TEST(FormatNumberTest, IsShortestRoundTrip) {
+  EXPECT_EQ(FormatNumber(0.075), "0.075");
+  EXPECT_EQ(FormatNumber(0.1), "0.1");
+  EXPECT_EQ(FormatNumber(2.0), "2");
+  EXPECT_EQ(std::stod(FormatNumber(1.0 / 3.0)), 1.0 / 3.0);
+}
+
+TEST(PlanSuiteTest, ExpandsEntriesScenariosSeedsAndSweepInOrder) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const PlanResult result = PlanSuite(suite);
+  ASSERT_TRUE(result.plan) << result.diagnostics.FormatAll();
+  const Plan& plan = *result.plan;
+  EXPECT_EQ(plan.suite, "small");
+  EXPECT_EQ(plan.suite_file, std::filesystem::absolute(suite).lexically_normal());
+  ASSERT_EQ(plan.jobs.size(), static_cast<size_t>(testing::kSuiteJobs));
+  const std::vector<std::tuple<std::string, std::uint64_t, std::optional<double>, int>> expected = {
+      {"scenarios/a.scenario.yaml", 0, std::nullopt, 0}, {"scenarios/a.scenario.yaml", 1, std::nullopt, 0},
+      {"scenarios/b.scenario.yaml", 0, std::nullopt, 0}, {"scenarios/b.scenario.yaml", 1, std::nullopt, 0},
+      {"scenarios/c.scenario.yaml", 0, std::nullopt, 0}, {"scenarios/c.scenario.yaml", 1, std::nullopt, 0},
+      {"scenarios/a.scenario.yaml", 5, 0.05, 1},         {"scenarios/a.scenario.yaml", 5, 0.1, 1}};
+  std::set<std::string> ids;
+  for (size_t i = 0; i < plan.jobs.size(); ++i) {
+    const Job& job = plan.jobs[i];
+    EXPECT_EQ(job.index, static_cast<int>(i));
+    EXPECT_EQ(job.program, "programs/pick_block.flow.yaml");
+    EXPECT_EQ(job.scenario, std::get<0>(expected[i]));
+    EXPECT_EQ(job.seed, std::get<1>(expected[i]));
+    EXPECT_EQ(job.similarity, std::get<2>(expected[i]));
+    EXPECT_EQ(job.entry, std::get<3>(expected[i]));
+    EXPECT_EQ(job.program_path, (dir.path() / job.program).lexically_normal());
+    EXPECT_EQ(job.has_expectation, job.scenario != "scenarios/c.scenario.yaml");
+    EXPECT_TRUE(ids.insert(job.id).second) << "duplicate id " << job.id;
+  }
+  ASSERT_EQ(plan.entries.size(), 2u);
+  EXPECT_EQ(plan.entries[0].scenarios,
+            (std::vector<std::string>{"scenarios/a.scenario.yaml", "scenarios/b.scenario.yaml",
+                                      "scenarios/c.scenario.yaml"}));
+  EXPECT_EQ(plan.entries[1].similarity, (std::vector<double>{0.05, 0.1}));
+}
+
+std::vector<std::string> Ids(const std::filesystem::path& suite) {
+  const PlanResult result = PlanSuite(suite);
+  EXPECT_TRUE(result.plan) << result.diagnostics.FormatAll();
+  std::vector<std::string> ids;
+  if (result.plan) {
+    for (const Job& job : result.plan->jobs) ids.push_back(job.id);
+  }
+  return ids;
+}
+
+TEST(PlanSuiteTest, SameFilesGiveSameIds) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const std::vector<std::string> first = Ids(suite);
+  EXPECT_EQ(Ids(suite), first);
+  // Rewriting a file with the same bytes changes nothing either.
+  dir.Write("scenarios/b.scenario.yaml", testing::ScenarioText("b", true));
+  EXPECT_EQ(Ids(suite), first);
+}
+
+TEST(PlanSuiteTest, ChangedScenarioChangesOnlyItsJobs) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const std::vector<std::string> before = Ids(suite);
+  dir.Write("scenarios/b.scenario.yaml", testing::ScenarioText("b", true) + "# tuned\n");
+  const std::vector<std::string> after = Ids(suite);
+  ASSERT_EQ(after.size(), before.size());
+  for (size_t i = 0; i < before.size(); ++i) {
+    const bool is_b = i == 2 || i == 3;
+    EXPECT_EQ(before[i] != after[i], is_b) << "job " << i;
+  }
+}
+
+TEST(PlanSuiteTest, ChangedActionFileOrImportChangesEveryJobOfTheProgram) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const std::vector<std::string> before = Ids(suite);
+  dir.Write("programs/actions/pick_block.action.yaml", testing::ActionText("pick_block") + "# retaught\n");
+  const std::vector<std::string> after_action = Ids(suite);
+  dir.Write("programs/helpers.flow.yaml", std::string(testing::kHelpers) + "# edited\n");
+  const std::vector<std::string> after_import = Ids(suite);
+  for (size_t i = 0; i < before.size(); ++i) {
+    EXPECT_NE(before[i], after_action[i]);
+    EXPECT_NE(after_action[i], after_import[i]);
+  }
+}
+
+TEST(PlanSuiteTest, InvalidProgramIsReportedWithItsLocation) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  dir.Write("programs/pick_block.flow.yaml", "roboflow: 1\nname: pick_block\nmain: nowhere\ngraphs: {}\n");
+  const PlanResult result = PlanSuite(suite);
+  EXPECT_FALSE(result.plan);
+  const std::string text = result.diagnostics.FormatAll();
+  EXPECT_THAT(text,
+              HasSubstr(suite.string() + ":4:5: error[suite]: program 'programs/pick_block.flow.yaml' is "
+                                         "not valid:"));
+  EXPECT_THAT(text, HasSubstr((dir / "programs/pick_block.flow.yaml").string() + ":"));
+}
+
+TEST(PlanSuiteTest, InvalidSuiteGivesTheSuiteLoadersDiagnostics) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  const auto suite =
+      dir.Write("bad.suite.yaml",
+                "roboflow_suite: 1\nname: bad\nentries:\n  - program: programs/pick_block.flow.yaml\n"
+                "    scenarios: [scenarios/none*.scenario.yaml]\n");
+  const PlanResult result = PlanSuite(suite);
+  EXPECT_FALSE(result.plan);
+  EXPECT_THAT(
+      result.diagnostics.FormatAll(),
+      HasSubstr(suite.string() + ":5:17: error[suite]: scenario pattern 'scenarios/none*.scenario.yaml' "
+                                 "matches no file"));
+}
+
+TEST(ShardTest, ParsesKOfN) {
+  std::string error;
+  const std::optional<Shard> shard = ParseShard("2/3", error);
+  ASSERT_TRUE(shard) << error;
+  EXPECT_EQ(shard->index, 2);
+  EXPECT_EQ(shard->count, 3);
+}
+
+TEST(ShardTest, RejectsMalformedShards) {
+  for (const char* text : {"", "3", "0/3", "4/3", "1/0", "a/b", "1/3x", "-1/3", "1/100001"}) {
+    std::string error;
+    EXPECT_FALSE(ParseShard(text, error)) << text;
+    EXPECT_THAT(error, HasSubstr("--shard")) << text;
+  }
+  std::string error;
+  ParseShard("4/3", error);
+  EXPECT_EQ(error, "--shard 4/3: need 1 <= K <= N <= 100000");
+  ParseShard("x", error);
+  EXPECT_EQ(error, "--shard must be K/N (e.g. 2/3), not 'x'");
+}
+
+TEST(ShardTest, SharesPartitionTheJobs) {
+  std::vector<Job> jobs(10);
+  for (int i = 0; i < 10; ++i) {
+    jobs[static_cast<size_t>(i)].index = i;
+    jobs[static_cast<size_t>(i)].id = std::to_string(i);
+  }
+  std::multiset<std::string> seen;
+  for (int k = 1; k <= 3; ++k) {
+    const std::vector<Job> share = JobsOfShard(jobs, {k, 3});
+    EXPECT_EQ(share.size(), k == 1 ? 4u : 3u);
+    for (const Job& job : share) seen.insert(job.id);
+  }
+  EXPECT_EQ(seen.size(), 10u);
+  for (const Job& job : jobs) EXPECT_EQ(seen.count(job.id), 1u);
+}
+
+}  // namespace
+}  // namespace roboflow::batch
