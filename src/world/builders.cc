@@ -268,6 +268,23 @@ void BuildMesh(Element& body, const TriangleMesh& mesh, const std::string& rgba,
   }
 }
 
+// A free marker (placed on a surface, not attached): a thin white card with
+// the fiducial on top; the drawn marker geom carries the object's name.
+void BuildMarkerCard(Element& body, const scenario::MarkerSpec& marker, const std::string& name,
+                     BuildAssets& assets) {
+  const double half = MarkerTextureSide(marker.size) / 2;
+  AddBox(body, Role::kSolid, kObjectFriction, {half, half, kMarkerCardThickness / 2}, {0, 0, 0})
+      .Set("name", name + ".card")
+      .Set("rgba", "1 1 1 1")
+      .Set("mass", 0.01);
+  AddGeom(body, "box", Role::kVisual, 0)
+      .Set("name", name)
+      .Set("size", {half, half, 0.0005})
+      .Set("pos", {0.0, 0.0, kMarkerCardThickness / 2})
+      .Set("material", MarkerMaterial(marker.id, assets))
+      .Set("mass", 0.0);
+}
+
 // ---------------------------------------------------------- furniture
 
 struct CabinetLayout {
@@ -485,7 +502,8 @@ ObjectGeometry DescribeObject(const Object& object, const TriangleMesh* mesh) {
           if (mesh == nullptr) throw std::invalid_argument("DescribeObject: a mesh object needs its mesh");
           geometry.size = mesh->size;
         } else {
-          throw std::invalid_argument("DescribeObject: a marker is not a free object");
+          const double side = MarkerTextureSide(spec.size);
+          geometry.size = {side, side, kMarkerCardThickness};
         }
       },
       object.spec);
@@ -514,7 +532,7 @@ Element BuildObjectBody(const Object& object, const TriangleMesh* mesh, const st
           if (mesh == nullptr) throw std::invalid_argument("BuildObjectBody: a mesh object needs its mesh");
           BuildMesh(body, *mesh, rgba, object.name, assets);
         } else {
-          throw std::invalid_argument("BuildObjectBody: a marker is not a free object");
+          BuildMarkerCard(body, spec, object.name, assets);
         }
       },
       object.spec);

@@ -31,7 +31,6 @@ constexpr const char* kRobotFile = "pr2.xml";
 // Touching is fine; only interpenetration deeper than this is an overlap.
 constexpr double kOverlapTolerance = 0.001;
 constexpr double kFitTolerance = 1e-6;
-constexpr double kMarkerCardThickness = 0.004;
 // Deeper interpenetration than this at the initial state is a layout error.
 constexpr double kStartPenetration = 0.002;
 
@@ -200,6 +199,9 @@ class Composer {
   core::DiagnosticSink& sink_;
 
   std::string robot_xml_;
+  std::vector<Element> robot_globals_;  // <compiler>, <option>, <size>, <visual> of the robot model
+  int robot_nconmax_ = 0;
+  int robot_njmax_ = 0;
   std::set<std::string, std::less<>> robot_names_;
   std::set<std::string, std::less<>> names_;
   std::vector<PlacedFurniture> furniture_;
@@ -225,6 +227,18 @@ bool Composer::ReadRobot() {
     Error(FileLocation(),
           fmt::format("the robot model {} is not XML: {}", path.string(), document.ErrorStr()));
     return false;
+  }
+  // The global settings, copied into a world without the robot so that its
+  // physics stays the same, and the contact buffers the robot model asks for.
+  for (const char* tag : {"compiler", "option", "size", "visual"}) {
+    for (auto* e = document.RootElement()->FirstChildElement(tag); e != nullptr;
+         e = e->NextSiblingElement(tag)) {
+      robot_globals_.push_back(FromXml(*e));
+      if (std::string_view(tag) == "size") {
+        robot_nconmax_ = std::max(robot_nconmax_, e->IntAttribute("nconmax", 0));
+        robot_njmax_ = std::max(robot_njmax_, e->IntAttribute("njmax", 0));
+      }
+    }
   }
   // Every name the robot uses; a scenario item with one of them would make
   // MuJoCo reject the composed model with a message about the robot.
@@ -411,9 +425,6 @@ std::optional<PlacedObject> Composer::Describe(const Object& object) {
       return std::nullopt;
     }
     placed.geometry = DescribeObject(object, &*placed.mesh);
-  } else if (const auto* marker = std::get_if<scenario::MarkerSpec>(&object.spec)) {
-    const double side = MarkerTextureSide(marker->size);
-    placed.geometry.size = {side, side, kMarkerCardThickness};
   } else {
     placed.geometry = DescribeObject(object, nullptr);
   }
@@ -557,14 +568,7 @@ Element Composer::BuildDocument() {
   if (options_.include_robot) {
     root.Add("include").Set("file", kRobotFile);
   } else {
-    tinyxml2::XMLDocument robot;
-    robot.Parse(robot_xml_.c_str(), robot_xml_.size());
-    for (const char* tag : {"compiler", "option", "size", "visual"}) {
-      for (auto* e = robot.RootElement()->FirstChildElement(tag); e != nullptr;
-           e = e->NextSiblingElement(tag)) {
-        root.Add(FromXml(*e));
-      }
-    }
+    for (const Element& global : robot_globals_) root.Add(global);
   }
 
   // Contact and constraint buffers: pr2.xml sizes them for a busy tabletop
@@ -577,15 +581,8 @@ Element Composer::BuildDocument() {
     contacts +=
         object.object.type() == ObjectType::kCup || object.object.type() == ObjectType::kBox ? 16 : 12;
   }
-  tinyxml2::XMLDocument robot;
-  robot.Parse(robot_xml_.c_str(), robot_xml_.size());
-  int robot_nconmax = 0, robot_njmax = 0;
-  if (const auto* size = robot.RootElement()->FirstChildElement("size")) {
-    robot_nconmax = size->IntAttribute("nconmax", 0);
-    robot_njmax = size->IntAttribute("njmax", 0);
-  }
-  if (contacts > robot_nconmax) {
-    root.Add("size").Set("nconmax", contacts).Set("njmax", std::max(robot_njmax, 4 * contacts));
+  if (contacts > robot_nconmax_) {
+    root.Add("size").Set("nconmax", contacts).Set("njmax", std::max(robot_njmax_, 4 * contacts));
   }
 
   // The stage's extent (without the parking lot): MuJoCo derives clip planes
@@ -665,36 +662,7 @@ Element Composer::BuildDocument() {
   }
   for (const PlacedObject& object : objects_) {
     if (const auto* marker = std::get_if<scenario::MarkerSpec>(&object.object.spec)) {
-      // A free marker card: a thin white tile with the fiducial on top.
-      Element body("body");
-      body.Set("name", object.object.name).Set("pos", object.p_W);
-      const auto q = YawQuat(object.yaw);
-      body.Set("quat", {q[0], q[1], q[2], q[3]});
-      body.Add("freejoint").Set("name", object.object.name);
-      const double side = object.geometry.size[0];
-      body.Add("geom")
-          .Set("name", object.object.name + ".card")
-          .Set("type", "box")
-          .Set("size", {side / 2, side / 2, kMarkerCardThickness / 2})
-          .Set("rgba", "1 1 1 1")
-          .Set("contype", 1)
-          .Set("conaffinity", 1)
-          .Set("condim", 3)
-          .Set("friction", {kObjectFriction, 0.005, 0.0001})
-          .Set("mass", 0.01);
-      body.Add("geom")
-          .Set("name", object.object.name)
-          .Set("type", "box")
-          .Set("size", {side / 2, side / 2, 0.0005})
-          .Set("pos", {0.0, 0.0, kMarkerCardThickness / 2})
-          .Set("material", MarkerMaterial(marker->id, assets_))
-          .Set("contype", 0)
-          .Set("conaffinity", 0)
-          .Set("group", 1)
-          .Set("mass", 0.0);
-      world.Add(std::move(body));
       marker_entries_.push_back({object.object.name, marker->id, marker->size, "", -1, -1});
-      continue;
     }
     world.Add(BuildObjectBody(object.object, object.mesh ? &*object.mesh : nullptr, object.p_W, object.yaw,
                               assets_));

@@ -47,6 +47,7 @@ inline constexpr double kDrawerDamping = 40.0;            // N s/m
 inline constexpr double kDrawerFrictionLoss = 2.0;        // N
 inline constexpr double kDefaultDrawerMarkerSize = 0.05;  // m, black square
 inline constexpr double kWallPiece = 1.0;                 // m, longest box of a wall
+inline constexpr double kMarkerCardThickness = 0.004;     // m, a free marker's card
 
 // ------------------------------------------------------------- objects
 
@@ -60,7 +61,8 @@ struct ObjectGeometry {
   std::array<double, 2> interior{};
 };
 
-// Geometry of a free object (not a marker). `mesh` is required for kMesh.
+// Geometry of a free object (a marker not attached to furniture is a card).
+// `mesh` is required for kMesh.
 ObjectGeometry DescribeObject(const scenario::Object& object, const TriangleMesh* mesh);
 
 // Where builders put what is not a body: <asset> children and in-memory files.
@@ -72,7 +74,8 @@ struct BuildAssets {
 };
 
 // The free body of an object, bounding-box centre at p_W, turned by yaw
-// about +z. Meshes are written to assets as binary STL ("<name>.stl").
+// about +z. Meshes are written to assets as binary STL ("mesh_<name>.stl"),
+// marker textures as PNG ("marker_<id>.png").
 Element BuildObjectBody(const scenario::Object& object, const TriangleMesh* mesh,
                         const std::array<double, 3>& p_W, double yaw, BuildAssets& assets);
 
