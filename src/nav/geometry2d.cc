@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 namespace roboflow::nav {
 namespace {
 
@@ -65,6 +67,10 @@ bool Overlap(const ConvexPolygon& a, const ConvexPolygon& b) {
 }
 
 }  // namespace
+
+std::string Describe(const Pose2d& pose) {
+  return fmt::format("({:.3f}, {:.3f}, {:.3f})", pose.x, pose.y, pose.yaw);
+}
 
 double WrapAngle(double angle) {
   double wrapped = std::fmod(angle + M_PI, kTwoPi);

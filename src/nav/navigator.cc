@@ -17,10 +17,6 @@ constexpr double kTuckedTolerance = 0.03;
 
 nlohmann::json PoseJson(const Pose2d& pose) { return nlohmann::json::array({pose.x, pose.y, pose.yaw}); }
 
-std::string Describe(const Pose2d& pose) {
-  return fmt::format("({:.3f}, {:.3f}, {:.3f})", pose.x, pose.y, pose.yaw);
-}
-
 std::vector<control::ArmLayout> ModelArms(const mjModel* model) {
   control::RobotLayout robot;
   try {

@@ -34,10 +34,6 @@ struct Neighbour {
   double distance;
 };
 
-std::string Describe(const Pose2d& pose) {
-  return fmt::format("({:.3f}, {:.3f}, {:.3f})", pose.x, pose.y, pose.yaw);
-}
-
 int BucketDistance(int a, int b, int buckets) {
   const int d = std::abs(a - b) % buckets;
   return std::min(d, buckets - d);

@@ -122,8 +122,7 @@ StaticMap BuildStaticMap(const mjModel* model, const mjData* data, const std::ve
     excluded[body] = excluded[body] || excluded[parent];
   }
 
-  StaticMap map;
-  map.robot_body = robot_body;
+  std::vector<StaticObstacle> obstacles;
   for (int geom = 0; geom < model->ngeom; ++geom) {
     const int body = model->geom_bodyid[geom];
     if (robot_body[body] || movable[body] || excluded[body]) continue;
@@ -154,7 +153,7 @@ StaticMap BuildStaticMap(const mjModel* model, const mjData* data, const std::ve
     }
     if (obstacle.z_max < options.floor_clearance || obstacle.z_min > options.robot_height) continue;
     obstacle.shape = ConvexHull(std::move(projected));
-    map.obstacles.push_back(std::move(obstacle));
+    obstacles.push_back(std::move(obstacle));
   }
 
   Eigen::AlignedBox2d bounds;
@@ -164,7 +163,7 @@ StaticMap BuildStaticMap(const mjModel* model, const mjData* data, const std::ve
       throw NavConfigError("map bounds must have positive width and height");
     }
   } else {
-    for (const auto& obstacle : map.obstacles) bounds.extend(obstacle.shape.Bounds());
+    for (const auto& obstacle : obstacles) bounds.extend(obstacle.shape.Bounds());
     for (int body = 1; body < nbody; ++body) {
       if (robot_body[body]) bounds.extend(Eigen::Vector2d(data->xpos[3 * body], data->xpos[3 * body + 1]));
     }
@@ -179,9 +178,9 @@ StaticMap BuildStaticMap(const mjModel* model, const mjData* data, const std::ve
   spec.origin_y = std::floor(bounds.min().y() / res + 1e-9) * res;
   spec.width = std::max(1, static_cast<int>(std::ceil((bounds.max().x() - spec.origin_x) / res - 1e-9)));
   spec.height = std::max(1, static_cast<int>(std::ceil((bounds.max().y() - spec.origin_y) / res - 1e-9)));
-  StaticMap built = MakeStaticMap(spec, std::move(map.obstacles));
-  built.robot_body = robot_body;
-  return built;
+  StaticMap map = MakeStaticMap(spec, std::move(obstacles));
+  map.robot_body = robot_body;
+  return map;
 }
 
 StaticMap MakeStaticMap(const GridSpec& spec, std::vector<StaticObstacle> obstacles) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -18,6 +19,9 @@ struct Pose2d {
 
   Eigen::Vector2d position() const { return {x, y}; }
 };
+
+// "(x, y, yaw)" with millimetre / milliradian precision, for messages.
+std::string Describe(const Pose2d& pose);
 
 // Wraps an angle into (-pi, pi].
 double WrapAngle(double angle);
