@@ -17,8 +17,6 @@ constexpr roboflow::cli::AddCommand kCommands[] = {
     roboflow::cli::AddValidateCommand,
     roboflow::cli::AddDotCommand,
     roboflow::cli::AddSceneCommand,
-    roboflow::cli::AddDemoCommand,
-    roboflow::cli::AddRunCommand,
     roboflow::cli::AddBatchCommand,
     roboflow::cli::AddMergeCommand,
     roboflow::cli::AddCompareCommand,
