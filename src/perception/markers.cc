@@ -66,8 +66,14 @@ std::optional<Eigen::Isometry3d> DepthPlanePose(const render::DepthImage& depth,
     p_O[c] = r * (offset / along);
   }
   // Corners: top-left, top-right, bottom-right, bottom-left of the marker image.
+  // x from the two horizontal edges and, turned by -90 degrees about the
+  // normal, from the two vertical ones: four edges average the corner noise.
   const Eigen::Vector3d right = (p_O[1] - p_O[0]) + (p_O[2] - p_O[3]);
-  Eigen::Vector3d x = right - right.dot(normal) * normal;
+  const Eigen::Vector3d up = (p_O[0] - p_O[3]) + (p_O[1] - p_O[2]);
+  const Eigen::Vector3d in_plane_right = right - right.dot(normal) * normal;
+  const Eigen::Vector3d in_plane_up = up - up.dot(normal) * normal;
+  if (in_plane_right.norm() < 1e-9 || in_plane_up.norm() < 1e-9) return std::nullopt;
+  Eigen::Vector3d x = in_plane_right.normalized() + in_plane_up.normalized().cross(normal);
   if (x.norm() < 1e-9) return std::nullopt;
   x.normalize();
   Eigen::Isometry3d X_OM = Eigen::Isometry3d::Identity();

@@ -3,6 +3,8 @@
 #include <exception>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "roboflow/render/render_error.h"
 
 namespace roboflow::perception {
@@ -36,9 +38,10 @@ Perception Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_W
     SurfaceSearch search = FindSupportSurface(cloud, params.surface);
     if (search.chosen < 0) {
       result.status = PerceptionStatus::kNoSupportSurface;
-      result.message = "no horizontal surface at least " + std::to_string(params.surface.min_height) +
-                       " m above the floor is in view (" + std::to_string(search.planes.size()) +
-                       " horizontal planes found)";
+      result.message = fmt::format(
+          "no horizontal surface at least {} m above the floor is in view ({} horizontal "
+          "plane(s) found)",
+          params.surface.min_height, search.planes.size());
       result.object_labels.assign(cloud.depth.size(), -1);
       return result;
     }

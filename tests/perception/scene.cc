@@ -155,6 +155,10 @@ std::string Scene::Xml() const {
   return fmt::format(R"(
 <mujoco model="perception_test">
   <include file="pr2.xml"/>
+  <!-- These scenes are only rendered, never stepped: a small arena keeps
+       compiling and mj_makeData fast (pr2.xml sizes it for busy physics;
+       njmax enters mjData squared). -->
+  <size nstack="200000" njmax="200" nconmax="100"/>
   <statistic center="1 0 0.6" extent="3"/>
   <asset>
     <texture name="floor_grid" type="2d" builtin="checker" rgb1="0.32 0.34 0.36" rgb2="0.26 0.28 0.3" width="256" height="256"/>

@@ -1,0 +1,164 @@
+// Cost of perception from one head-camera frame, against the bare render +
+// read-back of that frame (same renderer, perception preset, same size),
+// measured in the same loop: one baseline frame alternating with one
+// measured frame, so both see the same machine load.
+//
+//   LP_NUM_THREADS=1 build-perception/bench/perception_bench
+//
+// Counters: ms = milliseconds per measured call; baseline_ms = the same for
+// the bare render + read-back; x_render = ms / baseline_ms (how many renders
+// one perception frame costs). Scene: the PR2 in front of a table with six
+// objects (blocks, a cup, a bottle, an open box) and two ArUco markers.
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "roboflow/core/mujoco.h"
+#include "roboflow/perception/perception.h"
+#include "roboflow/render/gl_context.h"
+#include "roboflow/render/offscreen_renderer.h"
+#include "scene.h"
+
+namespace {
+
+namespace perception = roboflow::perception;
+namespace render = roboflow::render;
+using perception::testing::ObjectKind;
+
+perception::testing::Scene BenchScene() {
+  perception::testing::Scene scene;
+  scene.objects = {
+      {ObjectKind::kBlock, "red", {0.05, 0.05, 0.05}, {0.85, 0.20}, 0.3, 0.0, "0.8 0.1 0.1 1"},
+      {ObjectKind::kBlock, "green", {0.05, 0.08, 0.05}, {0.95, 0.05}, 1.0, 0.0, "0.1 0.7 0.15 1"},
+      {ObjectKind::kBlock, "yellow", {0.07, 0.14, 0.06}, {1.15, 0.30}, -0.4, 0.0, "0.9 0.8 0.1 1"},
+      {ObjectKind::kCup, "cup", {0.08, 0.08, 0.10}, {0.90, -0.15}, 0.0, 0.0, "0.92 0.92 0.92 1"},
+      {ObjectKind::kBottle, "bottle", {0.066, 0.066, 0.22}, {1.20, -0.05}, 0.0, 0.0, "0.1 0.6 0.2 1"},
+      {ObjectKind::kOpenBox, "bin", {0.22, 0.30, 0.12}, {1.15, -0.35}, 0.2, 0.0, "0.1 0.2 0.85 1"},
+  };
+  for (int id : {4, 7}) {
+    perception::testing::SceneMarker marker;
+    marker.id = id;
+    marker.side = 0.06;
+    marker.X_WM.translation() = Eigen::Vector3d(0.80, id == 4 ? -0.35 : 0.0, 0.751);
+    scene.markers.push_back(marker);
+  }
+  return scene;
+}
+
+struct Bench {
+  perception::testing::Loaded loaded = perception::testing::Load(BenchScene());
+  Eigen::Isometry3d X_WB = perception::testing::BasePose(*loaded.model, *loaded.data);
+  render::OffscreenRenderer renderer{*loaded.model, render::RenderPreset::kPerception};
+  perception::PerceptionParams params;
+
+  Bench() {
+    perception::testing::AimHead(*loaded.model, *loaded.data, {1.0, 0.0, 0.75});
+    params.markers.default_side = 0.06;
+  }
+};
+
+const render::NamedCamera kHead{"head_camera"};
+
+void PerceptionFrame(benchmark::State& state, render::ImageSize size) {
+  Bench bench;
+  // Warm-up: buffer growth, first-use allocations.
+  benchmark::DoNotOptimize(bench.renderer.Render(*bench.loaded.data, kHead, size));
+  const perception::Perception check =
+      perception::PerceiveFrom(bench.renderer, *bench.loaded.data, kHead, size, bench.X_WB, bench.params);
+  if (check.status != perception::PerceptionStatus::kOk) {
+    state.SkipWithError(("perception failed: " + check.message).c_str());
+    return;
+  }
+  double baseline_seconds = 0.0, frame_seconds = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(bench.renderer.Render(*bench.loaded.data, kHead, size));
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(
+        perception::PerceiveFrom(bench.renderer, *bench.loaded.data, kHead, size, bench.X_WB, bench.params));
+    const auto t2 = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(t2 - t1).count();
+    state.SetIterationTime(seconds);
+    frame_seconds += seconds;
+    baseline_seconds += std::chrono::duration<double>(t1 - t0).count();
+  }
+  const auto frames = static_cast<double>(state.iterations());
+  state.counters["ms"] = 1000 * frame_seconds / frames;
+  state.counters["baseline_ms"] = 1000 * baseline_seconds / frames;
+  state.counters["x_render"] = frame_seconds / baseline_seconds;
+  state.counters["objects"] = static_cast<double>(check.objects.size());
+  state.counters["markers"] = static_cast<double>(check.markers.size());
+}
+
+// The processing stages alone, on one rendered frame.
+enum class Stage { kAll, kCloud, kSurface, kObjects, kMarkers };
+
+void Processing(benchmark::State& state, Stage stage, render::ImageSize size) {
+  Bench bench;
+  const render::RgbdFrame frame = bench.renderer.Render(*bench.loaded.data, kHead, size);
+  const perception::OrganizedCloud cloud =
+      perception::MakeCloud(frame.depth, frame.camera, bench.X_WB, bench.params.max_range);
+  const perception::SurfaceSearch search = perception::FindSupportSurface(cloud, bench.params.surface);
+  if (search.chosen < 0) {
+    state.SkipWithError("no support surface");
+    return;
+  }
+  const perception::SupportSurface& surface = search.planes[static_cast<std::size_t>(search.chosen)];
+  for (auto _ : state) {
+    switch (stage) {
+      case Stage::kAll:
+        benchmark::DoNotOptimize(perception::Perceive(frame, bench.X_WB, bench.params));
+        break;
+      case Stage::kCloud:
+        benchmark::DoNotOptimize(
+            perception::MakeCloud(frame.depth, frame.camera, bench.X_WB, bench.params.max_range));
+        break;
+      case Stage::kSurface:
+        benchmark::DoNotOptimize(perception::FindSupportSurface(cloud, bench.params.surface));
+        break;
+      case Stage::kObjects:
+        benchmark::DoNotOptimize(perception::SegmentObjects(cloud, frame.rgb, surface, bench.params.objects));
+        break;
+      case Stage::kMarkers:
+        benchmark::DoNotOptimize(perception::DetectMarkers(frame.rgb, &frame.depth, frame.camera, bench.X_WB,
+                                                           bench.params.markers));
+        break;
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // One llvmpipe thread per process, as the test suite and batch workers run.
+  setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+  roboflow::core::InstallMujocoHandlers();
+  benchmark::Initialize(&argc, argv);
+  const render::GlContext& gl = render::GlContext::Acquire();
+  benchmark::AddCustomContext("gl_renderer", gl.renderer());
+  benchmark::AddCustomContext("LP_NUM_THREADS", std::getenv("LP_NUM_THREADS"));
+  benchmark::AddCustomContext("mujoco", mj_versionString());
+  for (render::ImageSize size : {render::ImageSize{640, 480}, render::ImageSize{320, 240}}) {
+    const std::string suffix = fmt::format("/{}x{}", size.width, size.height);
+    benchmark::RegisterBenchmark(("PerceptionFrame" + suffix).c_str(),
+                                 [size](benchmark::State& state) { PerceptionFrame(state, size); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime();
+    for (auto [label, stage] :
+         {std::pair{"ProcessAll", Stage::kAll}, std::pair{"ProcessCloud", Stage::kCloud},
+          std::pair{"ProcessSurface", Stage::kSurface}, std::pair{"ProcessObjects", Stage::kObjects},
+          std::pair{"ProcessMarkers", Stage::kMarkers}}) {
+      benchmark::RegisterBenchmark((label + suffix).c_str(), [stage, size](benchmark::State& state) {
+        Processing(state, stage, size);
+      })->Unit(benchmark::kMillisecond);
+    }
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

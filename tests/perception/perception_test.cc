@@ -1,0 +1,177 @@
+#include "roboflow/perception/perception.h"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "roboflow/perception/matching.h"
+#include "roboflow/render/offscreen_renderer.h"
+#include "scene.h"
+
+namespace roboflow::perception::testing {
+namespace {
+
+using ::testing::HasSubstr;
+
+Scene TabletopScene() {
+  Scene scene;
+  scene.base = {0.2, 0.1, -0.2};
+  const double c = std::cos(-0.2), s = std::sin(-0.2);
+  auto at = [&](double x, double y) { return Eigen::Vector2d(0.2 + c * x - s * y, 0.1 + s * x + c * y); };
+  scene.table.xy_W = at(1.1, 0.0);
+  scene.objects.push_back(
+      {ObjectKind::kBlock, "block", {0.05, 0.05, 0.05}, at(0.85, 0.15), 0.3, 0.0, "0.8 0.1 0.1 1"});
+  scene.objects.push_back(
+      {ObjectKind::kOpenBox, "bin", {0.22, 0.30, 0.12}, at(1.0, -0.2), -0.2, 0.0, "0.1 0.2 0.85 1"});
+  SceneMarker marker;
+  marker.id = 7;
+  marker.side = 0.06;
+  marker.X_WM.translation() << at(0.8, -0.02), 0.751;
+  marker.X_WM.linear() = Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  scene.markers.push_back(marker);
+  return scene;
+}
+
+struct Shot {
+  Loaded loaded;
+  Eigen::Isometry3d X_WB;
+  render::RgbdFrame rgbd;
+};
+
+Shot Take(const Scene& scene, const Eigen::Vector3d& p_BTarget) {
+  Shot shot{Load(scene), Eigen::Isometry3d::Identity(), {}};
+  shot.X_WB = BasePose(*shot.loaded.model, *shot.loaded.data);
+  AimHead(*shot.loaded.model, *shot.loaded.data, shot.X_WB * p_BTarget);
+  render::OffscreenRenderer renderer(*shot.loaded.model);
+  shot.rgbd = renderer.Render(*shot.loaded.data, render::NamedCamera{"head_camera"}, {640, 480});
+  return shot;
+}
+
+PerceptionParams Params() {
+  PerceptionParams params;
+  params.markers.side_by_id[7] = 0.06;
+  return params;
+}
+
+TEST(PerceiveTest, OneFrameGivesTheTableTheObjectsAndTheMarkerInTheBaseFrame) {
+  const Shot shot = Take(TabletopScene(), {0.95, 0.0, 0.75});
+  const Perception perception = Perceive(shot.rgbd, shot.X_WB, Params());
+  ASSERT_EQ(perception.status, PerceptionStatus::kOk) << perception.message;
+  EXPECT_STREQ(ToString(perception.status), "ok");
+  ASSERT_TRUE(perception.surface.has_value());
+  EXPECT_NEAR(perception.surface->height, 0.75, 0.002);
+  ASSERT_EQ(perception.objects.size(), 2u);
+  // Nearest first: the block, then the bin.
+  EXPECT_NEAR(perception.objects[0].X_BL.translation().x(), 0.85, 0.015);
+  EXPECT_NEAR(perception.objects[0].X_BL.translation().y(), 0.15, 0.015);
+  EXPECT_TRUE(perception.objects[0].symmetric);
+  EXPECT_GT(perception.objects[0].mean_rgb[0], 2 * perception.objects[0].mean_rgb[1]);
+  EXPECT_NEAR(perception.objects[1].dims[1], 0.30, 0.015);
+  EXPECT_GT(perception.objects[1].mean_rgb[2], 2 * perception.objects[1].mean_rgb[0]);
+  ASSERT_EQ(perception.markers.size(), 1u);
+  EXPECT_EQ(perception.markers[0].id, 7);
+  EXPECT_LT((perception.markers[0].X_BM.translation() - Eigen::Vector3d(0.8, -0.02, 0.751)).norm(), 0.01);
+  // Labels point at the objects.
+  ASSERT_EQ(perception.object_labels.size(), 640u * 480u);
+  std::vector<int> pixels(2, 0);
+  for (int label : perception.object_labels) {
+    if (label >= 0) ++pixels[static_cast<std::size_t>(label)];
+  }
+  EXPECT_EQ(pixels[0], perception.objects[0].pixel_count);
+  EXPECT_EQ(pixels[1], perception.objects[1].pixel_count);
+
+  // The action's landmarks match them.
+  const auto assignment = MatchLandmarks({{"block", ObjectDims{{0.05, 0.05, 0.05}}},
+                                          {"box", ObjectDims{{0.30, 0.22, 0.12}}},
+                                          {"handle", MarkerId{7}}},
+                                         perception.objects, perception.markers);
+  ASSERT_EQ(assignment.status, MatchStatus::kMatched);
+  EXPECT_EQ(assignment.matches[0].index, 0);
+  EXPECT_EQ(assignment.matches[1].index, 1);
+  EXPECT_EQ(assignment.matches[2].index, 0);
+  EXPECT_LT(assignment.total_dissimilarity, 0.02);
+}
+
+TEST(PerceiveTest, SameFrameSameResultBitForBit) {
+  const Shot shot = Take(TabletopScene(), {0.95, 0.0, 0.75});
+  const Perception a = Perceive(shot.rgbd, shot.X_WB, Params());
+  const Perception b = Perceive(shot.rgbd, shot.X_WB, Params());
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (std::size_t i = 0; i < a.objects.size(); ++i) {
+    EXPECT_EQ(a.objects[i].dims, b.objects[i].dims);
+    EXPECT_EQ(a.objects[i].X_BL.matrix(), b.objects[i].X_BL.matrix());
+  }
+  ASSERT_EQ(a.markers.size(), b.markers.size());
+  EXPECT_EQ(a.markers[0].X_BM.matrix(), b.markers[0].X_BM.matrix());
+  EXPECT_EQ(a.object_labels, b.object_labels);
+}
+
+TEST(PerceiveTest, LookingAwayFromTheTableFindsNoSupportButStillSeesMarkers) {
+  Scene scene = TabletopScene();
+  // A marker on the floor to the robot's left, the head turned to it.
+  SceneMarker floor_marker;
+  floor_marker.id = 3;
+  floor_marker.side = 0.12;
+  floor_marker.X_WM.translation() = Eigen::Vector3d(0.0, 1.3, 0.001);
+  scene.markers.push_back(floor_marker);
+  PerceptionParams params = Params();
+  params.markers.side_by_id[3] = 0.12;
+  Shot shot{Load(scene), Eigen::Isometry3d::Identity(), {}};
+  shot.X_WB = BasePose(*shot.loaded.model, *shot.loaded.data);
+  AimHead(*shot.loaded.model, *shot.loaded.data, {0.0, 1.3, 0.0});
+  render::OffscreenRenderer renderer(*shot.loaded.model);
+  shot.rgbd = renderer.Render(*shot.loaded.data, render::NamedCamera{"head_camera"}, {640, 480});
+  const Perception perception = Perceive(shot.rgbd, shot.X_WB, params);
+  EXPECT_EQ(perception.status, PerceptionStatus::kNoSupportSurface);
+  EXPECT_THAT(perception.message,
+              HasSubstr("no horizontal surface at least 0.15 m above the floor is in view"));
+  EXPECT_TRUE(perception.objects.empty());
+  ASSERT_EQ(perception.markers.size(), 1u);
+  EXPECT_EQ(perception.markers[0].id, 3);
+  const auto assignment = MatchLandmarks({{"block", ObjectDims{{0.05, 0.05, 0.05}}}}, perception.objects, {});
+  EXPECT_EQ(assignment.status, MatchStatus::kNotFound);
+}
+
+TEST(PerceiveTest, MaskedPixelsAreNotPerceived) {
+  const Shot shot = Take(TabletopScene(), {0.95, 0.0, 0.75});
+  const Perception all = Perceive(shot.rgbd, shot.X_WB, Params());
+  ASSERT_EQ(all.objects.size(), 2u);
+  // Mask the block's pixels, as a self-filter would mask the robot's hand.
+  cv::Mat mask = cv::Mat::zeros(480, 640, CV_8UC1);
+  for (int i = 0; i < 640 * 480; ++i) {
+    if (all.object_labels[static_cast<std::size_t>(i)] == 0) mask.at<std::uint8_t>(i / 640, i % 640) = 255;
+  }
+  const Perception masked = Perceive(shot.rgbd, shot.X_WB, Params(), mask);
+  ASSERT_EQ(masked.objects.size(), 1u);
+  EXPECT_EQ(masked.objects[0].dims, all.objects[1].dims);
+}
+
+TEST(PerceiveTest, InconsistentFramesAndRenderErrorsAreStatusesWithMessages) {
+  const Shot shot = Take(TabletopScene(), {0.95, 0.0, 0.75});
+  render::RgbdFrame bad = shot.rgbd;
+  bad.rgb.width = 320;
+  const Perception invalid = Perceive(bad, shot.X_WB);
+  EXPECT_EQ(invalid.status, PerceptionStatus::kInvalidInput);
+  EXPECT_EQ(invalid.message, "colour image 320x480 and depth image 640x480 differ in size");
+  EXPECT_TRUE(invalid.objects.empty());
+
+  const Perception bad_mask = Perceive(shot.rgbd, shot.X_WB, {}, cv::Mat::zeros(10, 10, CV_8UC1));
+  EXPECT_EQ(bad_mask.status, PerceptionStatus::kInvalidInput);
+  EXPECT_EQ(bad_mask.message, "ignore mask must be CV_8UC1 640x480, got type 0 10x10");
+
+  render::OffscreenRenderer renderer(*shot.loaded.model);
+  const Perception failed =
+      PerceiveFrom(renderer, *shot.loaded.data, render::NamedCamera{"no_such_camera"}, {640, 480}, shot.X_WB);
+  EXPECT_EQ(failed.status, PerceptionStatus::kRenderFailed);
+  EXPECT_THAT(failed.message, HasSubstr("unknown camera \"no_such_camera\""));
+  EXPECT_STREQ(ToString(failed.status), "render_failed");
+
+  const Perception rendered = PerceiveFrom(renderer, *shot.loaded.data, render::NamedCamera{"head_camera"},
+                                           {640, 480}, shot.X_WB, Params());
+  EXPECT_EQ(rendered.status, PerceptionStatus::kOk);
+  EXPECT_EQ(rendered.objects.size(), 2u);
+}
+
+}  // namespace
+}  // namespace roboflow::perception::testing
