@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "roboflow/actions/action.h"
 #include "roboflow/core/diagnostics.h"
 #include "roboflow/core/exit_codes.h"
 #include "roboflow/lang/parser.h"
@@ -32,7 +33,10 @@ namespace fs = std::filesystem;
 using Validator = void (*)(const fs::path& file, std::string_view text, core::DiagnosticSink& sink);
 
 void ValidateProgram(const fs::path& file, std::string_view text, core::DiagnosticSink& sink) {
-  sink.Append(lang::ParseProgram(text, file).diagnostics);
+  // Rule `action` checks the whole action file a manipulate node names.
+  lang::LoadOptions options;
+  options.check_action = actions::CheckActionFile;
+  sink.Append(lang::ParseProgram(text, file, options).diagnostics);
 }
 
 struct FileKind {
@@ -45,7 +49,7 @@ struct FileKind {
 // loader is one line here.
 constexpr std::array<FileKind, 5> kFileKinds = {{
     {"roboflow", "program", ValidateProgram},
-    {"roboflow_action", "action", nullptr},
+    {"roboflow_action", "action", actions::ValidateActionFile},
     {"roboflow_scenario", "scenario", nullptr},
     {"roboflow_demo", "demonstration", nullptr},
     {"roboflow_suite", "suite", nullptr},

@@ -1,0 +1,103 @@
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "roboflow/core/diagnostics.h"
+
+// The typed model of a *.action.yaml file (shared/spec/actions.md §1): a
+// sparse sequence of tool-frame poses, each relative to a landmark (a
+// perceived object, matched by its bounding-box dims, or a fiducial marker,
+// matched by id) or to the robot base, with a gripper state per pose.
+// Diagnostics use rule `action` (YAML syntax errors too), located at the
+// offending node: FILE:LINE:COL: error[action]: ...
+//
+// Frames: a step's pose is X_LT, the tool frame T (PR2 gripper_tool_frame)
+// in the landmark frame L of actions.md §2, or in the base frame B when the
+// step's frame is "base".
+namespace roboflow::actions {
+
+// actions.md §1: the default landmark-match threshold, m.
+inline constexpr double kDefaultSimilarity = 0.075;
+// The frame name that means the robot base instead of a landmark.
+inline constexpr std::string_view kBaseFrame = "base";
+// ArUco DICT_4X4_50 (world/marker.h): marker ids are 0..49.
+inline constexpr int kMaxMarkerId = 49;
+// A quaternion is accepted when its norm is within this of 1 (four-digit
+// values such as 0.7071 are normal in hand-written files) and normalised.
+inline constexpr double kQuaternionNormTolerance = 0.01;
+
+enum class Arm { kRight, kLeft };
+enum class Gripper { kOpen, kClosed };
+
+// "right" / "left", "open" / "closed", as in the files.
+std::string_view ArmName(Arm arm);
+std::string_view GripperName(Gripper gripper);
+
+struct Landmark {
+  std::string name;
+  // Exactly one of the two is set.
+  std::optional<std::array<double, 3>> dims;  // sorted [min(x, y), max(x, y), z], m
+  std::optional<int> marker;                  // fiducial id
+  core::SourceLocation location;
+
+  bool is_marker() const { return marker.has_value(); }
+};
+
+struct Step {
+  std::string frame;                              // a landmark name or kBaseFrame
+  std::array<double, 3> position{};               // p_LT, m
+  std::array<double, 4> orientation{1, 0, 0, 0};  // q_LT, w x y z, unit
+  Gripper gripper = Gripper::kOpen;               // state after reaching the pose
+  std::optional<std::array<double, 7>> joints;    // demonstrated arm joints, IK seed
+  Arm arm = Arm::kRight;                          // the action's arm unless the step names one
+  bool arm_given = false;                         // the step named its arm
+  core::SourceLocation location;
+};
+
+struct Action {
+  std::filesystem::path file;
+  std::string name;
+  Arm arm = Arm::kRight;
+  double similarity = kDefaultSimilarity;  // m
+  std::vector<Landmark> landmarks;
+  std::vector<Step> steps;
+
+  const Landmark* FindLandmark(std::string_view name) const;
+};
+
+struct ActionLoadResult {
+  std::optional<Action> action;  // set when there are no errors (warnings may remain)
+  core::DiagnosticSink diagnostics;
+};
+
+// Reads and validates an action file: strict YAML, known keys only, the
+// version, a name that matches the file name (<name>.action.yaml), landmarks
+// with either positive dims or a marker id, steps whose frame names a
+// landmark or "base", 3-vector positions, unit quaternions (normalised),
+// gripper states, 7 joints. Warnings: dims not written sorted (they are
+// sorted), a landmark no step uses.
+ActionLoadResult LoadAction(const std::filesystem::path& file);
+// The same for text in memory; `file` names it in diagnostics.
+ActionLoadResult ParseAction(std::string_view text, const std::filesystem::path& file);
+
+// ParseAction's diagnostics into `sink`: every error and warning. What
+// `roboflow validate FILE.action.yaml` reports.
+void ValidateActionFile(const std::filesystem::path& file, std::string_view text, core::DiagnosticSink& sink);
+// ParseAction's errors into `sink`, with the signature of
+// lang::ActionChecker, so that the program validator checks every action a
+// manipulate node names (pass it as lang::LoadOptions::check_action). The
+// action's warnings are left to validating the action itself: a program
+// stays warning-free when the actions it uses are valid.
+void CheckActionFile(const std::filesystem::path& file, std::string_view text, core::DiagnosticSink& sink);
+
+// The action as a *.action.yaml file: keys in the order of actions.md §1,
+// steps in flow style, numbers in their shortest exact form, so that
+// ParseAction of the text gives back an equal action.
+std::string WriteActionYaml(const Action& action);
+
+}  // namespace roboflow::actions

@@ -1,0 +1,48 @@
+// `roboflow demo DEMO [-o DIR]`: records a demonstration into action files
+// and the default program (procedures/demo_recorder.h). Exit 0 when recorded,
+// 3 for a bad demonstration (or one the robot cannot carry out), 4 for an
+// internal error.
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "command.h"
+#include "roboflow/procedures/demo_recorder.h"
+
+namespace roboflow::cli {
+namespace {
+
+struct Options {
+  std::string demo;
+  std::string out;
+};
+
+int Run(const Options& options) {
+  procedures::DemoRequest request;
+  request.demo = options.demo;
+  if (!options.out.empty()) request.out = options.out;
+  const procedures::DemoReport report = procedures::RecordDemo(request);
+  std::cerr << report.diagnostics.FormatAll();
+  if (report.exit_code != 0) return report.exit_code;
+  for (const auto& file : report.written) std::cerr << "wrote " << file.string() << '\n';
+  std::cout << fmt::format("recorded {} action{} and {} ({:.1f} s simulated)\n", report.actions.size(),
+                           report.actions.size() == 1 ? "" : "s", report.program_file.string(),
+                           report.sim_time);
+  return 0;
+}
+
+}  // namespace
+
+void AddDemoCommand(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<Options>();
+  CLI::App* command =
+      app.add_subcommand("demo", "Record a demonstration: writes action files and the default program");
+  command->add_option("DEMO", options->demo, "the *.demo.yaml demonstration")->required();
+  command->add_option("-o,--output", options->out,
+                      "folder for the program and its actions/ (default: the demonstration's folder)");
+  command->callback([options, &context] { context.exit_code = Run(*options); });
+}
+
+}  // namespace roboflow::cli

@@ -1,0 +1,431 @@
+// Recording a demonstration (scenarios.md §2, actions.md §4).
+
+#include "roboflow/procedures/demo_recorder.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <Eigen/Geometry>
+
+#include "roboflow/authoring/default_program.h"
+#include "roboflow/authoring/yaml_writer.h"
+#include "roboflow/core/exit_codes.h"
+#include "roboflow/interpreter/interpreter.h"
+#include "roboflow/lang/parser.h"
+#include "roboflow/procedures/job.h"
+#include "roboflow/procedures/sim_world.h"
+#include "roboflow/scenario/demo.h"
+#include "roboflow/world/compose.h"
+
+namespace roboflow::procedures {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A demonstration step that could not be carried out: the teacher's guidance
+// is the bad input.
+struct DemoError {
+  std::string message;
+  core::SourceLocation location;
+};
+
+actions::Arm ToActionArm(scenario::Arm arm) {
+  return arm == scenario::Arm::kRight ? actions::Arm::kRight : actions::Arm::kLeft;
+}
+actions::Gripper ToActionGripper(scenario::GripperState state) {
+  return state == scenario::GripperState::kOpen ? actions::Gripper::kOpen : actions::Gripper::kClosed;
+}
+
+// R = Rz(yaw) Ry(pitch) Rx(roll): fixed-axis roll-pitch-yaw (REP-103).
+Eigen::Quaterniond FromRpy(const std::array<double, 3>& rpy) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
+}
+
+Eigen::Isometry3d ToIsometry(const control::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = pose.q.normalized().toRotationMatrix();
+  X.translation() = pose.p;
+  return X;
+}
+
+std::array<double, 3> Rounded3(const Eigen::Vector3d& v, int digits) {
+  return {Round(v.x(), digits), Round(v.y(), digits), Round(v.z(), digits)};
+}
+
+// A perceived landmark the recorder can put poses relative to.
+struct Candidate {
+  bool is_marker = false;
+  int index = 0;
+  Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
+  std::array<double, 3> dims{};
+  int marker_id = 0;
+  std::string name;  // chosen when first used
+};
+
+class Recorder {
+ public:
+  Recorder(const scenario::Demo& demo, const fs::path& out, DemoReport& report)
+      : demo_(demo), out_(out), report_(report) {}
+
+  void Run() {
+    scenario::ScenarioLoadResult loaded = scenario::LoadScenario(demo_.scenario_path);
+    if (!loaded.scenario)
+      throw DemoError{"the demonstration's scenario is not valid", {demo_.file.string(), 1, 1}};
+    scenario_ = std::move(*loaded.scenario);
+    world::ComposeResult composed = world::ComposeWorld(scenario_);
+    report_.diagnostics.Append(composed.diagnostics);
+    if (!composed.world)
+      throw DemoError{"the demonstration's world cannot be built", {demo_.file.string(), 1, 1}};
+    world_ = std::move(composed.world);
+    SimOptions options;
+    options.sim_time_limit = scenario_.limits.sim_time;
+    options.seed = scenario_.seed;
+    sim_ = std::make_unique<SimWorld>(*world_, scenario_, ActionLibrary{}, options);
+
+    for (const scenario::DemoStep& step : demo_.steps) {
+      authoring::ProcedureInstance instance;
+      instance.name = step.node;
+      instance.location = step.location;
+      std::visit([&](const auto& spec) { Do(spec, step, instance); }, step.spec);
+      steps_.push_back(std::move(instance));
+    }
+    report_.sim_time = sim_->SimTime().value_or(0.0);
+    WriteOutputs();
+  }
+
+ private:
+  void Check(const interpreter::OperationResult& result, const core::SourceLocation& where,
+             std::string_view what) {
+    if (result.ends_run())
+      throw DemoError{fmt::format("{} could not be carried out: {}", what, result.message), where};
+  }
+
+  void Do(const scenario::DemoLookAt& look, const scenario::DemoStep& step,
+          authoring::ProcedureInstance& instance) {
+    const interpreter::OperationResult result = sim_->LookAt(look.pan, look.tilt);
+    Check(result, step.location, "look_at");
+    report_.log.push_back({{"step", "look_at"}, {"details", result.details}});
+    instance.kind = lang::NodeKind::kLookAt;
+    instance.params = lang::LookAtParams{look.pan, look.tilt};
+  }
+
+  void Do(const scenario::DemoNavigate& go, const scenario::DemoStep& step,
+          authoring::ProcedureInstance& instance) {
+    std::array<double, 3> pose{};
+    lang::NavigateParams params;
+    if (go.to) {
+      const world::LocationEntry* location = world_->index.FindLocation(*go.to);
+      if (location == nullptr)
+        throw DemoError{fmt::format("no location '{}' in the scenario", *go.to), step.location};
+      pose = {location->pose.x, location->pose.y, location->pose.yaw};
+      params.location = *go.to;
+    } else {
+      pose = *go.pose;
+      params.pose = *go.pose;
+    }
+    const interpreter::OperationResult result = sim_->Navigate(pose[0], pose[1], pose[2]);
+    Check(result, step.location, "navigate");
+    if (result.output != "success") {
+      throw DemoError{
+          fmt::format("navigate did not reach its goal: {}", result.details.value("reason", std::string())),
+          step.location};
+    }
+    report_.log.push_back({{"step", "navigate"}, {"details", result.details}});
+    instance.kind = lang::NodeKind::kNavigate;
+    instance.params = params;
+  }
+
+  void Do(const scenario::DemoCall& call, const scenario::DemoStep& step,
+          authoring::ProcedureInstance& instance) {
+    lang::LoadResult loaded = lang::LoadProgram(call.program_path, ProgramLoadOptions());
+    report_.diagnostics.Append(loaded.diagnostics);
+    if (!loaded.program)
+      throw DemoError{fmt::format("called program '{}' is not valid", call.program), step.location};
+    core::DiagnosticSink sink;
+    ActionLibrary library = LoadProgramActions(*loaded.program, sink);
+    report_.diagnostics.Append(sink);
+    if (sink.has_errors())
+      throw DemoError{fmt::format("called program '{}' has invalid actions", call.program), step.location};
+    // The callee runs in the demonstration's world, so whatever it changes is
+    // there for the steps after it. It needs its own actions: a world for it
+    // over the same simulation would need a second copy of the state, so the
+    // called program runs through this recorder's world directly.
+    CalledWorld world(*sim_, std::move(library));
+    interpreter::RunOptions options;
+    options.keep_trace = false;
+    const interpreter::RunOutcome outcome = interpreter::Interpreter(*loaded.program).Run(world, options);
+    if (outcome.status != interpreter::RunStatus::kOk) {
+      throw DemoError{fmt::format("called program '{}' ended with {}: {}", call.program,
+                                  interpreter::RunStatusName(outcome.status), outcome.error),
+                      step.location};
+    }
+    report_.log.push_back({{"step", "call"},
+                           {"program", call.program},
+                           {"result", std::string(interpreter::RunResultName(outcome.result))}});
+    authoring::ProgramImport import;
+    import.path = fs::relative(call.program_path, out_).generic_string();
+    import.program = std::move(*loaded.program);
+    instance.kind = lang::NodeKind::kCall;
+    lang::CallParams params;
+    params.target = import.program.name;
+    instance.params = params;
+    imports_.push_back(std::move(import));
+  }
+
+  // Runs a called program's operations on the recorder's simulation with the
+  // callee's own actions.
+  class CalledWorld : public interpreter::World {
+   public:
+    CalledWorld(SimWorld& sim, ActionLibrary actions) : sim_(sim), actions_(std::move(actions)) {}
+    interpreter::OperationResult Execute(const lang::Graph& graph, const lang::Node& node) override {
+      if (node.kind == lang::NodeKind::kManipulate) {
+        const auto& params = std::get<lang::ManipulateParams>(node.params);
+        const actions::Action& action = actions_.at(params.action_file);
+        return sim_.Manipulate(action, params.similarity.value_or(action.similarity));
+      }
+      return sim_.Execute(graph, node);
+    }
+    std::optional<double> SimTime() const override { return sim_.SimTime(); }
+
+   private:
+    SimWorld& sim_;
+    ActionLibrary actions_;
+  };
+
+  void Do(const scenario::DemoDemonstrate& show, const scenario::DemoStep& /*step*/,
+          authoring::ProcedureInstance& instance) {
+    RememberInitialPositions();
+    // What the robot sees before the teacher moves its arm: the landmarks.
+    const PerceptionResult seen = sim_->Perceive();
+    std::vector<Candidate> candidates;
+    for (size_t i = 0; i < seen.perception.objects.size(); ++i) {
+      const perception::PerceivedObject& object = seen.perception.objects[i];
+      candidates.push_back({false, static_cast<int>(i), object.X_BL, object.dims, 0, ""});
+    }
+    for (size_t i = 0; i < seen.perception.markers.size(); ++i) {
+      const perception::PerceivedMarker& marker = seen.perception.markers[i];
+      candidates.push_back({true, static_cast<int>(i), marker.X_BM, {}, marker.id, ""});
+    }
+    json log = {{"step", "demonstrate"},
+                {"action", show.action},
+                {"perception", seen.details},
+                {"poses", json::array()}};
+
+    actions::Action action;
+    action.name = show.action;
+    action.arm = ToActionArm(show.arm);
+    std::vector<int> used;  // candidate indices, in order of first use
+    const control::Pose X_WB = sim_->BasePose();
+    for (const scenario::DemoPose& pose : show.poses) {
+      // Where the object was when the demonstration began: a pose relative to
+      // a block the hand has since picked up means where the block was.
+      auto start = initial_poses_.find(pose.relative_to);
+      const std::optional<world::ObjectPose> object =
+          start == initial_poses_.end() ? std::nullopt : std::optional<world::ObjectPose>(start->second);
+      if (!object)
+        throw DemoError{fmt::format("no object '{}' in the scenario", pose.relative_to), pose.location};
+      control::Pose X_WO;
+      X_WO.p = Eigen::Vector3d(object->p_W[0], object->p_W[1], object->p_W[2]);
+      X_WO.q =
+          Eigen::Quaterniond(object->q_W[0], object->q_W[1], object->q_W[2], object->q_W[3]).normalized();
+      control::Pose X_OT;
+      X_OT.p = Eigen::Vector3d(pose.position[0], pose.position[1], pose.position[2]);
+      X_OT.q = FromRpy(pose.rpy);
+      const control::Pose X_BT_goal = X_WB.Inverse() * X_WO * X_OT;
+
+      const SkillResult moved = sim_->MoveArm(action.arm, X_BT_goal, std::nullopt);
+      json entry = {{"relative_to", pose.relative_to}, {"move", moved.details}};
+      if (!moved.ok) {
+        throw DemoError{fmt::format("the teacher's pose relative to '{}' cannot be reached: {}",
+                                    pose.relative_to, moved.message),
+                        pose.location};
+      }
+      // The pose as the robot measured it: forward kinematics of its joints.
+      const control::ArmJoints joints = sim_->ArmJoints(action.arm);
+      const control::Pose X_BT = sim_->ToolPoseInBase(action.arm);
+      const actions::Gripper gripper = ToActionGripper(pose.gripper);
+      const SkillResult gripped = sim_->SetGripper(action.arm, gripper);
+      if (gripped.details.contains("grasp")) entry["grasp"] = gripped.details["grasp"];
+
+      // The nearest perceived landmark by x-y distance from the tool frame.
+      int best = -1;
+      double best_distance = kLandmarkRadius;
+      for (size_t c = 0; c < candidates.size(); ++c) {
+        const double distance = (candidates[c].X_BL.translation().head<2>() - X_BT.p.head<2>()).norm();
+        if (distance <= best_distance) {
+          best = static_cast<int>(c);
+          best_distance = distance;
+        }
+      }
+      actions::Step recorded;
+      recorded.gripper = gripper;
+      recorded.arm = action.arm;
+      recorded.location = pose.location;
+      std::array<double, 7> seed{};
+      for (int k = 0; k < 7; ++k) seed[k] = Round(joints[k], 6);
+      recorded.joints = seed;
+      Eigen::Isometry3d X_LT = ToIsometry(X_BT);
+      if (best >= 0) {
+        Candidate& landmark = candidates[best];
+        if (landmark.name.empty()) {
+          landmark.name = NameFor(landmark, seen.X_WB);
+          used.push_back(best);
+        }
+        recorded.frame = landmark.name;
+        X_LT = landmark.X_BL.inverse() * X_LT;
+        entry["landmark"] = landmark.name;
+        entry["distance"] = Round(best_distance, 4);
+      } else {
+        recorded.frame = std::string(actions::kBaseFrame);
+      }
+      recorded.position = Rounded3(X_LT.translation(), 6);
+      Eigen::Quaterniond q(X_LT.linear());
+      q.normalize();
+      if (q.w() < 0) q.coeffs() *= -1.0;  // one of the two equal quaternions, w >= 0
+      recorded.orientation = {Round(q.w(), 6), Round(q.x(), 6), Round(q.y(), 6), Round(q.z(), 6)};
+      entry["frame"] = recorded.frame;
+      log["poses"].push_back(entry);
+      action.steps.push_back(std::move(recorded));
+    }
+    for (int c : used) {
+      const Candidate& candidate = candidates[c];
+      actions::Landmark landmark;
+      landmark.name = candidate.name;
+      if (candidate.is_marker) {
+        landmark.marker = candidate.marker_id;
+      } else {
+        landmark.dims = std::array<double, 3>{Round(candidate.dims[0], 4), Round(candidate.dims[1], 4),
+                                              Round(candidate.dims[2], 4)};
+      }
+      action.landmarks.push_back(landmark);
+    }
+    report_.log.push_back(log);
+    instance.kind = lang::NodeKind::kManipulate;
+    lang::ManipulateParams params;
+    params.action = action.name;
+    instance.params = params;
+    report_.actions.push_back(std::move(action));
+  }
+
+  // The teacher's name for a landmark: the scenario item (object or marker)
+  // nearest to where the robot perceived it, made unique.
+  std::string NameFor(const Candidate& landmark, const control::Pose& X_WB) {
+    std::string name = landmark.is_marker ? fmt::format("marker_{}", landmark.marker_id) : "object";
+    if (landmark.is_marker) {
+      for (const world::MarkerEntry& marker : world_->index.markers) {
+        if (marker.id == landmark.marker_id && marker.name.find('.') == std::string::npos) name = marker.name;
+      }
+    } else {
+      const Eigen::Vector3d p_W = X_WB.p + X_WB.q * landmark.X_BL.translation();
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const world::ObjectEntry& object : world_->index.objects) {
+        if (object.reserved && world::IsOffStage(*world_, sim_->data(), object.name)) continue;
+        // Landmarks were perceived at the start of the demonstration: compare
+        // with where the objects were then (the teacher may have moved them).
+        auto start = initial_poses_.find(object.name);
+        if (start == initial_poses_.end()) continue;
+        const std::array<double, 3>& p = start->second.p_W;
+        const double distance = (Eigen::Vector3d(p[0], p[1], p[2]) - p_W).norm();
+        if (distance < nearest) {
+          nearest = distance;
+          name = object.name;
+        }
+      }
+    }
+    std::string unique = name;
+    for (int suffix = 2; names_.count(unique) > 0; ++suffix) unique = fmt::format("{}_{}", name, suffix);
+    names_.insert(unique);
+    return unique;
+  }
+
+  void WriteOutputs() {
+    fs::create_directories(out_ / "actions");
+    for (const actions::Action& action : report_.actions) {
+      const fs::path file = out_ / "actions" / (action.name + ".action.yaml");
+      WriteFile(file, actions::WriteActionYaml(action));
+      // What was written must load back as written.
+      actions::ActionLoadResult check = actions::LoadAction(file);
+      if (!check.action)
+        throw std::runtime_error("the recorded action does not load back:\n" + check.diagnostics.FormatAll());
+    }
+    authoring::DemoProgram demo_program;
+    demo_program.name = demo_.name;
+    demo_program.description =
+        fmt::format("Recorded from {} by roboflow demo.", demo_.file.filename().string());
+    demo_program.file = out_ / (demo_.name + ".flow.yaml");
+    demo_program.steps = steps_;
+    demo_program.imports = std::move(imports_);
+    demo_program.location = {demo_.file.string(), 1, 1};
+    authoring::DefaultProgramResult built = authoring::BuildDefaultProgram(demo_program);
+    report_.diagnostics.Append(built.diagnostics);
+    if (!built.program) throw DemoError{"the default program cannot be built", {demo_.file.string(), 1, 1}};
+    const authoring::WrittenProgram written = authoring::WriteProgramYaml(*built.program);
+    if (!written.ok()) throw std::runtime_error("the default program cannot be written: " + written.error);
+    WriteFile(demo_program.file, written.text);
+    report_.program_file = demo_program.file;
+    lang::LoadResult check = lang::LoadProgram(demo_program.file, ProgramLoadOptions());
+    if (!check.program)
+      throw std::runtime_error("the written program does not validate:\n" + check.diagnostics.FormatAll());
+  }
+
+  void WriteFile(const fs::path& file, const std::string& text) {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
+    report_.written.push_back(file);
+  }
+
+ public:
+  void RememberInitialPositions() {
+    for (const world::ObjectEntry& object : world_->index.objects) {
+      if (auto pose = world::GetObjectPose(*world_, sim_->data(), object.name))
+        initial_poses_[object.name] = *pose;
+    }
+  }
+
+ private:
+  const scenario::Demo& demo_;
+  fs::path out_;
+  DemoReport& report_;
+  scenario::Scenario scenario_;
+  std::optional<world::ComposedWorld> world_;
+  std::unique_ptr<SimWorld> sim_;
+  std::vector<authoring::ProcedureInstance> steps_;
+  std::vector<authoring::ProgramImport> imports_;
+  std::set<std::string> names_;
+  std::map<std::string, world::ObjectPose> initial_poses_;
+};
+
+}  // namespace
+
+DemoReport RecordDemo(const DemoRequest& request) {
+  DemoReport report;
+  scenario::DemoLoadResult loaded = scenario::LoadDemo(request.demo);
+  report.diagnostics.Append(loaded.diagnostics);
+  if (!loaded.demo) {
+    report.exit_code = core::kExitBadInput;
+    return report;
+  }
+  const fs::path out = fs::absolute(request.out.value_or(loaded.demo->file.parent_path())).lexically_normal();
+  try {
+    Recorder recorder(*loaded.demo, out, report);
+    recorder.Run();
+  } catch (const DemoError& error) {
+    report.diagnostics.Error("demo", error.message, error.location);
+    report.exit_code = core::kExitBadInput;
+  } catch (const std::exception& error) {
+    report.diagnostics.Error("demo", fmt::format("internal error: {}", error.what()),
+                             {request.demo.string(), 0, 0});
+    report.exit_code = core::kExitInternalError;
+  }
+  return report;
+}
+
+}  // namespace roboflow::procedures
