@@ -12,7 +12,9 @@
 
 namespace {
 
-// The subcommands in the order `roboflow --help` lists them, one line each.
+// The subcommands in the order `roboflow --help` lists them, one line each so
+// that adding a command is a one-line change.
+// clang-format off
 constexpr roboflow::cli::AddCommand kCommands[] = {
     roboflow::cli::AddValidateCommand,
     roboflow::cli::AddDotCommand,
@@ -21,6 +23,7 @@ constexpr roboflow::cli::AddCommand kCommands[] = {
     roboflow::cli::AddMergeCommand,
     roboflow::cli::AddCompareCommand,
 };
+// clang-format on
 
 }  // namespace
 
