@@ -20,6 +20,8 @@ using AddCommand = void (*)(CLI::App& app, CommandContext& context);
 void AddValidateCommand(CLI::App& app, CommandContext& context);  // validate.cc
 void AddDotCommand(CLI::App& app, CommandContext& context);       // dot.cc
 void AddSceneCommand(CLI::App& app, CommandContext& context);     // scene.cc
+void AddDemoCommand(CLI::App& app, CommandContext& context);      // demo.cc
+void AddRunCommand(CLI::App& app, CommandContext& context);       // run.cc
 void AddBatchCommand(CLI::App& app, CommandContext& context);     // batch.cc
 void AddMergeCommand(CLI::App& app, CommandContext& context);     // merge.cc
 void AddCompareCommand(CLI::App& app, CommandContext& context);   // compare.cc

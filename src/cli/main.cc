@@ -19,6 +19,8 @@ constexpr roboflow::cli::AddCommand kCommands[] = {
     roboflow::cli::AddValidateCommand,
     roboflow::cli::AddDotCommand,
     roboflow::cli::AddSceneCommand,
+    roboflow::cli::AddDemoCommand,
+    roboflow::cli::AddRunCommand,
     roboflow::cli::AddBatchCommand,
     roboflow::cli::AddMergeCommand,
     roboflow::cli::AddCompareCommand,
