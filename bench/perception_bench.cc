@@ -68,8 +68,9 @@ void PerceptionFrame(benchmark::State& state, render::ImageSize size) {
   Bench bench;
   // Warm-up: buffer growth, first-use allocations.
   benchmark::DoNotOptimize(bench.renderer.Render(*bench.loaded.data, kHead, size));
+  perception::Perceiver perceiver(bench.params);
   const perception::Perception check =
-      perception::PerceiveFrom(bench.renderer, *bench.loaded.data, kHead, size, bench.X_WB, bench.params);
+      perceiver.PerceiveFrom(bench.renderer, *bench.loaded.data, kHead, size, bench.X_WB);
   if (check.status != perception::PerceptionStatus::kOk) {
     state.SkipWithError(("perception failed: " + check.message).c_str());
     return;
@@ -80,7 +81,7 @@ void PerceptionFrame(benchmark::State& state, render::ImageSize size) {
     benchmark::DoNotOptimize(bench.renderer.Render(*bench.loaded.data, kHead, size));
     const auto t1 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(
-        perception::PerceiveFrom(bench.renderer, *bench.loaded.data, kHead, size, bench.X_WB, bench.params));
+        perceiver.PerceiveFrom(bench.renderer, *bench.loaded.data, kHead, size, bench.X_WB));
     const auto t2 = std::chrono::steady_clock::now();
     const double seconds = std::chrono::duration<double>(t2 - t1).count();
     state.SetIterationTime(seconds);
@@ -109,10 +110,13 @@ void Processing(benchmark::State& state, Stage stage, render::ImageSize size) {
     return;
   }
   const perception::SupportSurface& surface = search.planes[static_cast<std::size_t>(search.chosen)];
+  perception::Perceiver perceiver(bench.params);
+  perception::OrganizedCloud reused;
+  perception::SegmentationWorkspace workspace;
   for (auto _ : state) {
     switch (stage) {
       case Stage::kAll:
-        benchmark::DoNotOptimize(perception::Perceive(frame, bench.X_WB, bench.params));
+        benchmark::DoNotOptimize(perceiver.Perceive(frame, bench.X_WB));
         break;
       case Stage::kCloud:
         benchmark::DoNotOptimize(
@@ -122,7 +126,8 @@ void Processing(benchmark::State& state, Stage stage, render::ImageSize size) {
         benchmark::DoNotOptimize(perception::FindSupportSurface(cloud, bench.params.surface));
         break;
       case Stage::kObjects:
-        benchmark::DoNotOptimize(perception::SegmentObjects(cloud, frame.rgb, surface, bench.params.objects));
+        benchmark::DoNotOptimize(
+            perception::SegmentObjects(cloud, frame.rgb, surface, bench.params.objects, &workspace));
         break;
       case Stage::kMarkers:
         benchmark::DoNotOptimize(perception::DetectMarkers(frame.rgb, &frame.depth, frame.camera, bench.X_WB,

@@ -18,11 +18,14 @@ namespace {
 
 constexpr int kNone = -1;
 
-// Union-find over pixel indices, path halving, union by index (the smaller
-// index becomes the root, which keeps labels independent of visiting order).
+// Union-find over pixel indices in caller-owned storage (only the entries
+// of candidate pixels are initialised and used), path halving, union by
+// index: the smaller index becomes the root, so a set's root is its first
+// pixel in scan order and labels do not depend on visiting order.
 class DisjointSets {
  public:
-  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  explicit DisjointSets(std::vector<int>& parent) : parent_(parent) {}
+  void MakeSet(int i) { parent_[static_cast<std::size_t>(i)] = i; }
   int Find(int i) {
     while (parent_[static_cast<std::size_t>(i)] != i) {
       int& p = parent_[static_cast<std::size_t>(i)];
@@ -40,7 +43,7 @@ class DisjointSets {
   }
 
  private:
-  std::vector<int> parent_;
+  std::vector<int>& parent_;
 };
 
 // The support's footprint as half-planes (inward unit normal, offset), so a
@@ -172,7 +175,8 @@ Eigen::Isometry3d LandmarkFrame(const Eigen::Vector3d& p_B, const Eigen::Vector2
 }
 
 ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::RgbImage& rgb,
-                                  const SupportSurface& surface, const ObjectParams& params) {
+                                  const SupportSurface& surface, const ObjectParams& params,
+                                  SegmentationWorkspace* workspace) {
   if (rgb.width != cloud.width || rgb.height != cloud.height ||
       rgb.pixels.size() != static_cast<std::size_t>(cloud.width) * cloud.height * 3) {
     throw std::invalid_argument(fmt::format("colour image {}x{} does not match the depth image {}x{}",
@@ -185,27 +189,34 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
 
   // Heights above the support of every pixel with a surface (NaN: none), and
   // the candidates: valid points within the height band over the support.
-  std::vector<float> height(n, std::numeric_limits<float>::quiet_NaN());
-  std::vector<std::uint8_t> candidate(n, 0);
+  // The image-sized buffers live in the workspace, reused across frames.
+  SegmentationWorkspace local;
+  SegmentationWorkspace& ws = workspace != nullptr ? *workspace : local;
+  ws.height.assign(n, std::numeric_limits<float>::quiet_NaN());
+  ws.candidate.assign(n, 0);
+  ws.parent.resize(n);
+  ws.cluster_of.assign(n, kNone);
+  const std::vector<float>& height = ws.height;
+  const std::vector<std::uint8_t>& candidate = ws.candidate;
+  std::vector<int>& cluster_of = ws.cluster_of;
+  DisjointSets sets(ws.parent);
   for (std::size_t i = 0; i < n; ++i) {
     if (cloud.depth[i] <= 0.0f) continue;
     const Eigen::Vector3d p = cloud.p_B[i].cast<double>();
     const double above = surface.HeightAbove(p);
-    height[i] = static_cast<float>(above);
+    ws.height[i] = static_cast<float>(above);
     if (!cloud.valid[i] || above <= params.min_height || above > params.max_height) continue;
     const Eigen::Vector3d on_plane = p - above * up;
-    if (footprint.Inside(on_plane.head<2>()) >= -params.hull_margin) candidate[i] = 1;
+    if (footprint.Inside(on_plane.head<2>()) >= -params.hull_margin) {
+      ws.candidate[i] = 1;
+      sets.MakeSet(static_cast<int>(i));
+    }
   }
 
   // Connected components: 4-neighbours on one continuous surface with one
   // colour. Neighbours that are continuous but differ in colour are two
   // objects in contact (recorded, for objects standing on others).
-  DisjointSets sets(n);
   std::vector<std::pair<int, int>> contacts;
-  std::vector<Colour> colour(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (candidate[i]) colour[i] = ColourAt(rgb, i);
-  }
   auto continuous = [&](std::size_t a, std::size_t b) {
     const float limit = static_cast<float>(params.continuity_abs +
                                            params.continuity_rel * static_cast<double>(cloud.depth[a]));
@@ -215,11 +226,12 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     for (int u = 0; u < w; ++u) {
       const std::size_t i = cloud.Index(u, v);
       if (!candidate[i]) continue;
+      const Colour colour = ColourAt(rgb, i);
       const std::size_t neighbours[2] = {u + 1 < w ? i + 1 : i,
                                          v + 1 < h ? i + static_cast<std::size_t>(w) : i};
       for (std::size_t j : neighbours) {
         if (j == i || !candidate[j] || !continuous(i, j)) continue;
-        if (SimilarColour(colour[i], colour[j], params)) {
+        if (SimilarColour(colour, ColourAt(rgb, j), params)) {
           sets.Union(static_cast<int>(i), static_cast<int>(j));
         } else {
           contacts.emplace_back(static_cast<int>(i), static_cast<int>(j));
@@ -228,19 +240,20 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     }
   }
 
-  // Gather the components.
-  std::vector<int> cluster_of(n, kNone);
+  // Gather the components. Scanning in index order meets every set's root
+  // (its smallest index) before its other pixels.
   std::vector<Cluster> clusters;
-  std::vector<int> cluster_of_root(n, kNone);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const std::size_t i = cloud.Index(u, v);
       if (!candidate[i]) continue;
       const int root = sets.Find(static_cast<int>(i));
-      int& id = cluster_of_root[static_cast<std::size_t>(root)];
-      if (id == kNone) {
+      int id;
+      if (root == static_cast<int>(i)) {
         id = static_cast<int>(clusters.size());
         clusters.emplace_back();
+      } else {
+        id = cluster_of[static_cast<std::size_t>(root)];
       }
       cluster_of[i] = id;
       Cluster& c = clusters[static_cast<std::size_t>(id)];
@@ -248,8 +261,9 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
       c.min_height = std::min(c.min_height, static_cast<double>(height[i]));
       c.max_height = std::max(c.max_height, static_cast<double>(height[i]));
       c.box = {std::min(c.box[0], u), std::min(c.box[1], v), std::max(c.box[2], u), std::max(c.box[3], v)};
-      for (int k = 0; k < 3; ++k)
+      for (int k = 0; k < 3; ++k) {
         c.rgb_sum[static_cast<std::size_t>(k)] += rgb.pixels[3 * i + static_cast<std::size_t>(k)];
+      }
       if (u < params.border_margin || v < params.border_margin || u >= w - params.border_margin ||
           v >= h - params.border_margin) {
         c.border = true;

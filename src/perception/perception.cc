@@ -23,17 +23,18 @@ const char* ToString(PerceptionStatus status) {
   return "unknown";
 }
 
-Perception Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_WB,
-                    const PerceptionParams& params, const cv::Mat& ignore_mask) {
+Perception Perceiver::Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_WB,
+                               const cv::Mat& ignore_mask) {
+  const PerceptionParams& params = params_;
   Perception result;
   try {
     if (frame.rgb.width != frame.depth.width || frame.rgb.height != frame.depth.height) {
-      throw std::invalid_argument("colour image " + std::to_string(frame.rgb.width) + "x" +
-                                  std::to_string(frame.rgb.height) + " and depth image " +
-                                  std::to_string(frame.depth.width) + "x" +
-                                  std::to_string(frame.depth.height) + " differ in size");
+      throw std::invalid_argument(fmt::format("colour image {}x{} and depth image {}x{} differ in size",
+                                              frame.rgb.width, frame.rgb.height, frame.depth.width,
+                                              frame.depth.height));
     }
-    const OrganizedCloud cloud = MakeCloud(frame.depth, frame.camera, X_WB, params.max_range, ignore_mask);
+    MakeCloud(frame.depth, frame.camera, X_WB, params.max_range, ignore_mask, cloud_);
+    const OrganizedCloud& cloud = cloud_;
     result.markers = DetectMarkers(frame.rgb, &frame.depth, frame.camera, X_WB, params.markers);
     SurfaceSearch search = FindSupportSurface(cloud, params.surface);
     if (search.chosen < 0) {
@@ -46,7 +47,8 @@ Perception Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_W
       return result;
     }
     result.surface = std::move(search.planes[static_cast<std::size_t>(search.chosen)]);
-    ObjectSegmentation segmentation = SegmentObjects(cloud, frame.rgb, *result.surface, params.objects);
+    ObjectSegmentation segmentation =
+        SegmentObjects(cloud, frame.rgb, *result.surface, params.objects, &workspace_);
     result.objects = std::move(segmentation.objects);
     result.object_labels = std::move(segmentation.labels);
   } catch (const std::exception& error) {
@@ -57,9 +59,9 @@ Perception Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_W
   return result;
 }
 
-Perception PerceiveFrom(render::OffscreenRenderer& renderer, const mjData& data,
-                        const render::CameraSpec& camera, render::ImageSize size,
-                        const Eigen::Isometry3d& X_WB, const PerceptionParams& params) {
+Perception Perceiver::PerceiveFrom(render::OffscreenRenderer& renderer, const mjData& data,
+                                   const render::CameraSpec& camera, render::ImageSize size,
+                                   const Eigen::Isometry3d& X_WB) {
   render::RgbdFrame frame;
   try {
     frame = renderer.Render(data, camera, size);
@@ -69,7 +71,18 @@ Perception PerceiveFrom(render::OffscreenRenderer& renderer, const mjData& data,
     result.message = error.what();
     return result;
   }
-  return Perceive(frame, X_WB, params);
+  return Perceive(frame, X_WB);
+}
+
+Perception Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_WB,
+                    const PerceptionParams& params, const cv::Mat& ignore_mask) {
+  return Perceiver(params).Perceive(frame, X_WB, ignore_mask);
+}
+
+Perception PerceiveFrom(render::OffscreenRenderer& renderer, const mjData& data,
+                        const render::CameraSpec& camera, render::ImageSize size,
+                        const Eigen::Isometry3d& X_WB, const PerceptionParams& params) {
+  return Perceiver(params).PerceiveFrom(renderer, data, camera, size, X_WB);
 }
 
 }  // namespace roboflow::perception

@@ -8,6 +8,14 @@ namespace roboflow::perception {
 
 OrganizedCloud MakeCloud(const render::DepthImage& depth, const render::CameraView& camera,
                          const Eigen::Isometry3d& X_WB, double max_range_m, const cv::Mat& ignore_mask) {
+  OrganizedCloud cloud;
+  MakeCloud(depth, camera, X_WB, max_range_m, ignore_mask, cloud);
+  return cloud;
+}
+
+void MakeCloud(const render::DepthImage& depth, const render::CameraView& camera,
+               const Eigen::Isometry3d& X_WB, double max_range_m, const cv::Mat& ignore_mask,
+               OrganizedCloud& cloud) {
   const render::CameraIntrinsics& k = camera.intrinsics;
   if (depth.width <= 0 || depth.height <= 0 ||
       depth.metres.size() != static_cast<std::size_t>(depth.width) * depth.height) {
@@ -28,7 +36,6 @@ OrganizedCloud MakeCloud(const render::DepthImage& depth, const render::CameraVi
                                             ignore_mask.rows));
   }
 
-  OrganizedCloud cloud;
   cloud.width = depth.width;
   cloud.height = depth.height;
   const std::size_t n = depth.metres.size();
@@ -62,7 +69,6 @@ OrganizedCloud MakeCloud(const render::DepthImage& depth, const render::CameraVi
       cloud.valid[i] = (z <= max_range && (ignore == nullptr || ignore[u] == 0)) ? 1 : 0;
     }
   }
-  return cloud;
 }
 
 }  // namespace roboflow::perception

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -81,10 +82,22 @@ struct ObjectSegmentation {
   std::vector<int> labels;
 };
 
+// Image-sized scratch buffers of SegmentObjects. Passing the same workspace
+// to every call saves allocating (and page-faulting in) ~4 MB per 640x480
+// frame; the contents are meaningless between calls.
+struct SegmentationWorkspace {
+  std::vector<float> height;
+  std::vector<std::uint8_t> candidate;
+  std::vector<int> parent;
+  std::vector<int> cluster_of;
+};
+
 // Clusters the points above the support surface into objects and fits each
 // one's box (docs/perception.md: clustering, footprint, height, frame).
+// Throws std::invalid_argument when the colour image does not match the cloud.
 ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::RgbImage& rgb,
-                                  const SupportSurface& surface, const ObjectParams& params = {});
+                                  const SupportSurface& surface, const ObjectParams& params = {},
+                                  SegmentationWorkspace* workspace = nullptr);
 
 // The landmark frame of actions.md §2 for a box with horizontal centre p_B,
 // long side along `long_axis_B` (any sign, horizontal), given the sorted

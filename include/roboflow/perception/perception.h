@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -46,16 +47,38 @@ struct Perception {
   std::vector<int> object_labels;
 };
 
-// Perceives one frame. X_WB is the robot base's pose in the world (what the
-// robot knows from odometry); the frame's camera pose X_WC comes with it.
-// `ignore_mask`: optional CV_8UC1 image of the frame's size; non-zero pixels
-// are left out (a self-filter for the robot's own body). Never throws.
+// Perceives frames with fixed parameters, keeping its image-sized buffers
+// from one frame to the next (one per simulation run; not thread-safe).
+class Perceiver {
+ public:
+  explicit Perceiver(PerceptionParams params = {}) : params_(std::move(params)) {}
+
+  // Perceives one frame. X_WB is the robot base's pose in the world (what
+  // the robot knows from odometry); the frame's camera pose X_WC comes with
+  // it. `ignore_mask`: optional CV_8UC1 image of the frame's size; non-zero
+  // pixels are left out (a self-filter for the robot's own body). Never
+  // throws: bad input is kInvalidInput with the reason.
+  Perception Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_WB,
+                      const cv::Mat& ignore_mask = {});
+  // Renders `camera` (normally NamedCamera{"head_camera"}) at `size` and
+  // perceives the frame. `data` must be current (mj_forward). Never throws:
+  // renderer errors give kRenderFailed with the renderer's message.
+  Perception PerceiveFrom(render::OffscreenRenderer& renderer, const mjData& data,
+                          const render::CameraSpec& camera, render::ImageSize size,
+                          const Eigen::Isometry3d& X_WB);
+
+  const PerceptionParams& params() const { return params_; }
+
+ private:
+  PerceptionParams params_;
+  OrganizedCloud cloud_;
+  SegmentationWorkspace workspace_;
+};
+
+// One-off forms of the Perceiver's methods (allocate their buffers per call).
 Perception Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_WB,
                     const PerceptionParams& params = {}, const cv::Mat& ignore_mask = {});
 
-// Renders `camera` (normally NamedCamera{"head_camera"}) at `size` and
-// perceives the frame. `data` must be current (mj_forward). Never throws:
-// renderer errors give kRenderFailed with the renderer's message.
 Perception PerceiveFrom(render::OffscreenRenderer& renderer, const mjData& data,
                         const render::CameraSpec& camera, render::ImageSize size,
                         const Eigen::Isometry3d& X_WB, const PerceptionParams& params = {});

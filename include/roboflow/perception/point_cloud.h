@@ -36,5 +36,10 @@ struct OrganizedCloud {
 // std::invalid_argument when the sizes disagree.
 OrganizedCloud MakeCloud(const render::DepthImage& depth, const render::CameraView& camera,
                          const Eigen::Isometry3d& X_WB, double max_range_m, const cv::Mat& ignore_mask = {});
+// The same into an existing cloud, reusing its storage (no allocation when
+// the image size stays the same).
+void MakeCloud(const render::DepthImage& depth, const render::CameraView& camera,
+               const Eigen::Isometry3d& X_WB, double max_range_m, const cv::Mat& ignore_mask,
+               OrganizedCloud& cloud);
 
 }  // namespace roboflow::perception
