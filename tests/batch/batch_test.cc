@@ -19,6 +19,7 @@
 
 #include "csv.h"
 #include "fixture.h"
+#include "roboflow/batch/batch.h"
 #include "roboflow/batch/job.h"
 #include "roboflow/batch/record.h"
 #include "roboflow/batch/report.h"
@@ -546,6 +547,95 @@ TEST(BatchCommandTest, AFolderInUseByAnotherBatchIsRefused) {
   EXPECT_EQ(ran.exit_code, 2);
   EXPECT_EQ(ran.err, "roboflow batch: out is in use by another roboflow batch (its .lock is held)\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out/results.jsonl"));
+}
+
+// The real worker, `roboflow run` of this same binary, on a one-node
+// program: what the batch relies on in a real record, and the fault flag
+// that `run` honours for these tests.
+TEST(BatchCommandTest, RealRunWorkerEndToEnd) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  dir.Write("programs/look.flow.yaml",
+            "roboflow: 1\nname: look\nmain: main\ngraphs:\n  main:\n    start: look\n"
+            "    nodes:\n      look:\n        look_at: {pan: 0.2, tilt: 0.8}\n"
+            "        next: done\n      done: success\n");
+  dir.Write("real.suite.yaml",
+            "roboflow_suite: 1\nname: real\nentries:\n  - program: programs/look.flow.yaml\n"
+            "    scenarios: [scenarios/c.scenario.yaml]\n");
+  const Environment real = {{"ROBOFLOW_BATCH_WORKER", ""}};
+  const Ran ran = Roboflow(dir, {"batch", "real.suite.yaml", "--out", "out", "--timeout", "600"}, real);
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+  const std::vector<Record> records = Records(dir / "out");
+  ASSERT_EQ(records.size(), 1u);
+  const Record& record = records[0];
+  const std::string id = record["job"];
+  EXPECT_EQ(record["program"], "programs/look.flow.yaml");
+  EXPECT_EQ(record["status"], "ok");
+  EXPECT_EQ(record["result"], "success");
+  EXPECT_EQ(record["goal"], "fail");  // the block was never put in the bin
+  EXPECT_TRUE(record["expected"].is_null());
+  EXPECT_EQ(record["edges"], Record({{"main/look.done", 1}}));
+  EXPECT_EQ(record["versions"]["mujoco"], "2.2.2");
+  EXPECT_GT(record["steps"].get<long long>(), 0);
+  EXPECT_EQ(record["trace"], "jobs/" + id + "/trace.jsonl");
+  EXPECT_FALSE(Lines(ReadText(dir / "out/jobs" / id / "trace.jsonl")).empty());
+  int images = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "out/jobs" / id / "images"))
+    images += entry.path().extension() == ".png";
+  EXPECT_GT(images, 0);
+  // The goal failed: the report shows the job with its images.
+  const std::string html = ReadText(dir / "out/report.html");
+  EXPECT_THAT(html, HasSubstr("id=\"fail-" + id + "\""));
+  EXPECT_THAT(html, HasSubstr("data:image/png;base64,"));
+  EXPECT_THAT(testing::ExternalReferences(html), ::testing::IsEmpty());
+
+  const Ran crashed = Roboflow(dir, {"batch", "real.suite.yaml", "--out", "crashed"},
+                               {{"ROBOFLOW_BATCH_WORKER", ""}, {"ROBOFLOW_TEST_FAULT", "crash"}});
+  EXPECT_EQ(crashed.exit_code, 1) << crashed.err;
+  const std::vector<Record> crash_records = Records(dir / "crashed");
+  ASSERT_EQ(crash_records.size(), 1u);
+  EXPECT_EQ(crash_records[0]["status"], "crash");
+  EXPECT_EQ(crash_records[0]["worker"]["signal"], SIGABRT);
+}
+
+TEST(ProgressPrinterTest, WithoutATerminalPrintsOneLinePerFinishedJob) {
+  char* buffer = nullptr;
+  size_t size = 0;
+  std::FILE* stream = open_memstream(&buffer, &size);
+  ProgressPrinter printer(stream, false);
+  Job job;
+  job.id = "0123456789ab";
+  job.program = "p.flow.yaml";
+  job.scenario = "s.scenario.yaml";
+  job.seed = 3;
+  const Record record = {{"status", "timeout"}, {"result", nullptr}, {"goal", nullptr},
+                         {"expected", false},   {"wall_time", 2.25}, {"error", "wall-clock limit\nmore"}};
+  printer(Progress{nullptr, nullptr, 0, 4, 0, 4, 0, 0, 0.5});  // ticks print nothing
+  printer(Progress{&job, &record, 1, 4, 1, 4, 0, 1, 2.5});
+  printer.Finish();
+  std::fclose(stream);
+  EXPECT_EQ(std::string(buffer, size),
+            "[1/4] 0123456789ab timeout result=null goal=null expected=false: p.flow.yaml on s.scenario.yaml "
+            "seed 3 "
+            "(2.2 s): wall-clock limit\n");
+  std::free(buffer);
+}
+
+TEST(ProgressPrinterTest, OnATerminalRewritesOneLiveLine) {
+  char* buffer = nullptr;
+  size_t size = 0;
+  std::FILE* stream = open_memstream(&buffer, &size);
+  ProgressPrinter printer(stream, true);
+  printer(Progress{nullptr, nullptr, 2, 10, 0, 8, 2, 0, 1.0});
+  const Record record = {{"status", "ok"}};
+  Job job;
+  printer(Progress{&job, &record, 4, 10, 2, 8, 3, 1, 65.0});
+  printer.Finish();
+  std::fclose(stream);
+  EXPECT_EQ(std::string(buffer, size),
+            "\r\033[Kbatch: 2/10 done, 2 ok, 0 failed, 00:01 elapsed, ETA ?"
+            "\r\033[Kbatch: 4/10 done, 3 ok, 1 failed, 01:05 elapsed, ETA 03:15\n");
+  std::free(buffer);
 }
 
 }  // namespace

@@ -5,9 +5,9 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -142,19 +142,34 @@ entries:
 
 inline constexpr int kSuiteJobs = 8;
 
-// Every reference a browser would follow out of the page.
+// Every reference a browser would follow out of the page. A plain scan: a
+// std::regex recurses per character and overflows the stack on the
+// megabytes of an embedded image.
 inline std::vector<std::string> ExternalReferences(const std::string& html) {
   std::vector<std::string> found;
-  const std::regex attribute(R"((?:src|href|xlink:href|action|poster|data)\s*=\s*["']([^"']*)["'])",
-                             std::regex::icase);
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), attribute); it != std::sregex_iterator();
-       ++it) {
-    const std::string target = (*it)[1];
-    if (!target.starts_with("#") && !target.starts_with("data:")) found.push_back(it->str());
+  std::string lower = html;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const std::string attribute : {"src", "href", "action", "poster", "data"}) {
+    for (size_t at = lower.find(attribute); at != std::string::npos; at = lower.find(attribute, at + 1)) {
+      const bool starts_word =
+          at == 0 || lower[at - 1] == ' ' || lower[at - 1] == ':' || lower[at - 1] == '\n';
+      size_t next = at + attribute.size();
+      while (next < lower.size() && lower[next] == ' ') ++next;
+      if (!starts_word || next >= lower.size() || lower[next] != '=') continue;
+      ++next;
+      while (next < lower.size() && lower[next] == ' ') ++next;
+      if (next >= lower.size() || (lower[next] != '"' && lower[next] != '\'')) {
+        found.push_back(html.substr(at, 40));  // an unquoted value
+        continue;
+      }
+      const size_t end = lower.find(lower[next], next + 1);
+      const std::string target = html.substr(next + 1, end == std::string::npos ? 40 : end - next - 1);
+      if (!target.starts_with("#") && !target.starts_with("data:")) found.push_back(html.substr(at, 80));
+    }
   }
   for (const char* pattern :
-       {"<link", "<script", "@import", "url(", "<iframe", "<object", "<embed", "<!DOCTYPE svg"})
-    if (html.find(pattern) != std::string::npos) found.push_back(pattern);
+       {"<link", "<script", "@import", "url(", "<iframe", "<object", "<embed", "<!doctype svg"})
+    if (lower.find(pattern) != std::string::npos) found.push_back(pattern);
   return found;
 }
 

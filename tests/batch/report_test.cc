@@ -78,6 +78,18 @@ TEST(SummaryCsvTest, OneRowPerRecordedJobWithEveryColumn) {
   EXPECT_THAT(csv, HasSubstr(",\"worker died, \"\"badly\"\"\nlast line\"\r\n"));
 }
 
+// The check the report tests rely on finds what a browser would fetch.
+TEST(ExternalReferencesTest, FindsWhatABrowserWouldFetch) {
+  EXPECT_THAT(testing::ExternalReferences("<img alt=\"x\" src=\"http://example.com/a.png\">"),
+              ::testing::SizeIs(1));
+  EXPECT_THAT(testing::ExternalReferences("<a href='images/a.png'>"), ::testing::SizeIs(1));
+  EXPECT_THAT(testing::ExternalReferences("<svg><a xlink:href=\"x.svg\"/></svg>"), ::testing::SizeIs(1));
+  EXPECT_THAT(testing::ExternalReferences("<link rel=stylesheet href=s.css>"), ::testing::SizeIs(2));
+  EXPECT_THAT(testing::ExternalReferences("<p style=\"background: url(a.png)\">"), ::testing::SizeIs(1));
+  EXPECT_THAT(testing::ExternalReferences("<a href=\"#job-1\"><img src=\"data:image/png;base64,AAAA\"></a>"),
+              ::testing::IsEmpty());
+}
+
 TEST(ReportHtmlTest, IsSelfContainedWithGraphsImagesAndRates) {
   Scratch dir;
   const auto suite = testing::WriteSuite(dir);

@@ -1,0 +1,9 @@
+# Jobs per minute of `roboflow batch` with 1 and 2 workers, on the test
+# worker of tests/batch (only built with the tests).
+if(TARGET batch_test_worker)
+  roboflow_add_bench(batch_bench
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch_bench.cc
+    DEPS roboflow::batch)
+  add_dependencies(batch_bench batch_test_worker)
+  target_compile_definitions(batch_bench PRIVATE TEST_WORKER_BIN="$<TARGET_FILE:batch_test_worker>")
+endif()

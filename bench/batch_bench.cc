@@ -1,0 +1,125 @@
+// Throughput of the batch coordinator (batch::RunBatch) running a 16-job
+// suite with the tests' worker double, with 1 and 2 workers, against a
+// baseline measured in the same run: the same 16 worker processes started
+// and waited for one after the other with the bare ProcessPool (no planning,
+// no records, no fsync, no report).
+//
+//   build-batch/bench/batch_bench
+//
+// Two job kinds: `spin` burns ROBOFLOW_TEST_WORKER_SPIN_MS of CPU per job
+// (like a simulation: the 2-worker speed-up is bounded by free cores), and
+// `sleep` waits that long (the coordinator's own overhead shows). Counters
+// (wall clock): jobs_per_min, baseline_jobs_per_min (serial bare processes),
+// speedup_vs_serial = baseline time / batch time, overhead_ms_per_job =
+// (batch time x workers - baseline time) / jobs: worker-slot time per job
+// beyond the bare processes. The scaling ratio is jobs_per_min(2 workers) /
+// jobs_per_min(1 worker).
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "roboflow/batch/batch.h"
+#include "roboflow/batch/process.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace roboflow;
+
+constexpr int kJobs = 16;
+constexpr int kWorkMs = 100;
+
+// A suite of kJobs jobs: one program, one scenario, seeds 0..kJobs-1.
+fs::path WriteSuite(const fs::path& dir) {
+  fs::create_directories(dir / "actions");
+  std::ofstream(dir / "p.flow.yaml")
+      << "roboflow: 1\nname: p\nmain: main\ngraphs:\n  main:\n    start: look\n"
+         "    nodes:\n      look:\n        look_at: {pan: 0.0, tilt: 0.9}\n"
+         "        next: done\n      done: success\n";
+  std::ofstream(dir / "s.scenario.yaml")
+      << "roboflow_scenario: 1\nname: s\nworld:\n  furniture:\n"
+         "    - {type: table, name: table_1, pos: [0.85, 0.0], size: [0.6, 1.2, 0.74]}\n";
+  std::ofstream(dir / "b.suite.yaml")
+      << "roboflow_suite: 1\nname: bench\nentries:\n  - program: p.flow.yaml\n"
+         "    scenarios: [s.scenario.yaml]\n    seeds: "
+      << kJobs << "\n";
+  return dir / "b.suite.yaml";
+}
+
+const char* WorkVariable(int kind) {
+  return kind == 0 ? "ROBOFLOW_TEST_WORKER_SPIN_MS" : "ROBOFLOW_TEST_WORKER_SLEEP_MS";
+}
+
+double SerialBaseline(const fs::path& dir, const fs::path& suite) {
+  const auto start = std::chrono::steady_clock::now();
+  batch::ProcessPool pool(std::nullopt);
+  for (int i = 0; i < kJobs; ++i) {
+    const fs::path out = dir / ("base" + std::to_string(i));
+    fs::create_directories(out);
+    pool.Start(i, {{TEST_WORKER_BIN, "run", (suite.parent_path() / "p.flow.yaml").string(),
+                    (suite.parent_path() / "s.scenario.yaml").string(), "--seed", std::to_string(i), "--out",
+                    out.string()},
+                   out,
+                   out / "worker.log"});
+    while (pool.running() > 0) pool.Wait(std::chrono::milliseconds(100));
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void BM_Batch(benchmark::State& state) {
+  const int kind = static_cast<int>(state.range(0));
+  const int workers = static_cast<int>(state.range(1));
+  const fs::path dir = fs::temp_directory_path() / ("roboflow_batch_bench_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path suite = WriteSuite(dir);
+  ::setenv(WorkVariable(kind), std::to_string(kWorkMs).c_str(), 1);
+  ::unsetenv(WorkVariable(1 - kind));
+  double batch_seconds = 0.0;
+  double baseline_seconds = 0.0;
+  int runs = 0;
+  for (auto _ : state) {
+    const fs::path out = dir / ("out" + std::to_string(runs));
+    batch::BatchOptions options;
+    options.suite = suite;
+    options.out = out;
+    options.jobs = workers;
+    options.images = false;
+    options.worker = {TEST_WORKER_BIN, "run"};
+    const auto start = std::chrono::steady_clock::now();
+    const batch::BatchSummary summary = batch::RunBatch(options);
+    batch_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (summary.exit_code != 0 || summary.ok != kJobs) {
+      state.SkipWithError(("batch failed: " + summary.error).c_str());
+      break;
+    }
+    // Alternated with the measured runs so both see the same machine load.
+    baseline_seconds += SerialBaseline(dir, suite);
+    ++runs;
+  }
+  fs::remove_all(dir);
+  if (runs == 0) return;
+  state.counters["jobs_per_min"] = 60.0 * kJobs * runs / batch_seconds;
+  state.counters["baseline_jobs_per_min"] = 60.0 * kJobs * runs / baseline_seconds;
+  state.counters["speedup_vs_serial"] = baseline_seconds / batch_seconds;
+  state.counters["overhead_ms_per_job"] =
+      1000.0 * (batch_seconds * workers - baseline_seconds) / (static_cast<double>(kJobs) * runs);
+}
+
+BENCHMARK(BM_Batch)
+    ->ArgNames({"sleep", "workers"})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
