@@ -169,7 +169,7 @@ class Coordinator {
         continue;
       }
       if (in_scope.contains(id) && !records_.contains(id)) {
-        records_.emplace(id, std::move(record));
+        Keep(id, std::move(record));
         ++summary_.already_done;
       }
     }
@@ -197,7 +197,7 @@ class Coordinator {
         continue;  // not a record this batch wrote: the job runs again
       }
       AppendRecord(ResultsPath(), record);
-      records_.emplace(job.id, std::move(record));
+      Keep(job.id, std::move(record));
       ++summary_.adopted;
     }
   }
@@ -254,9 +254,17 @@ class Coordinator {
     fs::rename(folder, final_folder);
     durable::Sync(JobsPath());
     AppendRecord(ResultsPath(), record);
-    const Record& kept = records_.insert_or_assign(job.id, record).first->second;
+    const Record& kept = Keep(job.id, record);
     ++summary_.ran;
     Report(&job, &kept);
+  }
+
+  // Records a job of the shard once; the tallies follow, so that progress
+  // costs nothing per event however large the suite.
+  const Record& Keep(const std::string& id, Record record) {
+    auto [it, inserted] = records_.emplace(id, std::move(record));
+    if (inserted) (RecordFailed(it->second) ? failed_ : ok_)++;
+    return it->second;
   }
 
   void Report(const Job* job, const Record* record) {
@@ -267,10 +275,9 @@ class Coordinator {
     progress.total = static_cast<int>(jobs_.size());
     progress.ran = summary_.ran;
     progress.to_run = to_run_;
-    for (const auto& [id, kept] : records_) {
-      ++progress.done;
-      (RecordFailed(kept) ? progress.failed : progress.ok)++;
-    }
+    progress.done = static_cast<int>(records_.size());
+    progress.ok = ok_;
+    progress.failed = failed_;
     progress.elapsed_s = std::chrono::duration<double>(Clock::now() - start_).count();
     progress_(progress);
   }
@@ -283,6 +290,8 @@ class Coordinator {
   Manifest manifest_;
   std::vector<Job> jobs_;                  // of the shard
   std::map<std::string, Record> records_;  // of the shard's jobs, by id
+  int ok_ = 0;                             // of records_: not RecordFailed
+  int failed_ = 0;                         // of records_: RecordFailed
   int to_run_ = 0;
   Clock::time_point start_ = Clock::now();
 };
