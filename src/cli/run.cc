@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -29,16 +30,30 @@ struct Options {
   std::optional<double> similarity;
 };
 
-// The batch runner's tests make workers fail on purpose (docs/batch.md):
-// ROBOFLOW_TEST_FAULT=crash aborts once the job has started, =hang never
-// finishes. Never set outside those tests.
-void InjectTestFault() {
-  const char* fault = std::getenv("ROBOFLOW_TEST_FAULT");
-  if (fault == nullptr) return;
-  const std::string kind = fault;
-  if (kind == "crash") std::abort();
-  if (kind == "hang") {
-    for (;;) pause();
+// The fault contract shared with the batch runner's tests (docs/batch.md):
+// ROBOFLOW_TEST_FAULT=KIND[@PATTERN][,KIND[@PATTERN]...] with KIND crash
+// (abort once the job has started), hang (never finish) or exit (exit 4
+// without a result); with @PATTERN only for jobs whose
+// "<scenario path>#<seed>" contains PATTERN. Never set outside those tests.
+void InjectTestFault(const Options& options) {
+  const char* faults = std::getenv("ROBOFLOW_TEST_FAULT");
+  if (faults == nullptr) return;
+  const std::string job = options.scenario + "#" + std::to_string(options.seed);
+  std::string_view rest = faults;
+  while (!rest.empty()) {
+    const size_t comma = rest.find(',');
+    std::string_view item = rest.substr(0, comma);
+    rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+    std::string_view kind = item;
+    if (const size_t at = item.find('@'); at != std::string_view::npos) {
+      kind = item.substr(0, at);
+      if (job.find(item.substr(at + 1)) == std::string::npos) continue;
+    }
+    if (kind == "crash") std::abort();
+    if (kind == "exit") std::_Exit(4);
+    if (kind == "hang") {
+      for (;;) pause();
+    }
   }
 }
 
@@ -51,7 +66,7 @@ int Run(const Options& options) {
   if (!options.out.empty()) request.out = options.out;
   request.images = options.images;
   request.video = options.video;
-  InjectTestFault();
+  InjectTestFault(options);
   const procedures::RunReport report = procedures::RunJob(request);
   std::cerr << report.diagnostics.FormatAll();
   if (report.exit_code != 0 && report.result.contains("error") && report.result["error"].is_string() &&

@@ -7,4 +7,4 @@ roboflow_add_module(procedures
   SOURCES ${roboflow_procedures_sources}
   PUBLIC_DEPS roboflow::actions roboflow::interpreter roboflow::lang roboflow::scenario roboflow::world
               roboflow::control roboflow::perception roboflow::render nlohmann_json::nlohmann_json
-  PRIVATE_DEPS roboflow::nav roboflow::authoring roboflow::core fmt::fmt opencv_imgproc opencv_videoio)
+  PRIVATE_DEPS roboflow::nav roboflow::authoring roboflow::traceviz roboflow::core fmt::fmt opencv_imgproc)

@@ -413,8 +413,10 @@ DemoReport RecordDemo(const DemoRequest& request) {
     report.exit_code = core::kExitBadInput;
     return report;
   }
-  const fs::path out = fs::absolute(request.out.value_or(loaded.demo->file.parent_path())).lexically_normal();
   try {
+    fs::path folder = request.out.value_or(loaded.demo->file.parent_path());
+    if (folder.empty()) folder = ".";  // a demonstration file named without a folder
+    const fs::path out = fs::absolute(folder).lexically_normal();
     Recorder recorder(*loaded.demo, out, report);
     recorder.Run();
   } catch (const DemoError& error) {

@@ -243,7 +243,11 @@ RunReport RunJob(const RunRequest& request) {
     SimWorld sim(world, *scenario, std::move(library), options);
     std::optional<TraceMedia> media;
     if (request.images || request.video) {
-      media.emplace(sim, *request.out, MediaOptions{request.images, request.video});
+      MediaOptions media_options;
+      media_options.images = request.images;
+      media_options.video = request.video;
+      media_options.program = program.name;
+      media.emplace(sim, *request.out, media_options);
       media->Start();
     }
     if (request.video) media->AttachVideo();
@@ -255,7 +259,7 @@ RunReport RunJob(const RunRequest& request) {
       json line = interpreter::ToJson(record);
       json fired = sim.AfterTransition(record);
       if (!fired.empty()) line["events_after"] = fired;
-      if (media && request.images) line["images"] = media->Transition(record.step);
+      if (media && request.images) line["images"] = media->Transition(record);
       if (trace) *trace << line.dump() << '\n';
     };
     const interpreter::Interpreter interpreter(program);
@@ -297,7 +301,7 @@ RunReport RunJob(const RunRequest& request) {
     r["goal_checks"] = goal.ChecksJson();
     r["events"] = sim.event_log();
     if (media && request.images) r["images"] = "images/";
-    if (media && request.video && media->video_written()) r["video"] = "video.mp4";
+    if (media && request.video && media->video_file()) r["video"] = *media->video_file();
 
     const std::string verdict = fmt::format(
         "{}: status {}, program {}, goal {}, expected {} ({} transitions, {:.1f} s simulated)", program.name,

@@ -1,29 +1,39 @@
-// Trace images and the observer video of a run.
+// Trace images and the observer video of a run, drawn by roboflow::traceviz.
 
 #include "roboflow/procedures/media.h"
 
 #include <fmt/format.h>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "roboflow/render/image.h"
+#include "roboflow/traceviz/contact_sheet.h"
+#include "roboflow/traceviz/overlay.h"
+#include "roboflow/traceviz/trace_frames.h"
+#include "roboflow/traceviz/video.h"
 
 namespace roboflow::procedures {
 namespace {
 
 namespace fs = std::filesystem;
+namespace tv = roboflow::traceviz;
 
 struct View {
-  std::string name;  // in file names
+  std::string name;  // in file names and captions
   render::CameraSpec camera;
 };
+
+Eigen::Isometry3d ToIsometry(const control::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = pose.q.normalized().toRotationMatrix();
+  X.translation() = pose.p;
+  return X;
+}
 
 }  // namespace
 
 class TraceMedia::Impl {
  public:
   Impl(SimWorld& sim, fs::path out, MediaOptions options)
-      : sim_(sim), out_(std::move(out)), options_(options) {
+      : sim_(sim), out_(std::move(out)), options_(std::move(options)) {
     for (const world::CameraEntry& camera : sim_.world().index.cameras) {
       views_.push_back({camera.name, render::NamedCamera{camera.name}});
     }
@@ -44,51 +54,97 @@ class TraceMedia::Impl {
     return *report_;
   }
 
-  nlohmann::json Frames(int step) {
+  // The head image of a transition: what perception saw, with its boxes,
+  // when the transition perceived; else the head camera now.
+  render::RgbImage HeadImage(const tv::FrameCaption& caption, bool perceived) {
+    const std::optional<PerceptionResult>& seen = sim_.last_perception();
+    if (perceived && seen) {
+      const Eigen::Isometry3d X_WB = ToIsometry(seen->X_WB);
+      const std::vector<std::string>& labels = sim_.last_perception_labels();
+      std::vector<tv::OverlayBox> boxes;
+      for (size_t i = 0; i < seen->perception.objects.size(); ++i) {
+        const perception::PerceivedObject& o = seen->perception.objects[i];
+        const std::string label = i < labels.size() ? labels[i] : "";
+        boxes.push_back(tv::OverlayBox::FromPose(X_WB * o.X_BL, {o.dims[1], o.dims[0], o.dims[2]},
+                                                 label.empty() ? fmt::format("object {}", i) : label,
+                                                 !label.empty()));
+      }
+      return tv::DrawHeadOverlay(seen->frame.rgb, seen->frame.camera, boxes, caption);
+    }
+    mj_forward(sim_.model(), sim_.data());
+    const render::RgbdFrame frame =
+        sim_.perception_renderer().Render(*sim_.data(), render::NamedCamera{"head_camera"}, options_.size);
+    return tv::DrawHeadOverlay(frame.rgb, frame.camera, {}, caption);
+  }
+
+  nlohmann::json Frames(const interpreter::TraceRecord* record) {
+    const std::string& program = options_.program;
     mj_forward(sim_.model(), sim_.data());
     nlohmann::json files = nlohmann::json::array();
+    const int step = record != nullptr ? record->step : 0;
+    const std::string graph = record != nullptr ? record->graph : "";
+    const std::string node = record != nullptr ? record->node : "start";
+    const double now = sim_.SimTime().value_or(0.0);
+    auto caption_for = [&](const std::string& camera) {
+      if (record != nullptr) return tv::CaptionFromTrace(program, *record, now, camera);
+      tv::FrameCaption caption;
+      caption.program = program;
+      caption.node = "start";
+      caption.camera = camera;
+      return caption;
+    };
     for (const View& view : views_) {
-      const std::string name = fmt::format("images/step_{:04d}_{}.png", step, view.name);
-      render::WritePng(Report().RenderRgb(*sim_.data(), view.camera, options_.size), out_ / name);
+      const tv::FrameCaption caption = caption_for(view.name);
+      const render::RgbImage image =
+          tv::DrawObserverOverlay(Report().RenderRgb(*sim_.data(), view.camera, options_.size), caption);
+      const std::string name =
+          "images/" + tv::TraceImageFileName(step, graph.empty() ? "run" : graph, node, view.name);
+      tv::WriteTracePng(image, out_ / name);
+      sheet_.Add(image, caption);
       files.push_back(name);
     }
-    const std::string head = fmt::format("images/step_{:04d}_head_camera.png", step);
-    render::WritePng(
-        sim_.perception_renderer().RenderRgb(*sim_.data(), render::NamedCamera{"head_camera"}, options_.size),
-        out_ / head);
-    files.push_back(head);
+    const bool perceived = sim_.perception_count() != perceptions_seen_;
+    perceptions_seen_ = sim_.perception_count();
+    const tv::FrameCaption caption = caption_for("head");
+    const render::RgbImage head = HeadImage(caption, perceived);
+    const std::string name =
+        "images/" + tv::TraceImageFileName(step, graph.empty() ? "run" : graph, node, "head");
+    tv::WriteTracePng(head, out_ / name);
+    sheet_.Add(head, caption);
+    files.push_back(name);
     return files;
   }
 
   void AttachVideo() {
-    const fs::path file = out_ / "video.mp4";
-    const double fps = 1.0 / options_.video_interval;
-    writer_.open(file.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
-                 cv::Size(options_.video_size.width, options_.video_size.height));
-    if (!writer_.isOpened()) {
-      throw std::runtime_error(
-          fmt::format("cannot write {}: OpenCV has no MPEG-4 encoder here", file.string()));
-    }
+    tv::VideoOptions options;
+    options.sample_period_s = options_.video_interval;
+    video_ = std::make_unique<tv::TraceVideoWriter>(out_ / "video", options);
     VideoFrame();
     sim_.SetFrameHook(options_.video_interval, [this] { VideoFrame(); });
   }
 
   void VideoFrame() {
     mj_forward(sim_.model(), sim_.data());
-    render::RgbImage image = Report().RenderRgb(*sim_.data(), views_.front().camera, options_.video_size);
-    cv::Mat bgr;
-    cv::cvtColor(image.AsMat(), bgr, cv::COLOR_RGB2BGR);
-    writer_.write(bgr);
-    ++video_frames_;
+    tv::FrameCaption caption;
+    caption.program = options_.program;
+    const auto [graph, node] = sim_.current_operation();
+    caption.graph = graph;
+    caption.node = node;
+    caption.sim_time = sim_.SimTime().value_or(0.0);
+    caption.camera = views_.front().name;
+    const render::RgbImage image = tv::DrawObserverOverlay(
+        Report().RenderRgb(*sim_.data(), views_.front().camera, options_.video_size), caption);
+    video_->Push(image, caption.sim_time);
   }
 
   void Finish() {
     sim_.SetFrameHook(0.0, {});
-    if (writer_.isOpened()) {
+    if (video_) {
       VideoFrame();
-      writer_.release();
-      video_written_ = video_frames_ > 0;
+      summary_ = video_->Close();
+      video_.reset();
     }
+    if (options_.images && sheet_.frames_added() > 0) sheet_.WritePng(out_ / "images" / "contact_sheet.png");
   }
 
   SimWorld& sim_;
@@ -96,23 +152,29 @@ class TraceMedia::Impl {
   MediaOptions options_;
   std::vector<View> views_;
   std::unique_ptr<render::OffscreenRenderer> report_;
-  cv::VideoWriter writer_;
-  int video_frames_ = 0;
-  bool video_written_ = false;
+  tv::ContactSheet sheet_;
+  int perceptions_seen_ = 0;
+  std::unique_ptr<tv::TraceVideoWriter> video_;
+  std::optional<tv::VideoSummary> summary_;
 };
 
 TraceMedia::TraceMedia(SimWorld& sim, std::filesystem::path out, MediaOptions options)
-    : impl_(std::make_unique<Impl>(sim, std::move(out), options)) {}
+    : impl_(std::make_unique<Impl>(sim, std::move(out), std::move(options))) {}
 TraceMedia::~TraceMedia() {
   if (impl_) impl_->sim_.SetFrameHook(0.0, {});
 }
 
 void TraceMedia::Start() {
-  if (impl_->options_.images) impl_->Frames(0);
+  if (impl_->options_.images) impl_->Frames(nullptr);
 }
-nlohmann::json TraceMedia::Transition(int step) { return impl_->Frames(step); }
+nlohmann::json TraceMedia::Transition(const interpreter::TraceRecord& record) {
+  return impl_->Frames(&record);
+}
 void TraceMedia::AttachVideo() { impl_->AttachVideo(); }
 void TraceMedia::Finish() { impl_->Finish(); }
-bool TraceMedia::video_written() const { return impl_->video_written_; }
+std::optional<std::string> TraceMedia::video_file() const {
+  if (!impl_->summary_) return std::nullopt;
+  return impl_->summary_->path.filename().string();
+}
 
 }  // namespace roboflow::procedures

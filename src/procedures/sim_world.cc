@@ -366,6 +366,9 @@ class SimWorld::Impl {
                       {"markers", MarkersJson(p.markers)}};
     if (!p.message.empty()) result.details["message"] = p.message;
     if (p.surface) result.details["support_height"] = Round(p.surface->height, 4);
+    last_perception_ = result;
+    last_labels_.assign(p.objects.size(), "");
+    ++perception_count_;
     return result;
   }
 
@@ -538,6 +541,19 @@ class SimWorld::Impl {
       candidate_index.push_back(static_cast<int>(i));
     }
     d["contained"] = contained;
+    // A container seen from above borders its contents, which are nearer to
+    // the camera: perception flags it occluded, though its walls, and so its
+    // box, are all in view. Occluded only by what it contains, it is whole.
+    json whole = json::array();
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      perception::PerceivedObject& object = candidates[k];
+      if (!object.occluded || object.cut_by_border) continue;
+      if (OccludedOnlyByContents(p, seen.frame.depth, static_cast<size_t>(candidate_index[k]))) {
+        object.occluded = false;
+        whole.push_back(candidate_index[k]);
+      }
+    }
+    d["occluded_by_contents_only"] = whole;
     perception::MatchOptions match_options;
     match_options.threshold = threshold;
     perception::LandmarkAssignment assignment =
@@ -556,6 +572,9 @@ class SimWorld::Impl {
         entry[match.is_marker ? "marker" : "object"] = match.index;
         if (!match.is_marker) entry["dissimilarity"] = Round(match.dissimilarity, 5);
         X_BL[match.landmark] = match.is_marker ? p.markers[match.index].X_BM : p.objects[match.index].X_BL;
+        if (!match.is_marker && match.index < static_cast<int>(last_labels_.size())) {
+          last_labels_[match.index] = match.landmark;
+        }
       } else {
         entry["reason"] = match.reason;
       }
@@ -667,6 +686,43 @@ class SimWorld::Impl {
     return "success";
   }
 
+  // Whether every pixel that hides part of object `index` belongs to an
+  // object inside it (the perception module's occlusion rule, with the
+  // contents left out of the occluders).
+  bool OccludedOnlyByContents(const perception::Perception& p, const render::DepthImage& depth,
+                              size_t index) const {
+    std::vector<bool> content(p.objects.size(), false);
+    bool has_contents = false;
+    for (size_t i = 0; i < p.objects.size(); ++i) {
+      if (i != index && ContainerOf(p.objects, i) == index) content[i] = has_contents = true;
+    }
+    if (!has_contents || p.object_labels.size() != depth.metres.size()) return false;
+    const perception::ObjectParams& params = options_.perception.objects;
+    const int w = depth.width, h = depth.height;
+    const int label = static_cast<int>(index);
+    int foreign = 0;
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const size_t at = static_cast<size_t>(v) * w + u;
+        if (p.object_labels[at] != label) continue;
+        const float z = depth.metres[at];
+        const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const int nu = u + du[k], nv = v + dv[k];
+          if (nu < 0 || nv < 0 || nu >= w || nv >= h) continue;
+          const size_t n = static_cast<size_t>(nv) * w + nu;
+          const int other = p.object_labels[n];
+          if (other == label) continue;
+          const float zn = depth.metres[n];
+          if (zn == render::DepthImage::kNoSurface || zn >= z - params.occlusion_depth_step) continue;
+          if (other >= 0 && content[static_cast<size_t>(other)]) continue;
+          ++foreign;
+        }
+      }
+    }
+    return foreign < params.occlusion_min_pixels;
+  }
+
   // Runs `body` with the details it fills; a world that cannot go on ends the
   // run with those details kept.
   OperationResult Guard(const std::function<std::string(json&)>& body) {
@@ -696,6 +752,13 @@ class SimWorld::Impl {
   OperationResult Execute(const lang::Graph& graph, const lang::Node& node) {
     if (pending_) return OperationResult::End(pending_->status, pending_->message);
     const std::string where = graph.name + "/" + node.name;
+    current_ = {graph.name, node.name};
+    OperationResult result = ExecuteNode(node, where);
+    current_ = {};
+    return result;
+  }
+
+  OperationResult ExecuteNode(const lang::Node& node, const std::string& where) {
     OperationResult result;
     switch (node.kind) {
       case lang::NodeKind::kLookAt: {
@@ -780,6 +843,10 @@ class SimWorld::Impl {
   json event_log_ = json::array();
   json* current_events_ = nullptr;
   std::optional<RunEnd> pending_;
+  std::optional<PerceptionResult> last_perception_;
+  std::vector<std::string> last_labels_;
+  int perception_count_ = 0;
+  std::pair<std::string, std::string> current_;
   std::function<void()> frame_hook_;
   double frame_interval_ = 0.0;
   double next_frame_ = 0.0;
@@ -833,6 +900,10 @@ const world::ComposedWorld& SimWorld::world() const { return impl_->world_; }
 std::int64_t SimWorld::steps() const { return impl_->stepper_->steps(); }
 const json& SimWorld::event_log() const { return impl_->event_log_; }
 render::OffscreenRenderer& SimWorld::perception_renderer() { return impl_->Renderer(); }
+const std::optional<PerceptionResult>& SimWorld::last_perception() const { return impl_->last_perception_; }
+const std::vector<std::string>& SimWorld::last_perception_labels() const { return impl_->last_labels_; }
+int SimWorld::perception_count() const { return impl_->perception_count_; }
+std::pair<std::string, std::string> SimWorld::current_operation() const { return impl_->current_; }
 void SimWorld::SetFrameHook(double interval, std::function<void()> hook) {
   impl_->frame_hook_ = std::move(hook);
   impl_->frame_interval_ = interval > 0.0 ? interval : impl_->world_.model->opt.timestep;

@@ -3,3 +3,18 @@ roboflow_add_test(procedures_test
   SOURCES goal_test.cc job_inputs_test.cc
   DEPS roboflow::procedures
   TIMEOUT 120)
+
+# End to end on the real simulation: a few runs of the blocks_in_box loop and
+# a recorded demonstration (tens of seconds).
+roboflow_add_test(procedures_e2e_test
+  SOURCES run_e2e_test.cc
+  DEPS roboflow::procedures
+  TIMEOUT 900)
+
+# The `roboflow run` / `roboflow demo` commands: exit codes and messages.
+roboflow_add_test(run_cli_test
+  SOURCES run_cli_test.cc
+  DEPS roboflow::core
+  TIMEOUT 300)
+add_dependencies(run_cli_test roboflow)
+target_compile_definitions(run_cli_test PRIVATE ROBOFLOW_BINARY="$<TARGET_FILE:roboflow>")

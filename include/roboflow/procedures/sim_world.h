@@ -9,6 +9,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -134,6 +135,14 @@ class SimWorld : public interpreter::World {
   const nlohmann::json& event_log() const;
   // The renderer perception uses (perception preset), made on first use.
   render::OffscreenRenderer& perception_renderer();
+  // The latest perception (manipulate's step 1, or Perceive), how many there
+  // have been, and per perceived object the landmark it was matched to ("" for
+  // none): for trace pictures.
+  const std::optional<PerceptionResult>& last_perception() const;
+  const std::vector<std::string>& last_perception_labels() const;
+  int perception_count() const;
+  // The operation running now ("graph", "node"), empty between operations.
+  std::pair<std::string, std::string> current_operation() const;
   // Calls `hook` whenever another `interval` s of simulated time has passed
   // (after the step that crosses it), e.g. to record video frames. The hook
   // may render but must not change the state. An empty hook removes it.

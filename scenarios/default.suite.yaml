@@ -1,0 +1,18 @@
+roboflow_suite: 1
+name: default
+entries:
+  # The paper's Fig. 8(a) loop on the standard tabletop layout.
+  - program: blocks_in_box/blocks_in_box.flow.yaml
+    scenarios:
+      - blocks_in_box/zero_blocks.scenario.yaml
+      - blocks_in_box/one_block.scenario.yaml
+      - blocks_in_box/three_blocks.scenario.yaml
+      - blocks_in_box/five_blocks.scenario.yaml
+      - blocks_in_box/big_block.scenario.yaml
+      - blocks_in_box/bin_out_of_reach.scenario.yaml
+      - blocks_in_box/block_out_of_view.scenario.yaml
+    seeds: 3
+  # The same loop with a raised match threshold: the 15 cm block is matched.
+  - program: blocks_in_box/blocks_in_box_similar.flow.yaml
+    scenarios: [blocks_in_box/raised_similarity/big_block.scenario.yaml]
+    seeds: 3
