@@ -104,6 +104,7 @@ struct Cluster {
   std::array<double, 3> rgb_sum{};
   int occluded_pixels = 0;
   int boundary_pixels = 0;
+  std::vector<int> boundary;  // its pixels with a 4-neighbour outside it, in scan order
   bool border = false;
 };
 
@@ -275,8 +276,13 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
   // above the support (another object, the robot, anything masked out) and
   // is not the cluster itself. Which clusters occlude which is kept: an
   // object whose bottom is hidden stands behind its occluder.
-  // (occluded cluster, occluding cluster or kNone), one per occluded pixel.
-  std::vector<std::pair<int, int>> occlusions;
+  // One per occluded pixel.
+  struct Occlusion {
+    int cluster = kNone;   // the occluded one
+    int occluder = kNone;  // the cluster in front, kNone: not an object
+    int pixel = 0;         // the occluded pixel
+  };
+  std::vector<Occlusion> occlusions;
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const std::size_t i = cloud.Index(u, v);
@@ -293,12 +299,13 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
         if (cloud.depth[j] <= 0.0f) continue;
         if (cloud.depth[j] < cloud.depth[i] - static_cast<float>(params.occlusion_depth_step) &&
             !(height[j] <= static_cast<float>(params.min_height))) {
-          if (!occluded) occlusions.emplace_back(id, cluster_of[j]);  // kNone: not an object
+          if (!occluded) occlusions.push_back({id, cluster_of[j], static_cast<int>(i)});
           occluded = true;
         }
       }
       Cluster& cluster = clusters[static_cast<std::size_t>(id)];
       cluster.boundary_pixels += boundary ? 1 : 0;
+      if (boundary) cluster.boundary.push_back(static_cast<int>(i));
       cluster.occluded_pixels += occluded ? 1 : 0;
     }
   }
@@ -389,8 +396,8 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
   }
   link(contact_clusters, true, &Fitted::touching);
   std::vector<std::pair<int, int>> occluding_objects;
-  for (const auto& [a, b] : occlusions) {
-    if (b != kNone) occluding_objects.emplace_back(a, b);
+  for (const Occlusion& o : occlusions) {
+    if (o.occluder != kNone) occluding_objects.emplace_back(o.cluster, o.occluder);
   }
   link(occluding_objects, false, &Fitted::occluders);
 
@@ -435,25 +442,55 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     if (base[g] == Base::kDropped || base[g] == Base::kStacked) base[f] = Base::kDropped;
   }
 
-  // Occluded: enough of the boundary hidden behind something that is not
-  // stacked on the object itself (a block on a box hides part of the box's
-  // top, not its extent).
-  std::vector<int> hidden_pixels(fitted.size(), 0);
-  for (const auto& [a, b] : occlusions) {
-    const int fa = fitted_of_cluster[static_cast<std::size_t>(a)];
+  // Occluded: a side of the box was not seen, only the outline of
+  // something nearer in front of the object. Each side of the footprint
+  // rectangle is checked: of the object's boundary pixels near that side, if
+  // at least occlusion_min_pixels and half are occluded, the side is where
+  // the view was cut, and the object may go on behind (a tall block
+  // hiding the end of a long one). A hand in front of a bin's corner hides
+  // part of two sides that the rest of the walls still show. Occluders
+  // stacked on the object or touching it do not count: they hide it only
+  // inside the extent their contact bounds (an object standing behind one
+  // it touches has its bottom hidden and is kHidden instead).
+  std::vector<std::vector<int>> occluded_pixels(fitted.size());  // in scan order
+  for (const Occlusion& o : occlusions) {
+    const int fa = fitted_of_cluster[static_cast<std::size_t>(o.cluster)];
     if (fa == kNone) continue;
-    const int fb = b == kNone ? kNone : fitted_of_cluster[static_cast<std::size_t>(b)];
+    const int fb = o.occluder == kNone ? kNone : fitted_of_cluster[static_cast<std::size_t>(o.occluder)];
     if (fb != kNone) {
       if (base[static_cast<std::size_t>(fb)] == Base::kStacked && under[static_cast<std::size_t>(fb)] == fa)
         continue;
-      // A neighbour in contact hides the object only next to the contact,
-      // inside the extent the contact bounds (a taller block beside a
-      // lower one hides a strip of its top). An object standing behind one
-      // it touches has its bottom hidden and is kHidden instead.
       const std::vector<int>& touching = fitted[static_cast<std::size_t>(fa)].touching;
       if (std::binary_search(touching.begin(), touching.end(), fb)) continue;
     }
-    ++hidden_pixels[static_cast<std::size_t>(fa)];
+    occluded_pixels[static_cast<std::size_t>(fa)].push_back(o.pixel);
+  }
+  std::vector<std::uint8_t> cut_side(fitted.size(), 0);
+  for (std::size_t f = 0; f < fitted.size(); ++f) {
+    const std::vector<int>& hidden = occluded_pixels[f];
+    if (static_cast<int>(hidden.size()) < params.occlusion_min_pixels) continue;
+    const Fitted& fit = fitted[f];
+    const Eigen::Vector2d across(-fit.long_axis.y(), fit.long_axis.x());
+    // Sides: +long, -long, +across, -across.
+    std::array<int, 4> near{}, near_hidden{};
+    std::size_t next_hidden = 0;
+    for (int i : clusters[static_cast<std::size_t>(fit.cluster)].boundary) {
+      while (next_hidden < hidden.size() && hidden[next_hidden] < i) ++next_hidden;
+      const bool is_hidden = next_hidden < hidden.size() && hidden[next_hidden] == i;
+      const Eigen::Vector3d p = cloud.p_B[static_cast<std::size_t>(i)].cast<double>();
+      const Eigen::Vector2d d = (p - surface.HeightAbove(p) * up).head<2>() - fit.centre_xy;
+      const double along = d.dot(fit.long_axis), side = d.dot(across);
+      const double distances[4] = {std::abs(along - fit.long_side / 2), std::abs(along + fit.long_side / 2),
+                                   std::abs(side - fit.short_side / 2), std::abs(side + fit.short_side / 2)};
+      for (std::size_t k = 0; k < 4; ++k) {
+        if (distances[k] > params.occlusion_side_band) continue;
+        ++near[k];
+        near_hidden[k] += is_hidden ? 1 : 0;
+      }
+    }
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (near_hidden[k] >= params.occlusion_min_pixels && 2 * near_hidden[k] >= near[k]) cut_side[f] = 1;
+    }
   }
 
   std::vector<PerceivedObject> objects(fitted.size());
@@ -486,9 +523,10 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     object.pixel_count = static_cast<int>(cluster.pixels.size());
     object.image_box = cluster.box;
     object.cut_by_border = cluster.border;
-    object.occluded = base[f] == Base::kHidden ||
-                      hidden_pixels[f] >= std::max(static_cast<double>(params.occlusion_min_pixels),
-                                                   params.occlusion_min_fraction * cluster.boundary_pixels);
+    object.occluded_fraction = cluster.boundary_pixels > 0 ? static_cast<double>(occluded_pixels[f].size()) /
+                                                                 static_cast<double>(cluster.boundary_pixels)
+                                                           : 0.0;
+    object.occluded = base[f] == Base::kHidden || cut_side[f] != 0;
     placed.push_back({static_cast<int>(f), centre.head<2>().norm(), std::atan2(centre.y(), centre.x())});
   }
   std::sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) {

@@ -5,3 +5,13 @@ roboflow_add_test(perception_test
     support_surface_test.cc scene.cc truth.cc
   DEPS roboflow::perception roboflow::render roboflow::core opencv_aruco opencv_imgcodecs fmt::fmt
   TIMEOUT 300)
+
+# The same on worlds composed from the project's scenario files, when the
+# world and scenario modules are part of the build.
+if(TARGET roboflow_world AND TARGET roboflow_scenario)
+  roboflow_add_test(perception_world_test
+    SOURCES world_test.cc scene.cc
+    DEPS roboflow::perception roboflow::world roboflow::scenario roboflow::render roboflow::core opencv_aruco
+      opencv_imgcodecs fmt::fmt
+    TIMEOUT 120)
+endif()

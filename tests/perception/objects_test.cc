@@ -317,6 +317,28 @@ TEST(ObjectSegmentationTest, PartlyOccludedObjectIsFlaggedAndItsOccluderIsNot) {
   EXPECT_LT(hidden.X_BL.translation().y(), -0.07);
 }
 
+// Something in front of an object that hides part of it but none of its
+// sides' outline (the robot's fingers in front of a bin's wall) leaves it
+// complete; the floating fingers themselves are not an object.
+TEST(ObjectSegmentationTest, FingersInFrontOfABinsWallLeaveItComplete) {
+  Scene scene = TableScene();
+  scene.objects.push_back(MakeObject({ObjectKind::kOpenBox, {0.22, 0.30, 0.12}, "open box"}, "bin", scene,
+                                     {1.05, 0.0}, 0.0, kBlue));
+  for (double y : {0.02, 0.06}) {
+    scene.objects.push_back(
+        Block(fmt::format("finger_{}", y), {0.015, 0.012, 0.08}, {0.88, y}, 0.0, "0.1 0.1 0.1 1"));
+    scene.objects.back().bottom_z = 0.80;
+  }
+  const Frame frame = Shoot(scene, {1.0, 0.0, 0.75});
+  ASSERT_EQ(frame.perception.objects.size(), 1u);
+  const PerceivedObject& bin = frame.perception.objects[0];
+  EXPECT_GT(bin.occluded_fraction, 0.0);
+  EXPECT_TRUE(bin.complete());
+  EXPECT_NEAR(bin.dims[0], 0.22, kDimsTolerance);
+  EXPECT_NEAR(bin.dims[1], 0.30, kDimsTolerance);
+  EXPECT_NEAR(bin.dims[2], 0.12, kDimsTolerance);
+}
+
 TEST(ObjectSegmentationTest, ObjectOnAnotherIsStackedWithItsOwnHeight) {
   Scene scene = TableScene();
   scene.objects.push_back(Block("base", {0.12, 0.12, 0.05}, {0.95, 0.0}, 0.3, kBlue));

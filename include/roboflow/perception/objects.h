@@ -33,12 +33,14 @@ struct ObjectParams {
   // higher ones must rest on another cluster (touching in 3-D) or are dropped.
   double max_support_gap = 0.02;
   int border_margin = 1;  // pixels: a cluster this close to the image edge is cut_by_border
-  // A cluster is occluded when at least occlusion_min_pixels, and at least
-  // occlusion_min_fraction of its boundary pixels, border a pixel that is
-  // nearer by more than occlusion_depth_step and lies above the support
-  // (another object, the robot).
+  // Occlusion: a boundary pixel of a cluster is occluded when its neighbour
+  // is nearer by more than occlusion_depth_step and lies above the support
+  // (another object, the robot). The object is occluded when, for one side
+  // of its footprint rectangle, at least occlusion_min_pixels and half of
+  // its boundary pixels within occlusion_side_band of that side are
+  // occluded: that side is the outline of what is in front, not of the object.
   int occlusion_min_pixels = 3;
-  double occlusion_min_fraction = 0.05;
+  double occlusion_side_band = 0.008;
   double occlusion_depth_step = 0.02;
   // Round objects: when the footprints of the points in the height band
   // round_band (fractions of the object's height) lie on a circle (at least
@@ -71,6 +73,9 @@ struct PerceivedObject {
   // under-estimate the object.
   bool cut_by_border = false;
   bool occluded = false;
+  // Fraction of the object's image boundary pixels next to something nearer
+  // in front (objects stacked on it or touching it not counted).
+  double occluded_fraction = 0.0;
   bool on_support = true;  // false: stands on another object (bottom = its lowest point)
 
   bool complete() const { return !cut_by_border && !occluded; }
