@@ -201,13 +201,20 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
   const std::vector<std::uint8_t>& candidate = ws.candidate;
   std::vector<int>& cluster_of = ws.cluster_of;
   DisjointSets sets(ws.parent);
+  // Heights in float (points are float; millimetres at table range are far
+  // above float resolution), the footprint test in double for the few points
+  // inside the band.
+  const Eigen::Vector3f up_f = up.cast<float>();
+  const float offset_f = static_cast<float>(surface.offset);
+  const float band_low = static_cast<float>(params.min_height),
+              band_high = static_cast<float>(params.max_height);
   for (std::size_t i = 0; i < n; ++i) {
     if (cloud.depth[i] <= 0.0f) continue;
+    const float above_f = up_f.dot(cloud.p_B[i]) - offset_f;
+    ws.height[i] = above_f;
+    if (!cloud.valid[i] || above_f <= band_low || above_f > band_high) continue;
     const Eigen::Vector3d p = cloud.p_B[i].cast<double>();
-    const double above = surface.HeightAbove(p);
-    ws.height[i] = static_cast<float>(above);
-    if (!cloud.valid[i] || above <= params.min_height || above > params.max_height) continue;
-    const Eigen::Vector3d on_plane = p - above * up;
+    const Eigen::Vector3d on_plane = p - surface.HeightAbove(p) * up;
     if (footprint.Inside(on_plane.head<2>()) >= -params.hull_margin) {
       ws.candidate[i] = 1;
       sets.MakeSet(static_cast<int>(i));
