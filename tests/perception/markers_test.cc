@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -163,12 +162,6 @@ TEST(MarkerAccuracyTest, PosesFromDepthAreWithinACentimetreAndThreeDegrees) {
       const Eigen::Isometry3d X_BM_true = frame.X_WB.inverse() * truth.X_WM;
       const double position = (it->X_BM.translation() - X_BM_true.translation()).norm();
       const double angle = AngleDeg(it->X_BM.linear(), X_BM_true.linear());
-      if (std::getenv("PERCEPTION_DEBUG")) {
-        std::printf("marker %d side %.2f dist %.2f pos %.1f mm angle %.2f deg pnp %.1f mm %.2f deg\n",
-                    truth.id, truth.side, it->distance, 1000 * position, angle,
-                    1000 * (pnp_it->X_BM.translation() - X_BM_true.translation()).norm(),
-                    AngleDeg(pnp_it->X_BM.linear(), X_BM_true.linear()));
-      }
       EXPECT_LT(position, kPositionTolerance);
       EXPECT_LT(angle, kAngleToleranceDeg);
       EXPECT_LT(it->reprojection_error_px, 1.5);

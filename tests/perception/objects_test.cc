@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 #include <random>
 
@@ -152,16 +151,6 @@ TEST(ObjectAccuracyTest, BoxesOfBlocksCupsBottlesAndOpenBoxesMatchTheSimulatorWi
       scene.objects.back().bottom_z = table_height;
     }
     const Frame frame = Shoot(scene, {row_x, 0.0, table_height});
-    if (std::getenv("PERCEPTION_DEBUG")) {
-      render::WritePng(frame.rgbd.rgb, fmt::format("/tmp/perc/row_{}.png", r));
-      for (const auto& o : frame.perception.objects) {
-        std::printf(
-            "row %zu: dims %.3f %.3f %.3f at %.3f %.3f %.3f cut %d occ %d sup %d px %d box %d %d %d %d\n", r,
-            o.dims[0], o.dims[1], o.dims[2], o.X_BL.translation().x(), o.X_BL.translation().y(),
-            o.X_BL.translation().z(), o.cut_by_border, o.occluded, o.on_support, o.pixel_count,
-            o.image_box[0], o.image_box[1], o.image_box[2], o.image_box[3]);
-      }
-    }
     ASSERT_EQ(frame.perception.status, PerceptionStatus::kOk) << frame.perception.message;
     const std::vector<TrueObject> truth = TrueObjects(scene, frame.loaded);
     const Comparison comparison = Compare(truth, frame.perception.objects);

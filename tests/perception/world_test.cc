@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -49,14 +48,6 @@ WorldShot ShootScenario(const std::string& relative, const Eigen::Vector3d& p_WT
   for (const world::MarkerEntry& marker : shot.world.index.markers)
     params.markers.side_by_id[marker.id] = marker.size;
   shot.perception = Perceive(shot.rgbd, shot.X_WB, params);
-  if (std::getenv("PERCEPTION_DEBUG")) {
-    render::WritePng(shot.rgbd.rgb, "/tmp/perc/world.png");
-    for (const auto& o : shot.perception.objects) {
-      std::printf("dims %.3f %.3f %.3f cut %d occ %d (%.3f) sup %d box %d %d %d %d\n", o.dims[0], o.dims[1],
-                  o.dims[2], o.cut_by_border, o.occluded, o.occluded_fraction, o.on_support, o.image_box[0],
-                  o.image_box[1], o.image_box[2], o.image_box[3]);
-    }
-  }
   return shot;
 }
 
