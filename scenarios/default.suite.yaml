@@ -16,3 +16,7 @@ entries:
   - program: blocks_in_box/blocks_in_box_similar.flow.yaml
     scenarios: [blocks_in_box/raised_similarity/big_block.scenario.yaml]
     seeds: 3
+  # Drive to the table first: navigation with the arms tucked, then the loop.
+  - program: blocks_in_box/go_and_put.flow.yaml
+    scenarios: [blocks_in_box/from_afar.scenario.yaml]
+    seeds: 3

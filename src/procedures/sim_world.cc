@@ -35,6 +35,9 @@ constexpr const char* kHeadCamera = "head_camera";
 // outcome (it is reported as an error naming the command).
 constexpr double kCommandSlack = 5.0;    // s
 constexpr double kGripperTimeout = 4.0;  // s; the gripper settles or gives up within 2 s
+// Each stage of untucking after a drive, like the navigator's tucking
+// (stretched by the arm controller when a joint cannot go that fast).
+constexpr double kUntuckDuration = 2.0;  // s
 
 int ArmIndex(actions::Arm arm) { return arm == actions::Arm::kRight ? 0 : 1; }
 
@@ -482,8 +485,11 @@ class SimWorld::Impl {
     if (!map_) map_ = nav::BuildStaticMap(m, data_.get(), base_->robot_body);
     if (navigator_) stepper_->RemoveController(navigator_.get());
     std::vector<control::ArmController*> arms;
-    for (auto& arm : arms_) {
-      if (arm) arms.push_back(arm.get());
+    std::array<std::optional<control::ArmJoints>, 2> before;  // the arms as they were before tucking
+    for (int i = 0; i < 2; ++i) {
+      if (!arms_[i]) continue;
+      arms.push_back(arms_[i].get());
+      before[i] = control::ReadArmJoints(data_.get(), arms_[i]->arm());
     }
     navigator_ = std::make_unique<nav::Navigator>(m, *map_, *base_, nav::Pose2d{x, y, yaw},
                                                   nav::NavigatorOptions{}, arms);
@@ -496,7 +502,50 @@ class SimWorld::Impl {
     const nav::NavReport& report = navigator_->report();
     d["navigation"] = nav::ToJson(report);
     d["path_length"] = Round(report.planned_length, 4);
-    if (report.outcome == nav::NavOutcome::kSuccess) return "success";
+    // The arms are tucked only for driving: once the base stands, they go
+    // back to where they were, so that the next manipulation starts from the
+    // pose the robot had (a tucked arm swung up to a table hits its edge).
+    json untuck = json::array();
+    std::optional<std::string> obstructed;
+    // The reverse of the navigator's tuck plan (pr2_tuck_arms, fact table S8,
+    // as src/nav/navigator.cc stages it): the tucked arms cross in front of
+    // the body, so the right arm comes out through its approach and clear
+    // poses and is lifted, the left arm goes to its clear pose, and only then
+    // both go back to where they were. Straight joint paths between tucked
+    // and untucked poses jam the arms into each other.
+    if (report.arms_tucked && arms_[0] && arms_[1] && before[0] && before[1]) {
+      const std::array<std::pair<int, control::ArmJoints>, 6> stages = {{
+          {0, {-0.4, 1.0, -1.5566882, -2.05, 0.0, -1.998, 0.0}},  // right approach
+          {0, {-0.4, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0}},           // right clear
+          {0, {-0.4, 0.0, 0.0, -2.05, 0.0, -0.1, 0.0}},           // right up
+          {1, {0.4, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0}},            // left clear
+          {1, *before[1]},
+          {0, *before[0]},
+      }};
+      for (const auto& [i, goal] : stages) {
+        control::ArmController& arm = *arms_[i];
+        const double planned = arm.MoveTo(data_.get(), goal, kUntuckDuration);
+        if (!Advance([&] { return !arm.moving(); }, planned + 1.0 + kCommandSlack)) {
+          throw RunEndedError({RunStatus::kError, "an arm's controller did not finish untucking"});
+        }
+        const control::MotionReport& moved = *arm.report();
+        json entry = MotionJson(moved);
+        entry["arm"] = i == 0 ? "right" : "left";
+        untuck.push_back(entry);
+        if (moved.outcome == control::MotionOutcome::kObstructed) {
+          obstructed = fmt::format("the {} arm was obstructed untucking ({} off by {:.3f} rad)",
+                                   i == 0 ? "right" : "left", moved.worst_joint_name, moved.worst_error);
+          break;
+        }
+      }
+    }
+    d["untuck"] = untuck;
+    if (report.outcome == nav::NavOutcome::kSuccess && !obstructed) return "success";
+    if (report.outcome == nav::NavOutcome::kSuccess) {
+      d["failed_check"] = "untuck";
+      d["reason"] = *obstructed;
+      return "failure";
+    }
     d["failed_check"] = std::string(nav::ToString(report.outcome));
     d["reason"] = report.message;
     return "failure";
