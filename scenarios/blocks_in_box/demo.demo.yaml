@@ -14,11 +14,11 @@ steps:
         - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: [0, 1.0, 0], gripper: open}
         - {relative_to: b1, position: [0.0, 0.0, 0.015], rpy: [0, 1.0, 0], gripper: closed}
         - {relative_to: b1, position: [0.0, 0.0, 0.15], rpy: [0, 1.0, 0], gripper: closed}
-        # Over the box the wrist turns 1 rad about the approach axis, so the
+        # Over the box the wrist turns 1.5 rad about the approach axis, so the
         # block falls on an edge and tumbles: blocks dropped flat at the same
         # spot stack up and rise over the rim.
-        - {relative_to: bin, position: [0.0, 0.0, 0.13], rpy: [1.0, 1.0, 0], gripper: closed}
-        - {relative_to: bin, position: [0.0, 0.0, 0.13], rpy: [1.0, 1.0, 0], gripper: open}
+        - {relative_to: bin, position: [0.0, 0.0, 0.13], rpy: [1.5, 1.0, 0], gripper: closed}
+        - {relative_to: bin, position: [0.0, 0.0, 0.13], rpy: [1.5, 1.0, 0], gripper: open}
         # Out of the way, so that the next look sees the table: more than
         # 0.3 m from every landmark, so it is recorded relative to the base.
         - {relative_to: bin, position: [-0.3, -0.15, 0.35], rpy: [0, 1.0, 0], gripper: open}
