@@ -1,10 +1,11 @@
 // `roboflow run PROGRAM SCENARIO [--seed N] [--out DIR] [--images] [--video]
-// [--similarity M]`: one job (procedures/job.h). Diagnostics and messages go
+// [--video-interval S] [--similarity M]`: one job (procedures/job.h). Diagnostics and messages go
 // to stderr, the one-line verdict to stdout. Exit 0 when the job's status is
 // ok (whatever the program's result), 1 for timeout / sim_error, 3 for bad
 // input, 4 for an internal error (cli.md).
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -27,6 +28,7 @@ struct Options {
   std::string out;
   bool images = false;
   bool video = false;
+  double video_interval = 0.5;
   std::optional<double> similarity;
 };
 
@@ -66,6 +68,7 @@ int Run(const Options& options) {
   if (!options.out.empty()) request.out = options.out;
   request.images = options.images;
   request.video = options.video;
+  request.video_interval = options.video_interval;
   InjectTestFault(options);
   const procedures::RunReport report = procedures::RunJob(request);
   std::cerr << report.diagnostics.FormatAll();
@@ -89,6 +92,17 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
   command->add_flag("--images", options->images,
                     "write observer and head camera PNGs per transition (needs --out)");
   command->add_flag("--video", options->video, "write an observer video, video.mp4 (needs --out)");
+  command
+      ->add_option("--video-interval", options->video_interval,
+                   "simulated seconds between video frames (default 0.5: 2 frames per simulated second)")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            double value = 0.0;
+            if (!CLI::detail::lexical_cast(text, value) || !(value > 0.0) || !std::isfinite(value))
+              return "must be a positive time in s, not " + text;
+            return std::string();
+          },
+          "S > 0"));
   command->add_option("--similarity", options->similarity,
                       "override every manipulate node's landmark-match threshold, m (a sweep value)");
   command->callback([options, &context] { context.exit_code = Run(*options); });

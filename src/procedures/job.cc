@@ -3,6 +3,7 @@
 #include "roboflow/procedures/job.h"
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -196,6 +197,12 @@ RunReport RunJob(const RunRequest& request) {
                              {"--similarity", 0, 0});
     return bad_input("bad --similarity");
   }
+  if (!(request.video_interval > 0.0) || !std::isfinite(request.video_interval)) {
+    report.diagnostics.Error("run",
+                             fmt::format("must be a positive time in s, not {}", request.video_interval),
+                             {"--video-interval", 0, 0});
+    return bad_input("bad --video-interval");
+  }
   if ((request.images || request.video) && !request.out) {
     report.diagnostics.Error("run", "needs --out DIR to write into",
                              {request.images ? "--images" : "--video", 0, 0});
@@ -246,6 +253,7 @@ RunReport RunJob(const RunRequest& request) {
       MediaOptions media_options;
       media_options.images = request.images;
       media_options.video = request.video;
+      media_options.video_interval = request.video_interval;
       media_options.program = program.name;
       media.emplace(sim, *request.out, media_options);
       media->Start();

@@ -105,7 +105,9 @@ class TraceMedia::Impl {
     }
     const bool perceived = sim_.perception_count() != perceptions_seen_;
     perceptions_seen_ = sim_.perception_count();
-    const tv::FrameCaption caption = caption_for("head");
+    tv::FrameCaption caption = caption_for("head");
+    // A perceived frame shows the world when the procedure began.
+    if (perceived && record != nullptr && record->sim_start) caption.sim_time = *record->sim_start;
     const render::RgbImage head = HeadImage(caption, perceived);
     const std::string name =
         "images/" + tv::TraceImageFileName(step, graph.empty() ? "run" : graph, node, "head");

@@ -147,7 +147,7 @@ TEST(RunJobInputs, AfterNodeEventNamingNoNode) {
                         (folder / "p.flow.yaml").string() + ") does not have\n"));
 }
 
-TEST(RunJobInputs, NonPositiveSimilarityAndImagesWithoutOut) {
+TEST(RunJobInputs, NonPositiveSimilarityOrVideoIntervalAndImagesWithoutOut) {
   const fs::path folder = Scratch();
   RunRequest request;
   request.program = folder / "p.flow.yaml";
@@ -162,6 +162,12 @@ TEST(RunJobInputs, NonPositiveSimilarityAndImagesWithoutOut) {
   report = RunJob(request);
   EXPECT_EQ(report.exit_code, core::kExitBadInput);
   EXPECT_EQ(report.diagnostics.FormatAll(), "--images: error[run]: needs --out DIR to write into\n");
+  request.images = false;
+  request.video_interval = 0.0;
+  report = RunJob(request);
+  EXPECT_EQ(report.exit_code, core::kExitBadInput);
+  EXPECT_EQ(report.diagnostics.FormatAll(),
+            "--video-interval: error[run]: must be a positive time in s, not 0\n");
 }
 
 }  // namespace

@@ -70,6 +70,12 @@ TEST(RunCommand, MissingArgumentsAreABadCommandLine) {
   EXPECT_THAT(run.err, HasSubstr("SCENARIO is required"));
 }
 
+TEST(RunCommand, NonPositiveVideoIntervalIsABadCommandLine) {
+  const Outcome run = Roboflow("run p.flow.yaml s.scenario.yaml --video-interval 0");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("--video-interval: must be a positive time in s, not 0\n"));
+}
+
 TEST(RunCommand, TestFaultsFollowTheBatchContract) {
   // exit: code 4, no result written.
   Outcome run = Roboflow("run p.flow.yaml s.scenario.yaml --out out", "ROBOFLOW_TEST_FAULT=exit");

@@ -1,7 +1,10 @@
 // End to end, on the real simulation (few and purposeful: each run costs
 // seconds): the blocks_in_box loop on the one-block scenario, run twice for
-// determinism, and a demonstration recorded and its program run.
+// determinism; every scenario of scenarios/blocks_in_box ending the way the
+// issue asks (and its `expect` says); and a demonstration recorded and its
+// program run.
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -116,6 +119,90 @@ TEST(RunEndToEnd, OneBlockIntoTheBoxAndTheSameRunTwiceIsIdentical) {
   EXPECT_EQ(last["failed_check"], "landmarks_present");
   EXPECT_EQ(last["contained"].size(), 1u);
 }
+
+// Each blocks_in_box scenario ends as the issue asks, for the reason it asks:
+// the test names the program result, the goal, and the output and failed
+// check of the last manipulation itself (not only the scenario's `expect`,
+// which it checks too), so a scenario that drifts into passing for another
+// reason fails here.
+struct ScenarioCase {
+  const char* program;
+  const char* scenario;
+  const char* result;
+  const char* goal;
+  const char* last_manipulation;  // output of the last put_block
+  const char* failed_check;       // of that manipulation; "" for none
+};
+
+void PrintTo(const ScenarioCase& c, std::ostream* out) { *out << c.scenario; }
+
+class BlocksInBoxScenario : public testing::TestWithParam<ScenarioCase> {};
+
+TEST_P(BlocksInBoxScenario, EndsAsItsExpectSays) {
+  const ScenarioCase& c = GetParam();
+  RunRequest request;
+  request.program = kScenarios / c.program;
+  request.scenario = kScenarios / c.scenario;
+  request.seed = 0;
+  // One folder per case: ctest runs the cases in parallel.
+  request.out = Scratch(testing::UnitTest::GetInstance()->current_test_info()->name());
+  const RunReport run = RunJob(request);
+  ASSERT_EQ(run.exit_code, core::kExitOk) << run.diagnostics.FormatAll() << run.result.dump(2);
+  EXPECT_EQ(run.result["status"], "ok");
+  EXPECT_EQ(run.result["result"], c.result) << run.verdict;
+  EXPECT_EQ(run.result["goal"], c.goal) << run.result["goal_checks"].dump(2);
+  EXPECT_EQ(run.result["expected"], true) << run.verdict;
+
+  const std::vector<json> trace = TraceLines(*request.out / "trace.jsonl");
+  const json* last = nullptr;
+  for (const json& line : trace)
+    if (line["node"] == "put_block") last = &line;
+  ASSERT_NE(last, nullptr);
+  EXPECT_EQ((*last)["output"], c.last_manipulation) << (*last)["details"].dump(2);
+  if (std::string(c.failed_check).empty()) {
+    EXPECT_TRUE((*last)["details"]["failed_check"].is_null()) << (*last)["details"].dump(2);
+  } else {
+    EXPECT_EQ((*last)["details"]["failed_check"], c.failed_check) << (*last)["details"].dump(2);
+  }
+  // A navigation drives with the arms tucked and brings them back before
+  // the manipulation: every untucking stage reached its pose.
+  for (const json& line : trace) {
+    if (line["kind"] != "navigate") continue;
+    EXPECT_EQ(line["output"], "success") << line["details"].dump(2);
+    ASSERT_EQ(line["details"]["untuck"].size(), 6u) << line["details"].dump(2);
+    for (const json& stage : line["details"]["untuck"]) EXPECT_EQ(stage["outcome"], "reached") << stage;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    DefaultSuite, BlocksInBoxScenario,
+    testing::Values(ScenarioCase{"blocks_in_box.flow.yaml", "zero_blocks.scenario.yaml", "success", "pass",
+                                 "not_found", "landmarks_present"},
+                    ScenarioCase{"blocks_in_box.flow.yaml", "three_blocks.scenario.yaml", "success", "pass",
+                                 "not_found", "landmarks_present"},
+                    ScenarioCase{"blocks_in_box.flow.yaml", "five_blocks.scenario.yaml", "success", "pass",
+                                 "not_found", "landmarks_present"},
+                    // The 15 cm block is no match for the 5 cm landmark: left on the table.
+                    ScenarioCase{"blocks_in_box.flow.yaml", "big_block.scenario.yaml", "success", "fail",
+                                 "not_found", "landmarks_present"},
+                    // Matched with the raised threshold, it is too big to grasp: the hand
+                    // runs into it.
+                    ScenarioCase{"blocks_in_box_similar.flow.yaml",
+                                 "raised_similarity/big_block.scenario.yaml", "failure", "fail", "failure",
+                                 "obstructed"},
+                    ScenarioCase{"blocks_in_box.flow.yaml", "bin_out_of_reach.scenario.yaml", "failure",
+                                 "fail", "unreachable", "reachable"},
+                    ScenarioCase{"blocks_in_box.flow.yaml", "block_out_of_view.scenario.yaml", "success",
+                                 "fail", "not_found", "landmarks_present"},
+                    ScenarioCase{"go_and_put.flow.yaml", "from_afar.scenario.yaml", "success", "pass",
+                                 "not_found", "landmarks_present"}),
+    [](const testing::TestParamInfo<ScenarioCase>& info) {
+      std::string name = fs::path(info.param.scenario).stem().stem().string() + "_" +
+                         fs::path(info.param.program).stem().stem().string();
+      for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return name;
+    });
 
 // `roboflow demo`: the demonstration is recorded into an action relative to
 // the perceived block and box (and the base for the last pose, far from

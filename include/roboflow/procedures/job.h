@@ -41,6 +41,7 @@ struct RunRequest {
   std::optional<std::filesystem::path> out;  // result.json, trace.jsonl, images/ go here
   bool images = false;                       // observer and head camera PNGs per transition (needs out)
   bool video = false;                        // an observer video, video.mp4 (needs out)
+  double video_interval = 0.5;               // s of simulated time between video frames (> 0)
 };
 
 struct RunReport {
