@@ -19,9 +19,12 @@
 
 #include "command.h"
 #include "roboflow/actions/action.h"
+#include "roboflow/batch/job.h"
 #include "roboflow/core/diagnostics.h"
 #include "roboflow/core/exit_codes.h"
 #include "roboflow/lang/parser.h"
+#include "roboflow/scenario/demo.h"
+#include "roboflow/scenario/scenario.h"
 #include "roboflow/yaml/reader.h"
 
 namespace roboflow::cli {
@@ -39,6 +42,23 @@ void ValidateProgram(const fs::path& file, std::string_view text, core::Diagnost
   sink.Append(lang::ParseProgram(text, file, options).diagnostics);
 }
 
+void ValidateScenario(const fs::path& file, std::string_view text, core::DiagnosticSink& sink) {
+  sink.Append(scenario::ParseScenario(text, file).diagnostics);
+}
+
+// The demonstration and the scenario it names (names it uses are checked
+// against that scenario's objects and locations).
+void ValidateDemo(const fs::path& file, std::string_view text, core::DiagnosticSink& sink) {
+  sink.Append(scenario::ParseDemo(text, file).diagnostics);
+}
+
+// A suite is checked the way `roboflow batch` plans it: the suite file, then
+// every program (with its imports and action files) and every scenario its
+// entries name or match, so a suite that validates can be run.
+void ValidateSuite(const fs::path& file, std::string_view, core::DiagnosticSink& sink) {
+  sink.Append(batch::PlanSuite(file).diagnostics);
+}
+
 struct FileKind {
   std::string_view first_key;
   std::string_view name;
@@ -50,9 +70,9 @@ struct FileKind {
 constexpr std::array<FileKind, 5> kFileKinds = {{
     {"roboflow", "program", ValidateProgram},
     {"roboflow_action", "action", actions::ValidateActionFile},
-    {"roboflow_scenario", "scenario", nullptr},
-    {"roboflow_demo", "demonstration", nullptr},
-    {"roboflow_suite", "suite", nullptr},
+    {"roboflow_scenario", "scenario", ValidateScenario},
+    {"roboflow_demo", "demonstration", ValidateDemo},
+    {"roboflow_suite", "suite", ValidateSuite},
 }};
 
 std::string KindList() {

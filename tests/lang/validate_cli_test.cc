@@ -87,7 +87,7 @@ TEST(ValidateCommandTest, WarningsDoNotFail) {
 
 TEST(ValidateCommandTest, DispatchesOnTheFirstKey) {
   const fs::path folder = Scratch();
-  std::ofstream(folder / "s.scenario.yaml") << "# a scenario\nroboflow_scenario: 1\nname: s\n";
+  std::ofstream(folder / "s.scenario.yaml") << "# a scenario\nroboflow_scenario: 1\nname: s\nworld: 3\n";
   std::ofstream(folder / "odd.yaml") << "name: odd\nroboflow: 1\n";
   std::ofstream(folder / "list.yaml") << "- roboflow: 1\n";
   std::ofstream(folder / "broken.yaml") << "roboflow: [1\n";
@@ -95,8 +95,7 @@ TEST(ValidateCommandTest, DispatchesOnTheFirstKey) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(
       run.err,
-      "s.scenario.yaml:2:1: error[version]: scenario files (roboflow_scenario) cannot be validated by this "
-      "build\n"
+      "s.scenario.yaml:4:8: error[scenario]: world must be a mapping, not '3'\n"
       "odd.yaml:1:1: error[version]: the first key 'name' names no kind of file (expected roboflow, "
       "roboflow_action, roboflow_scenario, roboflow_demo or roboflow_suite)\n"
       "list.yaml:1:1: error[version]: cannot tell what kind of file this is: it must start with roboflow, "
@@ -104,6 +103,50 @@ TEST(ValidateCommandTest, DispatchesOnTheFirstKey) {
       "broken.yaml:2:1: error[syntax]: not valid YAML: end of sequence flow not found\n"
       "missing.flow.yaml: error[io]: cannot read file: no such file\n"
       "validate: 0 of 5 files valid (5 errors, 0 warnings)\n");
+}
+
+// Scenarios, demonstrations and suites go through their loaders; a suite is
+// checked as `roboflow batch` plans it, down to the files its entries name.
+TEST(ValidateCommandTest, ScenariosDemonstrationsAndSuites) {
+  const fs::path scenarios = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios";
+  Outcome run = Roboflow(
+      "validate default.suite.yaml blocks_in_box/demo.demo.yaml blocks_in_box/one_block.scenario.yaml",
+      scenarios);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.err, "validate: 3 of 3 files valid (0 errors, 0 warnings)\n");
+
+  const fs::path folder = Scratch();
+  std::ofstream(folder / "p.flow.yaml")
+      << "roboflow: 1\nname: p\nmain: main\ngraphs:\n  main:\n    start: ok\n"
+         "    nodes:\n      ok: success\n";
+  std::ofstream(folder / "s.scenario.yaml")
+      << "roboflow_scenario: 1\nname: s\nworld:\n  objects:\n"
+         "    - {type: block, name: b1, surface: table_1, at: [0, 0]}\n";
+  std::ofstream(folder / "x.suite.yaml")
+      << "roboflow_suite: 1\nname: x\nentries:\n"
+         "  - program: p.flow.yaml\n    scenarios: [s.scenario.yaml]\n"
+         "  - program: gone.flow.yaml\n    scenarios: [none_*.scenario.yaml]\n";
+  std::ofstream(folder / "d.demo.yaml")
+      << "roboflow_demo: 1\nname: d\nscenario: s.scenario.yaml\nsteps: []\n";
+  run = Roboflow("validate x.suite.yaml d.demo.yaml", folder);
+  EXPECT_EQ(run.exit_code, 1);
+  const std::string at = folder.string() + "/";
+  const std::string scenario_error =
+      at + "s.scenario.yaml:5:7: error[scenario]: missing key 'size' in object 'b1'\n";
+  EXPECT_EQ(run.err,
+            "x.suite.yaml:5:17: error[suite]: scenario 's.scenario.yaml' (matched by 's.scenario.yaml') "
+            "is not valid:\n" +
+                scenario_error +
+                "x.suite.yaml:6:14: error[suite]: program file 'gone.flow.yaml' not found (looked for " + at +
+                "gone.flow.yaml)\n"
+                "x.suite.yaml:7:17: error[suite]: scenario pattern 'none_*.scenario.yaml' matches no file "
+                "(looked for " +
+                at +
+                "none_*.scenario.yaml)\n"
+                "d.demo.yaml:3:11: error[demo]: scenario 's.scenario.yaml' is not valid:\n" +
+                scenario_error +
+                "d.demo.yaml:4:8: error[demo]: steps must be a non-empty list\n"
+                "validate: 0 of 2 files valid (7 errors, 0 warnings)\n");
 }
 
 TEST(ValidateCommandTest, JsonOnStdout) {
