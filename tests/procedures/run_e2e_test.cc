@@ -60,6 +60,8 @@ TEST(RunEndToEnd, OneBlockIntoTheBoxAndTheSameRunTwiceIsIdentical) {
   request.scenario = kScenarios / "one_block.scenario.yaml";
   request.seed = 1;
   request.out = folder / "a";
+  request.images = true;
+  request.video = true;
   const RunReport first = RunJob(request);
   ASSERT_EQ(first.exit_code, core::kExitOk) << first.diagnostics.FormatAll() << first.result.dump(2);
   request.out = folder / "b";
@@ -92,9 +94,27 @@ TEST(RunEndToEnd, OneBlockIntoTheBoxAndTheSameRunTwiceIsIdentical) {
   b.erase("wall_time");
   EXPECT_EQ(a, b);
 
+  // Trace images: observer and head frames of the start and of every
+  // transition, listed in the trace, a contact sheet and a video; the same
+  // job draws the same pictures.
+  EXPECT_EQ(result["images"], "images/");
+  ASSERT_TRUE(result.contains("video")) << result.dump(2);
+  EXPECT_GT(fs::file_size(folder / "a" / result["video"].get<std::string>()), 10000u);
+  EXPECT_TRUE(fs::exists(folder / "a" / "images" / "contact_sheet.png"));
+  int pngs = 0;
+  for (const auto& entry : fs::directory_iterator(folder / "a" / "images")) {
+    if (entry.path().extension() != ".png") continue;
+    ++pngs;
+    EXPECT_EQ(ReadAll(entry.path()), ReadAll(folder / "b" / "images" / entry.path().filename()))
+        << entry.path().filename();
+  }
+  EXPECT_EQ(pngs, 2 * 6 + 1);  // (overview + head) x (start + 5 transitions) + the sheet
+
   // What the trace says about the successful manipulation.
   const std::vector<json> trace = TraceLines(folder / "a" / "trace.jsonl");
   ASSERT_EQ(trace.size(), 5u);
+  for (const json& line : trace) EXPECT_EQ(line["images"].size(), 2u) << line.dump();
+  EXPECT_TRUE(fs::exists(folder / "a" / trace[1]["images"][0].get<std::string>())) << trace[1]["images"];
   const json& put = trace[1];
   EXPECT_EQ(put["node"], "put_block");
   EXPECT_EQ(put["output"], "success");
