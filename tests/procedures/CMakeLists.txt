@@ -1,6 +1,8 @@
-# Fast tests: goal checks on robot-less worlds, bad inputs of a run.
+# Fast tests: goal checks on robot-less worlds, bad inputs of a run, the
+# other ways a run ends (budgets, unstable physics, a missed grasp, no path)
+# on short horizons.
 roboflow_add_test(procedures_test
-  SOURCES goal_test.cc job_inputs_test.cc
+  SOURCES goal_test.cc job_inputs_test.cc outcomes_test.cc
   DEPS roboflow::procedures
   TIMEOUT 120)
 

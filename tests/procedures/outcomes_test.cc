@@ -1,0 +1,170 @@
+// The ways a run ends other than the blocks_in_box scenarios' (those are in
+// run_e2e_test.cc): budgets give `timeout`, unstable physics `sim_error`, a
+// block taken away before the grasp a `failure` of the grasp check, a
+// navigation goal inside the table a `failure` of the planner. Each on a
+// copy of the one-block scenario with one change, short horizons.
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "roboflow/core/exit_codes.h"
+#include "roboflow/interpreter/interpreter.h"
+#include "roboflow/lang/parser.h"
+#include "roboflow/procedures/job.h"
+#include "roboflow/procedures/sim_world.h"
+#include "roboflow/scenario/scenario.h"
+#include "roboflow/test_support/mujoco_warnings.h"
+#include "roboflow/world/compose.h"
+
+namespace roboflow::procedures {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using ::testing::HasSubstr;
+
+const fs::path kScenarios = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "blocks_in_box";
+
+std::string ReadAll(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path Scratch() {
+  const fs::path folder =
+      fs::current_path() / "scratch_outcomes" / testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+// A blocks_in_box scenario with `from` replaced by `to` (which must occur).
+fs::path EditedScenario(const fs::path& folder, const std::string& from, const std::string& to,
+                        const std::string& scenario = "one_block.scenario.yaml") {
+  std::string text = ReadAll(kScenarios / scenario);
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const fs::path file = folder / "edited.scenario.yaml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+RunReport RunIn(const fs::path& folder, const fs::path& program, const fs::path& scenario) {
+  RunRequest request;
+  request.program = program;
+  request.scenario = scenario;
+  request.out = folder / "out";
+  return RunJob(request);
+}
+
+std::vector<json> Trace(const fs::path& folder) {
+  std::vector<json> lines;
+  std::istringstream in(ReadAll(folder / "out" / "trace.jsonl"));
+  for (std::string line; std::getline(in, line);) lines.push_back(json::parse(line));
+  return lines;
+}
+
+TEST(RunOutcomes, TransitionBudgetIsATimeout) {
+  const fs::path folder = Scratch();
+  const RunReport run = RunIn(folder, kScenarios / "blocks_in_box.flow.yaml",
+                              EditedScenario(folder, "transitions: 100", "transitions: 2"));
+  EXPECT_EQ(run.exit_code, core::kExitCheckFailed) << run.result.dump(2);
+  EXPECT_EQ(run.result["status"], "timeout");
+  EXPECT_TRUE(run.result["result"].is_null());
+  EXPECT_EQ(run.result["transitions"], 2);
+  EXPECT_EQ(run.result["expected"], false);
+  EXPECT_THAT(run.result["error"].get<std::string>(), HasSubstr("2"));
+  EXPECT_THAT(run.verdict, HasSubstr("status timeout"));
+  EXPECT_EQ(Trace(folder).size(), 2u);
+}
+
+TEST(RunOutcomes, SimulatedTimeBudgetIsATimeoutDuringTheProcedure) {
+  const fs::path folder = Scratch();
+  const RunReport run = RunIn(folder, kScenarios / "blocks_in_box.flow.yaml",
+                              EditedScenario(folder, "sim_time: 300", "sim_time: 3"));
+  EXPECT_EQ(run.exit_code, core::kExitCheckFailed) << run.result.dump(2);
+  EXPECT_EQ(run.result["status"], "timeout");
+  EXPECT_THAT(run.result["error"].get<std::string>(),
+              HasSubstr("simulated-time budget of 3 s spent (during main/put_block)"));
+  EXPECT_NEAR(run.result["sim_time"].get<double>(), 3.0, 0.01);
+}
+
+// The block is moved away (a scenario event at 3 s) after the robot perceived
+// it and while the hand approaches: the gripper closes on nothing, the
+// grasp check fails, the program takes the failure edge.
+TEST(RunOutcomes, BlockTakenAwayBeforeTheGraspIsAFailedGrasp) {
+  const fs::path folder = Scratch();
+  const RunReport run = RunIn(
+      folder, kScenarios / "blocks_in_box.flow.yaml",
+      EditedScenario(folder, "goal:",
+                     "events:\n  - {at_time: 3.0, move: {object: b1, surface: table_1, at: [-0.15, 0.3]}}\n"
+                     "goal:"));
+  ASSERT_EQ(run.exit_code, core::kExitOk) << run.diagnostics.FormatAll() << run.result.dump(2);
+  EXPECT_EQ(run.result["result"], "failure");
+  EXPECT_EQ(run.result["goal"], "fail");
+  ASSERT_EQ(run.result["events"].size(), 1u) << run.result.dump(2);
+  const std::vector<json> trace = Trace(folder);
+  ASSERT_EQ(trace.size(), 3u);
+  const json& put = trace[1];
+  EXPECT_EQ(put["output"], "failure");
+  EXPECT_EQ(put["details"]["failed_check"], "grasp") << put["details"].dump(2);
+  EXPECT_EQ(put["details"]["events"].size(), 1u);
+  EXPECT_EQ(put["details"]["moves"].back()["grasp"]["outcome"], "empty") << put["details"].dump(2);
+}
+
+// From afar, a location inside the table: the planner finds no path,
+// navigate fails before the base moves, and go_and_put takes its failure
+// edge.
+TEST(RunOutcomes, NavigationGoalInsideTheTableHasNoPath) {
+  const fs::path folder = Scratch();
+  const RunReport run = RunIn(folder, kScenarios / "go_and_put.flow.yaml",
+                              EditedScenario(folder, "table_1: [0.0, 0.0, 0.0]", "table_1: [0.75, 0.0, 0.0]",
+                                             "from_afar.scenario.yaml"));
+  ASSERT_EQ(run.exit_code, core::kExitOk) << run.diagnostics.FormatAll() << run.result.dump(2);
+  EXPECT_EQ(run.result["result"], "failure");
+  const std::vector<json> trace = Trace(folder);
+  ASSERT_EQ(trace.size(), 2u);
+  EXPECT_EQ(trace[0]["kind"], "navigate");
+  EXPECT_EQ(trace[0]["output"], "failure");
+  EXPECT_EQ(trace[0]["details"]["failed_check"], "no_path") << trace[0]["details"].dump(2);
+  EXPECT_FALSE(trace[0]["details"]["reason"].get<std::string>().empty());
+}
+
+// MuJoCo's own instability check (a NaN in the state, as a blow-up leaves
+// it) ends the run with sim_error and the stepper's message; the world
+// stops at the step it happened.
+TEST(RunOutcomes, UnstablePhysicsIsASimError) {
+  scenario::ScenarioLoadResult loaded = scenario::LoadScenario(kScenarios / "one_block.scenario.yaml");
+  ASSERT_TRUE(loaded.scenario) << loaded.diagnostics.FormatAll();
+  world::ComposeResult composed = world::ComposeWorld(*loaded.scenario);
+  ASSERT_TRUE(composed.world) << composed.diagnostics.FormatAll();
+  lang::LoadResult program = lang::LoadProgram(kScenarios / "blocks_in_box.flow.yaml", ProgramLoadOptions());
+  ASSERT_TRUE(program.program) << program.diagnostics.FormatAll();
+  core::DiagnosticSink sink;
+  const SimOptions options;
+  SimWorld sim(*composed.world, *loaded.scenario, LoadProgramActions(*program.program, sink), options);
+  ASSERT_FALSE(sink.has_errors()) << sink.FormatAll();
+
+  const int block_joint = mj_name2id(sim.model(), mjOBJ_JOINT, "b1");
+  ASSERT_GE(block_joint, 0);
+  sim.data()->qvel[sim.model()->jnt_dofadr[block_joint]] = std::numeric_limits<double>::quiet_NaN();
+  const test_support::AllowMujocoWarnings expected_warning;
+  const interpreter::RunOutcome outcome = interpreter::Interpreter(*program.program).Run(sim, {});
+  EXPECT_EQ(outcome.status, interpreter::RunStatus::kSimError);
+  EXPECT_THAT(outcome.error, HasSubstr("simulation unstable at t="));
+  EXPECT_EQ(outcome.transitions, 1);
+}
+
+}  // namespace
+}  // namespace roboflow::procedures
