@@ -67,7 +67,9 @@ nlohmann::json ToJson(const NavReport& report) {
           {"laser_cells", report.laser_cells},
           {"final_position_error", report.final_position_error},
           {"final_yaw_error", report.final_yaw_error},
-          {"arms_tucked", report.arms_tucked}};
+          {"arms_tucked", report.arms_tucked},
+          {"backed_off", report.backed_off},
+          {"back_off_reason", report.back_off_reason}};
 }
 
 control::ArmJoints TuckedArmJoints(control::Arm arm) {
@@ -103,21 +105,21 @@ std::vector<TuckStage> PlanTuck(bool has_right, bool has_left, const control::Ar
   const bool left_tucked = !has_left || near(left, TuckedArmJoints(Arm::kLeft));
   std::vector<TuckStage> stages;
   if (has_right != has_left) {
-    if (has_right && !right_tucked) stages.push_back({Arm::kRight, TuckedArmJoints(Arm::kRight)});
-    if (has_left && !left_tucked) stages.push_back({Arm::kLeft, TuckedArmJoints(Arm::kLeft)});
+    if (has_right && !right_tucked) stages.push_back({Arm::kRight, TuckedArmJoints(Arm::kRight), "tucked"});
+    if (has_left && !left_tucked) stages.push_back({Arm::kLeft, TuckedArmJoints(Arm::kLeft), "tucked"});
     return stages;
   }
   if (!has_right) return stages;
   if (!left_tucked) {
-    stages.push_back({Arm::kRight, right_up});
-    stages.push_back({Arm::kLeft, left_clear});
-    stages.push_back({Arm::kLeft, TuckedArmJoints(Arm::kLeft)});
-    stages.push_back({Arm::kRight, right_clear});
+    stages.push_back({Arm::kRight, right_up, "up"});
+    stages.push_back({Arm::kLeft, left_clear, "clear"});
+    stages.push_back({Arm::kLeft, TuckedArmJoints(Arm::kLeft), "tucked"});
+    stages.push_back({Arm::kRight, right_clear, "clear"});
   }
   if (!left_tucked || !right_tucked) {
-    if (left_tucked) stages.push_back({Arm::kRight, right_clear});
-    stages.push_back({Arm::kRight, right_approach});
-    stages.push_back({Arm::kRight, TuckedArmJoints(Arm::kRight)});
+    if (left_tucked) stages.push_back({Arm::kRight, right_clear, "clear"});
+    stages.push_back({Arm::kRight, right_approach, "approach"});
+    stages.push_back({Arm::kRight, TuckedArmJoints(Arm::kRight), "tucked"});
   }
   return stages;
 }
@@ -152,13 +154,18 @@ void Navigator::Begin(mjData* data) {
   report_.start_time = data->time;
   report_.time_limit = options_.time_limit.value_or(0.0);
   last_position_ = report_.start.position();
+  StartTuck(data);
+}
+
+void Navigator::StartTuck(mjData* data) {
+  tuck_plan_.clear();
   if (options_.tuck_arms) {
     const control::ArmController* right = ArmFor(control::Arm::kRight);
     const control::ArmController* left = ArmFor(control::Arm::kLeft);
-    tuck_plan_ =
-        PlanTuck(right != nullptr, left != nullptr,
-                 right ? control::ReadArmJoints(data, right->arm()) : control::ArmJoints{},
-                 left ? control::ReadArmJoints(data, left->arm()) : control::ArmJoints{}, kTuckedTolerance);
+    if (right) joints_at_start_[0] = control::ReadArmJoints(data, right->arm());
+    if (left) joints_at_start_[1] = control::ReadArmJoints(data, left->arm());
+    tuck_plan_ = PlanTuck(right != nullptr, left != nullptr, joints_at_start_[0], joints_at_start_[1],
+                          kTuckedTolerance);
   }
   // Arms already tucked (the usual case between two navigations) need no move.
   report_.arms_tucked = options_.tuck_arms && tuck_plan_.empty();
@@ -169,6 +176,37 @@ void Navigator::Begin(mjData* data) {
   } else {
     phase_ = Phase::kPlanning;
   }
+}
+
+bool Navigator::StartTuckRecovery(mjData* data, const std::string& obstruction) {
+  if (recovery_used_ || options_.back_off_distance <= 0.0) return false;
+  recovery_used_ = true;
+  // Room behind: the straight move back keeps the footprint off the map and
+  // off what the laser has seen, checked at 5 cm steps.
+  const Pose2d X_MB = base_.Pose(data);
+  const Eigen::Vector2d back(-std::cos(X_MB.yaw), -std::sin(X_MB.yaw));
+  const int checks = std::max(1, static_cast<int>(std::ceil(options_.back_off_distance / 0.05)));
+  for (int k = 1; k <= checks; ++k) {
+    const double along = options_.back_off_distance * k / checks;
+    const Pose2d pose{X_MB.x + along * back.x(), X_MB.y + along * back.y(), X_MB.yaw};
+    if (!checker_.PoseFree(pose, 0.0)) return false;
+  }
+  report_.back_off_reason = obstruction;
+  // Undo: every move made so far (the obstructed one included, which holds
+  // where it stuck), last first, each arm back to where it was before it.
+  undo_plan_.clear();
+  for (size_t i = tuck_stage_ + 1; i-- > 0;) {
+    const control::Arm arm = tuck_plan_[i].arm;
+    control::ArmJoints before = joints_at_start_[arm == control::Arm::kRight ? 0 : 1];
+    for (size_t j = 0; j < i; ++j) {
+      if (tuck_plan_[j].arm == arm) before = tuck_plan_[j].goal;
+    }
+    undo_plan_.push_back({arm, before, "undo"});
+  }
+  undo_stage_ = 0;
+  ArmFor(undo_plan_[0].arm)->MoveTo(data, undo_plan_[0].goal, options_.tuck_duration);
+  phase_ = Phase::kUndoingTuck;
+  return true;
 }
 
 control::ArmController* Navigator::ArmFor(control::Arm arm) const {
@@ -245,9 +283,20 @@ void Navigator::Update(const mjModel* model, mjData* data) {
     if (!arm->moving()) {
       const auto& motion = arm->report();
       if (motion && motion->outcome == control::MotionOutcome::kObstructed) {
-        Finish(data, NavOutcome::kBlocked,
-               fmt::format("the {} arm could not tuck: obstructed ({} off by {:.3f} rad)",
-                           control::ArmName(arm->arm().arm), motion->worst_joint_name, motion->worst_error));
+        const std::string obstruction = fmt::format(
+            "the {} arm was obstructed tucking (stage {} of {}, to its {} pose; {} off by {:.3f} rad)",
+            control::ArmName(arm->arm().arm), tuck_stage_ + 1, tuck_plan_.size(),
+            tuck_plan_[tuck_stage_].pose, motion->worst_joint_name, motion->worst_error);
+        if (StartTuckRecovery(data, obstruction)) {
+          follower_.Update(model, data);
+          return;
+        }
+        Finish(
+            data, NavOutcome::kBlocked,
+            fmt::format("the {} arm could not tuck (stage {} of {}, to its {} pose): obstructed ({} off by "
+                        "{:.3f} rad)",
+                        control::ArmName(arm->arm().arm), tuck_stage_ + 1, tuck_plan_.size(),
+                        tuck_plan_[tuck_stage_].pose, motion->worst_joint_name, motion->worst_error));
         follower_.Update(model, data);
         return;
       }
@@ -259,6 +308,35 @@ void Navigator::Update(const mjModel* model, mjData* data) {
         phase_ = Phase::kPlanning;
       }
     }
+  }
+
+  if (phase_ == Phase::kUndoingTuck) {
+    const control::ArmController* arm = ArmFor(undo_plan_[undo_stage_].arm);
+    if (!arm->moving()) {
+      const auto& motion = arm->report();
+      if (motion && motion->outcome == control::MotionOutcome::kObstructed) {
+        Finish(data, NavOutcome::kBlocked,
+               fmt::format("{}; undoing the tuck, the {} arm was obstructed too ({} off by {:.3f} rad)",
+                           report_.back_off_reason, control::ArmName(arm->arm().arm),
+                           motion->worst_joint_name, motion->worst_error));
+        follower_.Update(model, data);
+        return;
+      }
+      if (++undo_stage_ < undo_plan_.size()) {
+        const TuckStage& next = undo_plan_[undo_stage_];
+        ArmFor(next.arm)->MoveTo(data, next.goal, options_.tuck_duration);
+      } else {
+        const Pose2d from = base_.Pose(data);
+        const Pose2d to{from.x - options_.back_off_distance * std::cos(from.yaw),
+                        from.y - options_.back_off_distance * std::sin(from.yaw), from.yaw};
+        follower_.Follow(Path{{from, to}}, data);
+        phase_ = Phase::kBackingOff;
+      }
+    }
+  }
+  if (phase_ == Phase::kBackingOff && follower_.state() == FollowerState::kArrived) {
+    report_.backed_off = (base_.Pose(data).position() - report_.start.position()).norm();
+    StartTuck(data);
   }
 
   if (phase_ == Phase::kPlanning) {

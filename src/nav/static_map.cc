@@ -167,6 +167,7 @@ StaticMap BuildStaticMap(const mjModel* model, const mjData* data, const std::ve
     for (int body = 1; body < nbody; ++body) {
       if (robot_body[body]) bounds.extend(Eigen::Vector2d(data->xpos[3 * body], data->xpos[3 * body + 1]));
     }
+    for (const Eigen::Vector2d& point : options.cover) bounds.extend(point);
     if (bounds.isEmpty()) bounds.extend(Eigen::Vector2d::Zero());
     bounds.min().array() -= options.padding;
     bounds.max().array() += options.padding;

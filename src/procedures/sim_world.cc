@@ -482,7 +482,19 @@ class SimWorld::Impl {
     const mjModel* m = world_.model.get();
     mj_forward(m, data_.get());
     if (!base_) base_ = nav::ResolveBase(m, data_.get());
-    if (!map_) map_ = nav::BuildStaticMap(m, data_.get(), base_->robot_body);
+    // The map covers the furniture, the robot and every place the program
+    // may drive to: the scenario's locations and this goal (a pose goal out
+    // in the open rebuilds it), each padded by the map's margin, so that a
+    // goal away from all furniture is not off the map.
+    const Eigen::Vector2d goal_xy(x, y);
+    if (!map_ || !map_->grid.spec().Contains(map_->grid.spec().CellOf(goal_xy))) {
+      nav::StaticMapOptions map_options;
+      for (const scenario::Location& location : scenario_.locations)
+        map_options.cover.emplace_back(location.pose[0], location.pose[1]);
+      map_goals_.push_back(goal_xy);
+      map_options.cover.insert(map_options.cover.end(), map_goals_.begin(), map_goals_.end());
+      map_ = nav::BuildStaticMap(m, data_.get(), base_->robot_body, map_options);
+    }
     if (navigator_) stepper_->RemoveController(navigator_.get());
     std::vector<control::ArmController*> arms;
     std::array<std::optional<control::ArmJoints>, 2> before;  // the arms as they were before tucking
@@ -870,6 +882,7 @@ class SimWorld::Impl {
   std::unique_ptr<control::HeadController> head_;
   std::optional<nav::BaseLayout> base_;
   std::optional<nav::StaticMap> map_;
+  std::vector<Eigen::Vector2d> map_goals_;  // pose goals the map was rebuilt to cover
   std::unique_ptr<nav::Navigator> navigator_;
   std::unique_ptr<render::OffscreenRenderer> renderer_;
   std::vector<bool> robot_geom_;

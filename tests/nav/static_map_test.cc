@@ -105,6 +105,20 @@ TEST(StaticMapTest, LeavesOutRobotFreeMocapVisualAndOutOfBandGeometry) {
   EXPECT_GE(spec.origin_x + spec.width * spec.resolution, 3.2);
 }
 
+// Navigation goals out in the open are covered (padded like the geometry),
+// so a goal far from all furniture is on the map.
+TEST(StaticMapTest, AutoBoundsCoverTheGivenPoints) {
+  Loaded s = Load(testing::Table("table", 2.0, 0.0, 0.4, 0.6));
+  StaticMapOptions options;
+  const GridSpec plain = BuildStaticMap(s.model.get(), s.data.get(), s.base.robot_body, options).grid.spec();
+  EXPECT_FALSE(plain.Contains(plain.CellOf({-3.0, 4.0})));
+  options.cover = {{-3.0, 4.0}};
+  const GridSpec spec = BuildStaticMap(s.model.get(), s.data.get(), s.base.robot_body, options).grid.spec();
+  EXPECT_LE(spec.origin_x, -4.0);
+  EXPECT_GE(spec.origin_y + spec.height * spec.resolution, 5.0);
+  EXPECT_GE(spec.origin_x + spec.width * spec.resolution, 3.4);  // the table's side still padded
+}
+
 TEST(StaticMapTest, ExcludedBodiesAndArticulatedFurniture) {
   const std::string world =
       testing::FloorBox("parked", 1.0, 1.0, 0.2, 0.2, 0.5) +

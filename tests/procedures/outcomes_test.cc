@@ -141,6 +141,35 @@ TEST(RunOutcomes, NavigationGoalInsideTheTableHasNoPath) {
   EXPECT_FALSE(trace[0]["details"]["reason"].get<std::string>().empty());
 }
 
+// Standing at the table as the standard layout has it (11.6 cm between the
+// base and the table's edge), the left arm's tuck sweeps into the table: the
+// navigator undoes the tuck moves, backs off 0.3 m, tucks, drives to a goal
+// 0.8 m behind the start (out in the open, away from all furniture: still on
+// the map) and untucks.
+TEST(RunOutcomes, NavigatingAwayFromTheTableBacksOffToTuck) {
+  const fs::path folder = Scratch();
+  std::ofstream(folder / "away.flow.yaml") << "roboflow: 1\nname: away\nmain: main\ngraphs:\n  main:\n"
+                                              "    start: go\n    nodes:\n      go:\n"
+                                              "        navigate: {to: away}\n"
+                                              "        outputs: {success: ok, failure: bad}\n"
+                                              "      ok: success\n      bad: failure\n";
+  const RunReport run =
+      RunIn(folder, folder / "away.flow.yaml",
+            EditedScenario(folder, "locations:\n", "locations:\n  away: [-0.8, 0.0, 0.0]\n"));
+  ASSERT_EQ(run.exit_code, core::kExitOk) << run.diagnostics.FormatAll() << run.result.dump(2);
+  EXPECT_EQ(run.result["result"], "success");
+  const std::vector<json> trace = Trace(folder);
+  ASSERT_EQ(trace.size(), 2u);
+  const json& navigation = trace[0]["details"]["navigation"];
+  EXPECT_EQ(navigation["outcome"], "success") << navigation.dump(2);
+  EXPECT_TRUE(navigation["arms_tucked"].get<bool>());
+  EXPECT_NEAR(navigation["backed_off"].get<double>(), 0.3, 0.01);
+  EXPECT_THAT(navigation["back_off_reason"].get<std::string>(),
+              HasSubstr("the left arm was obstructed tucking (stage 3 of 6, to its tucked pose;"));
+  EXPECT_LT(navigation["final_position_error"].get<double>(), 0.05);
+  for (const json& stage : trace[0]["details"]["untuck"]) EXPECT_EQ(stage["outcome"], "reached") << stage;
+}
+
 // MuJoCo's own instability check (a NaN in the state, as a blow-up leaves
 // it) ends the run with sim_error and the stepper's message; the world
 // stops at the step it happened.

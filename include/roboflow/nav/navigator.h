@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -58,6 +59,10 @@ struct NavReport {
   double final_position_error = 0.0;  // m
   double final_yaw_error = 0.0;       // rad, wrapped
   bool arms_tucked = false;
+  // How far the base backed off to make room for the arms (0 when the first
+  // tuck went through) and why.
+  double backed_off = 0.0;
+  std::string back_off_reason;
 
   double duration() const { return end_time - start_time; }
 };
@@ -71,6 +76,7 @@ control::ArmJoints TuckedArmJoints(control::Arm arm);
 struct TuckStage {
   control::Arm arm = control::Arm::kRight;
   control::ArmJoints goal{};
+  const char* pose = "tucked";  // the goal's name, for messages: up, clear, approach, tucked
 };
 // The arm moves that tuck both arms without the arms meeting, after the
 // pr2_tuck_arms action (S8): unless the left arm is tucked already, the right
@@ -100,6 +106,13 @@ struct NavigatorOptions {
   // tucked pose.
   bool tuck_arms = true;
   double tuck_duration = 1.0;  // s per move, stretched by the arm controller if too fast
+  // When an arm is obstructed while tucking (standing close to a table, the
+  // arms sweep into it), the navigator undoes the tuck moves made so far in
+  // reverse order, drives the base straight back by this much (only if the
+  // static map and what the laser saw leave that room) and tucks again,
+  // once. 0 turns the recovery off: the first obstruction ends the
+  // navigation as blocked.
+  double back_off_distance = 0.3;  // m
 };
 
 // One navigate procedure as a control::Controller: register it with the
@@ -131,13 +144,17 @@ class Navigator : public control::Controller {
   const PathFollower& follower() const { return follower_; }
 
  private:
-  enum class Phase { kStart, kTucking, kPlanning, kDriving, kDone };
+  enum class Phase { kStart, kTucking, kUndoingTuck, kBackingOff, kPlanning, kDriving, kDone };
   void Begin(mjData* data);
   control::ArmController* ArmFor(control::Arm arm) const;
   void Sense(const mjModel* model, const mjData* data);
   bool PlanFrom(const Pose2d& start, PlanResult* result);
   bool RemainingPathBlocked(const Pose2d& X_MB) const;
   void Finish(const mjData* data, NavOutcome outcome, std::string message);
+  // After an obstructed tuck stage: undo, back off, tuck again; false when
+  // the recovery is off or was used already (the caller then finishes).
+  bool StartTuckRecovery(mjData* data, const std::string& obstruction);
+  void StartTuck(mjData* data);
 
   const StaticMap* map_;
   BaseLayout base_;
@@ -147,6 +164,10 @@ class Navigator : public control::Controller {
   std::vector<std::unique_ptr<control::ArmController>> owned_arms_;
   std::vector<TuckStage> tuck_plan_;
   size_t tuck_stage_ = 0;
+  std::vector<TuckStage> undo_plan_;  // the tuck moves made so far, reversed
+  size_t undo_stage_ = 0;
+  std::array<control::ArmJoints, 2> joints_at_start_{};  // right, left
+  bool recovery_used_ = false;
 
   ConfigurationSpace cspace_;
   Planner planner_;

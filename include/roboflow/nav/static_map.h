@@ -23,6 +23,9 @@ struct StaticMapOptions {
   // padded by `padding` on every side.
   std::optional<Eigen::AlignedBox2d> bounds;
   double padding = 1.0;
+  // Points the map must cover too (without `bounds`), padded like the rest:
+  // navigation goals in open space, away from all geometry.
+  std::vector<Eigen::Vector2d> cover;
   // Bodies with joints that are not free (drawers, doors) at their current
   // configuration: furniture the robot must avoid too.
   bool include_articulated = true;
