@@ -90,6 +90,13 @@ PlanResult Planner::Plan(const ConfigurationSpace& cspace, const CollisionChecke
                             Describe(goal_in), spec.origin_x, spec.origin_x + spec.width * spec.resolution,
                             spec.origin_y, spec.origin_y + spec.height * spec.resolution));
   }
+  if (!checker.FootprintInsideMap(goal_in)) {
+    return fail(
+        fmt::format("the robot's footprint at the goal {} reaches outside the map [{:.2f}, {:.2f}] x "
+                    "[{:.2f}, {:.2f}]",
+                    Describe(goal_in), spec.origin_x, spec.origin_x + spec.width * spec.resolution,
+                    spec.origin_y, spec.origin_y + spec.height * spec.resolution));
+  }
   if (!checker.PoseFree(goal_in, margins.goal_approach)) {
     checker.Clearance(goal_in, &nearest);
     return fail(fmt::format("the goal pose {} is within {} m of {}", Describe(goal_in), margins.goal_approach,

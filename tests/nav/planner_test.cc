@@ -88,6 +88,11 @@ TEST(PlannerTest, ExplainsBadStartAndGoal) {
             "the start pose (2.500, 2.500, 0.000) collides with box 0");
   EXPECT_EQ(s.Plan({1.0, 1.0, 0.0}, {7.0, 1.0, 0.0}).reason,
             "the goal (7.000, 1.000, 0.000) is outside the map [0.00, 5.00] x [0.00, 5.00]");
+  // Inside, but the base would stick out of the map: said so, not blamed on
+  // the nearest box.
+  EXPECT_EQ(s.Plan({1.0, 1.0, 0.0}, {4.9, 1.0, 0.0}).reason,
+            "the robot's footprint at the goal (4.900, 1.000, 0.000) reaches outside the map [0.00, 5.00] x "
+            "[0.00, 5.00]");
 }
 
 // Work poses close to furniture: the base's front 3 cm from a table edge

@@ -55,6 +55,9 @@ class CollisionChecker {
   // when there is none), and what that obstacle is.
   double Clearance(const Pose2d& X_MB, std::string* nearest = nullptr) const;
 
+  // The footprint at X_MB lies within the map (outside counts as occupied).
+  bool FootprintInsideMap(const Pose2d& X_MB) const { return InsideMap(footprint_.At(X_MB), 0.0); }
+
   // Call after the local layer changed (the checker caches whether it is empty).
   void LocalChanged();
 
