@@ -619,7 +619,13 @@ Element Composer::BuildDocument() {
       .Set("rgb2", "0.26 0.28 0.3")
       .Set("width", 256)
       .Set("height", 256);
-  const double floor_half_x = (high_x - low_x) / 2 + 2.0, floor_half_y = (high_y - low_y) / 2 + 2.0;
+  // The floor reaches 8 m past the stage: the head camera looking straight
+  // ahead (tilt 0, 22 degrees below the horizon at the frame's bottom edge)
+  // first meets the floor 3.3 m away, and a floor ending sooner leaves its
+  // whole image black.
+  constexpr double kFloorMargin = 8.0;  // m
+  const double floor_half_x = (high_x - low_x) / 2 + kFloorMargin;
+  const double floor_half_y = (high_y - low_y) / 2 + kFloorMargin;
   asset.Add("material")
       .Set("name", "floor")
       .Set("texture", "floor_grid")
