@@ -91,6 +91,8 @@ pre { background: #f6f6f6; padding: 0.5em; overflow-x: auto; white-space: pre-wr
 .graph { overflow-x: auto; border: 1px solid #ddd; padding: 0.5em; }
 .graph svg { max-width: 100%; height: auto; }
 .images { display: flex; flex-wrap: wrap; gap: 0.5em; }
+.unexpected { color: #b00020; font-weight: bold; }
+.expected { color: #555; font-weight: normal; }
 figure { margin: 0; } figure img { max-width: 320px; border: 1px solid #ccc; } figcaption { font-size: 0.8em; color: #555; }
 section.job { border-left: 4px solid #d9534f; padding-left: 0.8em; margin-bottom: 1.5em; }
 )";
@@ -348,15 +350,33 @@ class ReportWriter {
     out_ << "<h2 id=\"failures\">Failed jobs</h2>\n";
     int shown = 0;
     int failed = 0;
+    // What a regression run is after comes first: jobs that did not end as
+    // their scenario's `expect` says (or have no expectation), then those
+    // that failed as expected (a scenario built to fail).
+    std::vector<std::pair<const Job*, const Record*>> unexpected, as_expected;
     for (const Job& job : input_.jobs) {
       const Record* record = RecordOf(job);
       if (record == nullptr || !ShowAsFailed(*record)) continue;
+      (Text(*record, "expected") == "true" ? as_expected : unexpected).emplace_back(&job, record);
+    }
+    std::vector<std::pair<const Job*, const Record*>> ordered = unexpected;
+    ordered.insert(ordered.end(), as_expected.begin(), as_expected.end());
+    if (!ordered.empty()) {
+      out_ << "<p>" << unexpected.size() << " not as expected (or without an expectation), "
+           << as_expected.size() << " as their scenario expects.</p>\n";
+    }
+    for (const auto& [job_pointer, record_pointer] : ordered) {
+      const Job& job = *job_pointer;
+      const Record* record = record_pointer;
       ++failed;
       if (shown >= kMaxFailedJobsShown) continue;
       ++shown;
+      const bool expected = Text(*record, "expected") == "true";
       out_ << "<section class=\"job\" id=\"fail-" << job.id << "\">\n<h3>Job " << job.id << ": "
            << HtmlEscape(job.program) << " on " << HtmlEscape(job.scenario) << ", seed " << job.seed;
       if (job.similarity) out_ << ", " << HtmlEscape(SweepText(job.similarity));
+      out_ << (expected ? " <span class=\"expected\">(as expected)</span>"
+                        : " <span class=\"unexpected\">(not as expected)</span>");
       out_ << "</h3>\n<table><tr>";
       for (std::string_view key :
            {"status", "result", "goal", "expected", "transitions", "sim_time", "wall_time", "steps"}) {

@@ -146,6 +146,40 @@ TEST(ReportHtmlTest, IsSelfContainedWithGraphsImagesAndRates) {
     EXPECT_THAT(entry.path().filename().string(), Not(HasSubstr(".report-graph"))) << entry.path();
 }
 
+// Failed jobs that did not end as expected come before those that failed as
+// their scenario expects, each tagged.
+TEST(ReportHtmlTest, UnexpectedFailuresComeFirst) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const PlanResult planned = PlanSuite(suite);
+  ASSERT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
+  Manifest manifest{*planned.plan, {}, {}};
+  const std::vector<Job>& jobs = manifest.plan.jobs;
+  ASSERT_GE(jobs.size(), 3u);
+  std::map<std::string, Record> records;
+  for (const Job& job : jobs) {
+    Record record;
+    record["job"] = job.id;
+    record["status"] = "ok";
+    record["result"] = job.index < 2 ? "failure" : "success";
+    record["goal"] = job.index < 2 ? "fail" : "pass";
+    record["expected"] = job.index != 1;  // job 0 fails as expected, job 1 does not
+    records[job.id] = record;
+  }
+  std::filesystem::create_directories(dir / "out");
+  const std::string html = ReportHtml({&manifest, jobs, &records, dir / "out"});
+  const size_t as_expected = html.find("id=\"fail-" + jobs[0].id + "\"");
+  const size_t unexpected = html.find("id=\"fail-" + jobs[1].id + "\"");
+  ASSERT_NE(as_expected, std::string::npos);
+  ASSERT_NE(unexpected, std::string::npos);
+  EXPECT_LT(unexpected, as_expected);
+  EXPECT_THAT(
+      html, HasSubstr("<p>1 not as expected (or without an expectation), 1 as their scenario expects.</p>"));
+  EXPECT_THAT(html.substr(unexpected, 400), HasSubstr("(not as expected)"));
+  EXPECT_THAT(html.substr(as_expected, 400), HasSubstr("(as expected)"));
+  EXPECT_THAT(html, Not(HasSubstr("id=\"fail-" + jobs[2].id + "\"")));
+}
+
 TEST(ReportHtmlTest, AProgramThatNoLongerLoadsIsNamedNotDrawn) {
   Scratch dir;
   const auto suite = testing::WriteSuite(dir);
