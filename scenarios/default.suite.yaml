@@ -11,12 +11,14 @@ entries:
       - blocks_in_box/big_block.scenario.yaml
       - blocks_in_box/bin_out_of_reach.scenario.yaml
       - blocks_in_box/block_out_of_view.scenario.yaml
+      - blocks_in_box/block_added_mid_run.scenario.yaml
     seeds: 3
   # The same loop with a raised match threshold: the 15 cm block is matched.
   - program: blocks_in_box/blocks_in_box_similar.flow.yaml
     scenarios: [blocks_in_box/raised_similarity/big_block.scenario.yaml]
     seeds: 3
-  # Drive to the table first: navigation with the arms tucked, then the loop.
+  # Drive to the table first (arms tucked while driving), then the loop; once
+  # with a cart rolled into the way that only the laser sees.
   - program: blocks_in_box/go_and_put.flow.yaml
-    scenarios: [blocks_in_box/from_afar.scenario.yaml]
+    scenarios: [blocks_in_box/from_afar.scenario.yaml, blocks_in_box/cart_in_the_way.scenario.yaml]
     seeds: 3

@@ -186,6 +186,16 @@ TEST_P(BlocksInBoxScenario, EndsAsItsExpectSays) {
   }
   // A navigation drives with the arms tucked and brings them back before
   // the manipulation: every untucking stage reached its pose.
+  // The cart rolled into the way is seen by the laser and driven around.
+  if (std::string(c.scenario) == "cart_in_the_way.scenario.yaml") {
+    const json& navigation = trace.front()["details"]["navigation"];
+    EXPECT_GT(navigation["laser_cells"].get<int>(), 0) << navigation.dump(2);
+    EXPECT_GT(navigation["driven_length"].get<double>(), 2.3) << navigation.dump(2);  // 2 m straight
+  }
+  if (std::string(c.scenario) == "block_added_mid_run.scenario.yaml") {
+    EXPECT_EQ(run.result["events"].size(), 1u) << run.result.dump(2);
+    EXPECT_EQ(run.result["edges"]["main/put_block.success"], 2) << run.result.dump(2);
+  }
   for (const json& line : trace) {
     if (line["kind"] != "navigate") continue;
     EXPECT_EQ(line["output"], "success") << line["details"].dump(2);
@@ -214,7 +224,12 @@ INSTANTIATE_TEST_SUITE_P(
                                  "fail", "unreachable", "reachable"},
                     ScenarioCase{"blocks_in_box.flow.yaml", "block_out_of_view.scenario.yaml", "success",
                                  "fail", "not_found", "landmarks_present"},
+                    // A block put down mid-run is taken too: the loop looks again.
+                    ScenarioCase{"blocks_in_box.flow.yaml", "block_added_mid_run.scenario.yaml", "success",
+                                 "pass", "not_found", "landmarks_present"},
                     ScenarioCase{"go_and_put.flow.yaml", "from_afar.scenario.yaml", "success", "pass",
+                                 "not_found", "landmarks_present"},
+                    ScenarioCase{"go_and_put.flow.yaml", "cart_in_the_way.scenario.yaml", "success", "pass",
                                  "not_found", "landmarks_present"}),
     [](const testing::TestParamInfo<ScenarioCase>& info) {
       std::string name = fs::path(info.param.scenario).stem().stem().string() + "_" +
