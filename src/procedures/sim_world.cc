@@ -690,6 +690,16 @@ class SimWorld::Impl {
     if (!all_reachable) {
       d["failed_check"] = "reachable";
       d["first_unreachable_step"] = *first_unreachable + 1;
+      const control::IkResult& worst = solutions[*first_unreachable];
+      const Eigen::Vector3d& p_BT = X_BT[*first_unreachable].p;
+      d["reason"] = fmt::format(
+          "step {} (relative to {}) is out of the {} arm's reach: the target at [{:.3f}, {:.3f}, {:.3f}] in "
+          "the "
+          "base frame was missed by {:.3f} m / {:.3f} rad{}",
+          *first_unreachable + 1, action.steps[*first_unreachable].frame,
+          actions::ArmName(action.steps[*first_unreachable].arm), p_BT.x(), p_BT.y(), p_BT.z(),
+          worst.position_error, worst.orientation_error,
+          worst.within_limits ? "" : ", outside the joint limits");
       return "unreachable";
     }
 

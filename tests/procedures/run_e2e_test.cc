@@ -186,6 +186,11 @@ TEST_P(BlocksInBoxScenario, EndsAsItsExpectSays) {
   }
   // A navigation drives with the arms tucked and brings them back before
   // the manipulation: every untucking stage reached its pose.
+  if (std::string(c.failed_check) == "reachable") {
+    EXPECT_THAT(
+        (*last)["details"]["reason"].get<std::string>(),
+        testing::HasSubstr("step 4 (relative to bin) is out of the right arm's reach: the target at ["));
+  }
   // The cart rolled into the way is seen by the laser and driven around.
   if (std::string(c.scenario) == "cart_in_the_way.scenario.yaml") {
     const json& navigation = trace.front()["details"]["navigation"];
