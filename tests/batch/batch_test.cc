@@ -12,7 +12,6 @@
 #include <chrono>
 #include <map>
 #include <set>
-#include <thread>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -23,6 +22,7 @@
 #include "roboflow/batch/job.h"
 #include "roboflow/batch/record.h"
 #include "roboflow/batch/report.h"
+#include "wait.h"
 
 extern char** environ;
 
@@ -123,21 +123,13 @@ std::vector<Job> PlannedJobs(const std::filesystem::path& suite) {
   return planned.plan ? planned.plan->jobs : std::vector<Job>{};
 }
 
-bool Alive(pid_t pid) {
-  if (::kill(pid, 0) != 0) return false;
-  const std::string stat = ReadText("/proc/" + std::to_string(pid) + "/stat");
-  const size_t paren = stat.rfind(')');
-  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
-}
-
 void ExpectAllDead(const std::filesystem::path& pid_dir) {
   ASSERT_TRUE(std::filesystem::is_directory(pid_dir));
   int pids = 0;
   for (const auto& entry : std::filesystem::directory_iterator(pid_dir)) {
     const pid_t pid = std::stoi(entry.path().filename().string());
     ++pids;
-    for (int i = 0; i < 100 && Alive(pid); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    EXPECT_FALSE(Alive(pid)) << "worker process " << pid << " outlived its job";
+    EXPECT_TRUE(testing::WaitForExit(pid)) << "worker process " << pid << " outlived its job";
   }
   EXPECT_GT(pids, 0);
 }
@@ -322,9 +314,10 @@ TEST(BatchCommandTest, KilledCoordinatorLosesNoFinishedJobAndRecordsEachOnce) {
   const std::vector<std::string> command = {"batch", "suite.suite.yaml", "--out", "out", "--jobs", "2"};
 
   // First a kill once some jobs are recorded, so the batch is surely mid-way.
+  std::filesystem::create_directories(dir / "out");  // watched from the start
   pid_t pid = Spawn(dir, command, environment);
-  for (int i = 0; i < 5000 && Lines(ReadText(dir / "out/results.jsonl")).size() < 2; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_TRUE(testing::WaitForChange(
+      dir / "out", [&] { return Lines(ReadText(dir / "out/results.jsonl")).size() >= 2; }, pid));
   ::kill(pid, SIGKILL);
   Finish(dir, pid);
   const size_t after_first_kill = Records(dir / "out").size();
@@ -332,10 +325,14 @@ TEST(BatchCommandTest, KilledCoordinatorLosesNoFinishedJobAndRecordsEachOnce) {
   EXPECT_LT(after_first_kill, jobs.size());
   ExpectAllDead(dir / "pids");  // workers die with their coordinator (PR_SET_PDEATHSIG)
 
-  // Then kills at assorted moments of later runs: startup, adoption, mid-job.
-  for (int delay_ms : {0, 5, 15, 30, 45, 60, 80}) {
+  // Then kills at assorted moments of later runs (startup, adoption,
+  // mid-job): right away, and after the k-th wake-up on a change in the
+  // output folder (its own lock, job folders, renames, appends).
+  for (int changes : {0, 1, 2, 4, 7, 11, 16}) {
     pid = Spawn(dir, command, environment);
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    int seen = 0;
+    testing::WaitForChange(
+        dir / "out", [&] { return seen++ >= changes || !testing::Alive(pid); }, pid);
     ::kill(pid, SIGKILL);
     Finish(dir, pid);
     std::set<std::string> ids;

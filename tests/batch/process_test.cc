@@ -3,12 +3,12 @@
 #include <signal.h>
 
 #include <chrono>
-#include <thread>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "fixture.h"
+#include "wait.h"
 
 namespace roboflow::batch {
 namespace {
@@ -29,14 +29,7 @@ std::vector<ProcessExit> WaitAll(ProcessPool& pool) {
   return all;
 }
 
-// Running, not a zombie that nobody has reaped yet (in a container, pid 1
-// may never reap the orphans a test leaves).
-bool Alive(pid_t pid) {
-  if (::kill(pid, 0) != 0) return false;
-  const std::string stat = testing::ReadText("/proc/" + std::to_string(pid) + "/stat");
-  const size_t paren = stat.rfind(')');
-  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
-}
+using testing::Alive;
 
 TEST(ProcessPoolTest, ReportsExitCodesSignalsAndTags) {
   Scratch dir;
@@ -118,9 +111,7 @@ TEST(ProcessPoolTest, TimeoutKillsTheWholeProcessGroup) {
   }
   const pid_t grandchild = std::stoi(testing::ReadText(dir / "grandchild.pid"));
   // The kill is asynchronous for the grandchild; its reaping is init's.
-  for (int i = 0; i < 100 && Alive(grandchild); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_FALSE(Alive(grandchild));
+  EXPECT_TRUE(testing::WaitForExit(grandchild));
 }
 
 TEST(ProcessPoolTest, DestructionKillsRunningChildren) {
@@ -129,10 +120,8 @@ TEST(ProcessPoolTest, DestructionKillsRunningChildren) {
   {
     ProcessPool pool(std::nullopt);
     ASSERT_FALSE(pool.Start(0, Shell(dir, "echo $$ > child.pid; exec sleep 30")));
-    for (int i = 0; i < 250 && !std::filesystem::exists(dir / "child.pid"); ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    for (int i = 0; i < 50 && testing::ReadText(dir / "child.pid").empty(); ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ASSERT_TRUE(
+        testing::WaitForChange(dir.path(), [&] { return !testing::ReadText(dir / "child.pid").empty(); }));
     pid = std::stoi(testing::ReadText(dir / "child.pid"));
     EXPECT_TRUE(Alive(pid));
   }
