@@ -124,6 +124,20 @@ std::vector<TuckStage> PlanTuck(bool has_right, bool has_left, const control::Ar
   return stages;
 }
 
+std::vector<TuckStage> ReverseTuck(const std::vector<TuckStage>& done, const control::ArmJoints& right_start,
+                                   const control::ArmJoints& left_start) {
+  std::vector<TuckStage> reversed;
+  for (size_t i = done.size(); i-- > 0;) {
+    const control::Arm arm = done[i].arm;
+    TuckStage back{arm, arm == control::Arm::kRight ? right_start : left_start, "start"};
+    for (size_t j = 0; j < i; ++j) {
+      if (done[j].arm == arm) back = {arm, done[j].goal, done[j].pose};
+    }
+    reversed.push_back(back);
+  }
+  return reversed;
+}
+
 Navigator::Navigator(const mjModel* model, const StaticMap& map, const BaseLayout& base, const Pose2d& goal,
                      NavigatorOptions options, std::vector<control::ArmController*> arms)
     : map_(&map),
@@ -194,15 +208,8 @@ bool Navigator::StartTuckRecovery(mjData* data, const std::string& obstruction) 
   report_.back_off_reason = obstruction;
   // Undo: every move made so far (the obstructed one included, which holds
   // where it stuck), last first, each arm back to where it was before it.
-  undo_plan_.clear();
-  for (size_t i = tuck_stage_ + 1; i-- > 0;) {
-    const control::Arm arm = tuck_plan_[i].arm;
-    control::ArmJoints before = joints_at_start_[arm == control::Arm::kRight ? 0 : 1];
-    for (size_t j = 0; j < i; ++j) {
-      if (tuck_plan_[j].arm == arm) before = tuck_plan_[j].goal;
-    }
-    undo_plan_.push_back({arm, before, "undo"});
-  }
+  undo_plan_ = ReverseTuck({tuck_plan_.begin(), tuck_plan_.begin() + static_cast<long>(tuck_stage_) + 1},
+                           joints_at_start_[0], joints_at_start_[1]);
   undo_stage_ = 0;
   ArmFor(undo_plan_[0].arm)->MoveTo(data, undo_plan_[0].goal, options_.tuck_duration);
   phase_ = Phase::kUndoingTuck;

@@ -526,17 +526,12 @@ class SimWorld::Impl {
     // both go back to where they were. Straight joint paths between tucked
     // and untucked poses jam the arms into each other.
     if (report.arms_tucked && arms_[0] && arms_[1] && before[0] && before[1]) {
-      const std::array<std::pair<int, control::ArmJoints>, 6> stages = {{
-          {0, {-0.4, 1.0, -1.5566882, -2.05, 0.0, -1.998, 0.0}},  // right approach
-          {0, {-0.4, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0}},           // right clear
-          {0, {-0.4, 0.0, 0.0, -2.05, 0.0, -0.1, 0.0}},           // right up
-          {1, {0.4, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0}},            // left clear
-          {1, *before[1]},
-          {0, *before[0]},
-      }};
-      for (const auto& [i, goal] : stages) {
+      const std::vector<nav::TuckStage> stages =
+          nav::ReverseTuck(nav::PlanTuck(true, true, *before[0], *before[1]), *before[0], *before[1]);
+      for (const nav::TuckStage& stage : stages) {
+        const int i = stage.arm == control::Arm::kRight ? 0 : 1;
         control::ArmController& arm = *arms_[i];
-        const double planned = arm.MoveTo(data_.get(), goal, kUntuckDuration);
+        const double planned = arm.MoveTo(data_.get(), stage.goal, kUntuckDuration);
         if (!Advance([&] { return !arm.moving(); }, planned + 1.0 + kCommandSlack)) {
           throw RunEndedError({RunStatus::kError, "an arm's controller did not finish untucking"});
         }

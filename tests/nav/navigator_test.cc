@@ -211,6 +211,33 @@ TEST(PlanTuckTest, OrdersTheArmMovesLikeTheTuckAction) {
   EXPECT_EQ(one[0].arm, Arm::kLeft);
 }
 
+// Undoing a tuck retraces it: each arm back to its previous goal, last move
+// first, ending where the arms started; a prefix is undone the same way.
+TEST(PlanTuckTest, ReverseTuckRetracesTheMovesToTheStart) {
+  using control::Arm;
+  const control::ArmJoints right_out = {-0.5, 0.8, 0.0, -1.5, 0.0, -0.2, 0.0};
+  const control::ArmJoints left_out = {0.5, 0.8, 0.0, -1.5, 0.0, -0.2, 0.0};
+  const std::vector<TuckStage> tuck = PlanTuck(true, true, right_out, left_out);
+  ASSERT_EQ(tuck.size(), 6u);
+  const std::vector<TuckStage> back = ReverseTuck(tuck, right_out, left_out);
+  ASSERT_EQ(back.size(), 6u);
+  // tuck: R up, L clear, L tucked, R clear, R approach, R tucked.
+  EXPECT_EQ(back[0].arm, Arm::kRight);
+  EXPECT_EQ(back[0].goal, tuck[4].goal);  // to the approach pose
+  EXPECT_EQ(back[1].goal, tuck[3].goal);  // clear
+  EXPECT_EQ(back[2].goal, tuck[0].goal);  // up
+  EXPECT_EQ(back[3].arm, Arm::kLeft);
+  EXPECT_EQ(back[3].goal, tuck[1].goal);  // left clear
+  EXPECT_EQ(back[4].goal, left_out);
+  EXPECT_EQ(back[5].goal, right_out);
+  const std::vector<TuckStage> prefix = ReverseTuck({tuck.begin(), tuck.begin() + 2}, right_out, left_out);
+  ASSERT_EQ(prefix.size(), 2u);
+  EXPECT_EQ(prefix[0].arm, Arm::kLeft);
+  EXPECT_EQ(prefix[0].goal, left_out);
+  EXPECT_EQ(prefix[1].goal, right_out);
+  EXPECT_TRUE(ReverseTuck({}, right_out, left_out).empty());
+}
+
 // Same inputs, same run, bit for bit.
 TEST_F(NavigatorTest, IsDeterministic) {
   std::vector<double> finals;

@@ -88,6 +88,13 @@ struct TuckStage {
 std::vector<TuckStage> PlanTuck(bool has_right, bool has_left, const control::ArmJoints& right,
                                 const control::ArmJoints& left, double tolerance = 0.03);
 
+// The moves that undo `done` (a prefix of a PlanTuck plan, or all of it),
+// last first: each arm back to where it was before that move (the previous
+// goal of the same arm, else its joints at the start). Used to back out of
+// an obstructed tuck and to untuck after driving.
+std::vector<TuckStage> ReverseTuck(const std::vector<TuckStage>& done, const control::ArmJoints& right_start,
+                                   const control::ArmJoints& left_start);
+
 struct NavigatorOptions {
   Footprint footprint;  // PR2 base: 0.668 m square about base_footprint
   CSpaceOptions cspace;
