@@ -23,6 +23,7 @@
 #include "roboflow/scenario/scenario.h"
 #include "roboflow/test_support/mujoco_warnings.h"
 #include "roboflow/world/compose.h"
+#include "run_files.h"
 
 namespace roboflow::procedures {
 namespace {
@@ -33,19 +34,11 @@ using ::testing::HasSubstr;
 
 const fs::path kScenarios = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "blocks_in_box";
 
-std::string ReadAll(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::ReadAll;
 
 fs::path Scratch() {
-  const fs::path folder =
-      fs::current_path() / "scratch_outcomes" / testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
+  return testing::FreshFolder("scratch_outcomes",
+                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
 }
 
 // A blocks_in_box scenario with `from` replaced by `to` (which must occur).
@@ -69,10 +62,7 @@ RunReport RunIn(const fs::path& folder, const fs::path& program, const fs::path&
 }
 
 std::vector<json> Trace(const fs::path& folder) {
-  std::vector<json> lines;
-  std::istringstream in(ReadAll(folder / "out" / "trace.jsonl"));
-  for (std::string line; std::getline(in, line);) lines.push_back(json::parse(line));
-  return lines;
+  return testing::TraceLines(folder / "out" / "trace.jsonl");
 }
 
 TEST(RunOutcomes, TransitionBudgetIsATimeout) {

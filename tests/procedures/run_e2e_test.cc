@@ -19,6 +19,7 @@
 #include "roboflow/lang/parser.h"
 #include "roboflow/procedures/demo_recorder.h"
 #include "roboflow/procedures/job.h"
+#include "run_files.h"
 
 namespace roboflow::procedures {
 namespace {
@@ -28,26 +29,10 @@ using nlohmann::json;
 
 const fs::path kScenarios = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "blocks_in_box";
 
-fs::path Scratch(const std::string& name) {
-  const fs::path folder = fs::current_path() / "scratch_e2e" / name;
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
+using testing::ReadAll;
+using testing::TraceLines;
 
-std::string ReadAll(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::vector<json> TraceLines(const fs::path& file) {
-  std::vector<json> lines;
-  std::istringstream in(ReadAll(file));
-  for (std::string line; std::getline(in, line);) lines.push_back(json::parse(line));
-  return lines;
-}
+fs::path Scratch(const std::string& name) { return testing::FreshFolder("scratch_e2e", name); }
 
 // The paper's loop on one block: look, put it into the box, look, nothing
 // left (the block in the box is the box's content), success; the goal agrees.
@@ -156,7 +141,7 @@ struct ScenarioCase {
 
 void PrintTo(const ScenarioCase& c, std::ostream* out) { *out << c.scenario; }
 
-class BlocksInBoxScenario : public testing::TestWithParam<ScenarioCase> {};
+class BlocksInBoxScenario : public ::testing::TestWithParam<ScenarioCase> {};
 
 TEST_P(BlocksInBoxScenario, EndsAsItsExpectSays) {
   const ScenarioCase& c = GetParam();
@@ -165,7 +150,7 @@ TEST_P(BlocksInBoxScenario, EndsAsItsExpectSays) {
   request.scenario = kScenarios / c.scenario;
   request.seed = 0;
   // One folder per case: ctest runs the cases in parallel.
-  request.out = Scratch(testing::UnitTest::GetInstance()->current_test_info()->name());
+  request.out = Scratch(::testing::UnitTest::GetInstance()->current_test_info()->name());
   const RunReport run = RunJob(request);
   ASSERT_EQ(run.exit_code, core::kExitOk) << run.diagnostics.FormatAll() << run.result.dump(2);
   EXPECT_EQ(run.result["status"], "ok");
@@ -189,7 +174,7 @@ TEST_P(BlocksInBoxScenario, EndsAsItsExpectSays) {
   if (std::string(c.failed_check) == "reachable") {
     EXPECT_THAT(
         (*last)["details"]["reason"].get<std::string>(),
-        testing::HasSubstr("step 4 (relative to bin) is out of the right arm's reach: the target at ["));
+        ::testing::HasSubstr("step 4 (relative to bin) is out of the right arm's reach: the target at ["));
   }
   // The cart rolled into the way is seen by the laser and driven around.
   if (std::string(c.scenario) == "cart_in_the_way.scenario.yaml") {
@@ -211,32 +196,32 @@ TEST_P(BlocksInBoxScenario, EndsAsItsExpectSays) {
 
 INSTANTIATE_TEST_SUITE_P(
     DefaultSuite, BlocksInBoxScenario,
-    testing::Values(ScenarioCase{"blocks_in_box.flow.yaml", "zero_blocks.scenario.yaml", "success", "pass",
-                                 "not_found", "landmarks_present"},
-                    ScenarioCase{"blocks_in_box.flow.yaml", "three_blocks.scenario.yaml", "success", "pass",
-                                 "not_found", "landmarks_present"},
-                    ScenarioCase{"blocks_in_box.flow.yaml", "five_blocks.scenario.yaml", "success", "pass",
-                                 "not_found", "landmarks_present"},
-                    // The 15 cm block is no match for the 5 cm landmark: left on the table.
-                    ScenarioCase{"blocks_in_box.flow.yaml", "big_block.scenario.yaml", "success", "fail",
-                                 "not_found", "landmarks_present"},
-                    // Matched with the raised threshold, it is too big to grasp: the hand
-                    // runs into it.
-                    ScenarioCase{"blocks_in_box_similar.flow.yaml",
-                                 "raised_similarity/big_block.scenario.yaml", "failure", "fail", "failure",
-                                 "obstructed"},
-                    ScenarioCase{"blocks_in_box.flow.yaml", "bin_out_of_reach.scenario.yaml", "failure",
-                                 "fail", "unreachable", "reachable"},
-                    ScenarioCase{"blocks_in_box.flow.yaml", "block_out_of_view.scenario.yaml", "success",
-                                 "fail", "not_found", "landmarks_present"},
-                    // A block put down mid-run is taken too: the loop looks again.
-                    ScenarioCase{"blocks_in_box.flow.yaml", "block_added_mid_run.scenario.yaml", "success",
-                                 "pass", "not_found", "landmarks_present"},
-                    ScenarioCase{"go_and_put.flow.yaml", "from_afar.scenario.yaml", "success", "pass",
-                                 "not_found", "landmarks_present"},
-                    ScenarioCase{"go_and_put.flow.yaml", "cart_in_the_way.scenario.yaml", "success", "pass",
-                                 "not_found", "landmarks_present"}),
-    [](const testing::TestParamInfo<ScenarioCase>& info) {
+    ::testing::Values(ScenarioCase{"blocks_in_box.flow.yaml", "zero_blocks.scenario.yaml", "success", "pass",
+                                   "not_found", "landmarks_present"},
+                      ScenarioCase{"blocks_in_box.flow.yaml", "three_blocks.scenario.yaml", "success", "pass",
+                                   "not_found", "landmarks_present"},
+                      ScenarioCase{"blocks_in_box.flow.yaml", "five_blocks.scenario.yaml", "success", "pass",
+                                   "not_found", "landmarks_present"},
+                      // The 15 cm block is no match for the 5 cm landmark: left on the table.
+                      ScenarioCase{"blocks_in_box.flow.yaml", "big_block.scenario.yaml", "success", "fail",
+                                   "not_found", "landmarks_present"},
+                      // Matched with the raised threshold, it is too big to grasp: the hand
+                      // runs into it.
+                      ScenarioCase{"blocks_in_box_similar.flow.yaml",
+                                   "raised_similarity/big_block.scenario.yaml", "failure", "fail", "failure",
+                                   "obstructed"},
+                      ScenarioCase{"blocks_in_box.flow.yaml", "bin_out_of_reach.scenario.yaml", "failure",
+                                   "fail", "unreachable", "reachable"},
+                      ScenarioCase{"blocks_in_box.flow.yaml", "block_out_of_view.scenario.yaml", "success",
+                                   "fail", "not_found", "landmarks_present"},
+                      // A block put down mid-run is taken too: the loop looks again.
+                      ScenarioCase{"blocks_in_box.flow.yaml", "block_added_mid_run.scenario.yaml", "success",
+                                   "pass", "not_found", "landmarks_present"},
+                      ScenarioCase{"go_and_put.flow.yaml", "from_afar.scenario.yaml", "success", "pass",
+                                   "not_found", "landmarks_present"},
+                      ScenarioCase{"go_and_put.flow.yaml", "cart_in_the_way.scenario.yaml", "success", "pass",
+                                   "not_found", "landmarks_present"}),
+    [](const ::testing::TestParamInfo<ScenarioCase>& info) {
       std::string name = fs::path(info.param.scenario).stem().stem().string() + "_" +
                          fs::path(info.param.program).stem().stem().string();
       for (char& ch : name)
