@@ -10,7 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "temp_dir.h"
+#include "roboflow/test_support/temp_dir.h"
 
 namespace roboflow {
 namespace {
@@ -31,7 +31,7 @@ std::string ReadAll(const std::filesystem::path& file) {
   return text.str();
 }
 
-Ran RunRoboflow(const testing::TempDir& dir, const std::string& arguments) {
+Ran RunRoboflow(const test_support::TempDir& dir, const std::string& arguments) {
   const std::string command = std::string("cd '") + dir.path().string() + "' && '" + ROBOFLOW_BIN + "' " +
                               arguments + " > stdout.txt 2> stderr.txt";
   const int status = std::system(command.c_str());
@@ -59,13 +59,13 @@ graphs:
       stuck: failure
 )";
 
-void WriteProgram(const testing::TempDir& dir) {
+void WriteProgram(const test_support::TempDir& dir) {
   dir.Write("blocks.flow.yaml", kProgram);
-  dir.Write("actions/block_to_box.action.yaml", testing::ActionFileText("block_to_box"));
+  dir.Write("actions/block_to_box.action.yaml", test_support::ActionFileText("block_to_box"));
 }
 
 TEST(DotCommandTest, PrintsDotOnStdout) {
-  testing::TempDir dir;
+  test_support::TempDir dir;
   WriteProgram(dir);
   const Ran ran = RunRoboflow(dir, "dot blocks.flow.yaml");
   EXPECT_EQ(ran.exit_code, 0) << ran.err;
@@ -76,7 +76,7 @@ TEST(DotCommandTest, PrintsDotOnStdout) {
 }
 
 TEST(DotCommandTest, WritesDotSvgAndPngFiles) {
-  testing::TempDir dir;
+  test_support::TempDir dir;
   WriteProgram(dir);
   const Ran text = RunRoboflow(dir, "dot blocks.flow.yaml -o out.dot");
   ASSERT_EQ(text.exit_code, 0) << text.err;
@@ -96,7 +96,7 @@ TEST(DotCommandTest, WritesDotSvgAndPngFiles) {
 }
 
 TEST(DotCommandTest, EdgeCoverageFromAResultRecord) {
-  testing::TempDir dir;
+  test_support::TempDir dir;
   WriteProgram(dir);
   dir.Write("result.json",
             R"({"status": "ok", "edges": {"main/look_down.done": 2, "main/put_block.success": 1,
@@ -118,7 +118,7 @@ TEST(DotCommandTest, EdgeCoverageFromAResultRecord) {
 }
 
 TEST(DotCommandTest, BadProgramPrintsItsDiagnosticsAndExits3) {
-  testing::TempDir dir;
+  test_support::TempDir dir;
   dir.Write("bad.flow.yaml",
             "roboflow: 1\nname: bad\nmain: main\ngraphs:\n  main:\n    start: go\n    nodes:\n"
             "      go:\n        look_at: {pan: 0.0, tilt: 0.5}\n        next: nowhere\n"
@@ -130,7 +130,7 @@ TEST(DotCommandTest, BadProgramPrintsItsDiagnosticsAndExits3) {
 }
 
 TEST(DotCommandTest, BadCommandLinesExit2) {
-  testing::TempDir dir;
+  test_support::TempDir dir;
   WriteProgram(dir);
   const Ran format = RunRoboflow(dir, "dot blocks.flow.yaml -o out.pdf");
   EXPECT_EQ(format.exit_code, 2);

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "../interpreter/program_builder.h"
-#include "temp_dir.h"
+#include "roboflow/test_support/temp_dir.h"
 
 namespace roboflow::authoring {
 namespace {
@@ -178,7 +178,7 @@ std::string ReadAll(const std::filesystem::path& file) {
 }
 
 TEST(DotTest, RendersSvgAndPng) {
-  testing::TempDir dir;
+  test_support::TempDir dir;
   const std::string dot = ProgramToDot(WithCall());
   const RenderStatus svg = RenderDot(dot, dir / "p.svg", DotFormat::kSvg);
   ASSERT_TRUE(svg.ok()) << svg.error;
@@ -207,7 +207,7 @@ TEST(DotTest, RendersSvgAndPng) {
 }
 
 TEST(DotTest, RenderErrorsAreReported) {
-  testing::TempDir dir;
+  test_support::TempDir dir;
   const RenderStatus bad = RenderDot("digraph { a -> }", dir / "bad.svg", DotFormat::kSvg);
   EXPECT_THAT(bad.error, HasSubstr("Graphviz cannot read the DOT text: syntax error in line 1"));
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.svg"));

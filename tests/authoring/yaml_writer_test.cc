@@ -7,7 +7,7 @@
 #include "program_compare.h"
 #include "roboflow/authoring/default_program.h"
 #include "roboflow/lang/parser.h"
-#include "temp_dir.h"
+#include "roboflow/test_support/temp_dir.h"
 
 namespace roboflow::authoring {
 namespace {
@@ -90,8 +90,8 @@ graphs:
 )";
 
 TEST(YamlWriterTest, SpecExampleRoundTrips) {
-  testing::TempDir dir;
-  dir.Write("blocks/actions/block_to_box.action.yaml", testing::ActionFileText("block_to_box"));
+  test_support::TempDir dir;
+  dir.Write("blocks/actions/block_to_box.action.yaml", test_support::ActionFileText("block_to_box"));
   dir.Write("drawer/drawer.flow.yaml", kDrawer);
   const std::filesystem::path file = dir / "blocks/blocks_in_box.flow.yaml";
   const lang::Program original = Parse(kSpecExample, file);
@@ -128,8 +128,8 @@ TEST(YamlWriterTest, SpecExampleRoundTrips) {
 }
 
 TEST(YamlWriterTest, NumbersAndStringsRoundTripExactly) {
-  testing::TempDir dir;
-  dir.Write("actions/pick.action.yaml", testing::ActionFileText("pick"));
+  test_support::TempDir dir;
+  dir.Write("actions/pick.action.yaml", test_support::ActionFileText("pick"));
   lang::Program program = testing::MakeProgram(
       {testing::MakeGraph(
           "main", "a",
@@ -159,8 +159,8 @@ TEST(YamlWriterTest, NumbersAndStringsRoundTripExactly) {
 }
 
 TEST(YamlWriterTest, ActionsOutsideTheDefaultFolderAreNamed) {
-  testing::TempDir dir;
-  dir.Write("shared/pick.action.yaml", testing::ActionFileText("pick"));
+  test_support::TempDir dir;
+  dir.Write("shared/pick.action.yaml", test_support::ActionFileText("pick"));
   lang::Program program = testing::MakeProgram({testing::MakeGraph(
       "main", "m", {testing::Manipulate("m", "pick", "ok", "ok", "ok", "ok"), testing::SuccessNode("ok")})});
   program.file = dir / "progs/p.flow.yaml";
@@ -192,8 +192,8 @@ TEST(YamlWriterTest, ProgramsThatCannotBeOneFileAreRefused) {
 }
 
 TEST(YamlWriterTest, DefaultProgramWritesAndLoadsBack) {
-  testing::TempDir dir;
-  dir.Write("out/actions/block_to_box.action.yaml", testing::ActionFileText("block_to_box"));
+  test_support::TempDir dir;
+  dir.Write("out/actions/block_to_box.action.yaml", test_support::ActionFileText("block_to_box"));
   const std::filesystem::path drawer_file = dir.Write("lib/drawer.flow.yaml", kDrawer);
   lang::LoadResult drawer = lang::LoadProgram(drawer_file);
   ASSERT_TRUE(drawer.program.has_value()) << drawer.diagnostics.FormatAll();

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "roboflow/test_support/temp_dir.h"
+
 namespace roboflow::batch::testing {
 
 inline std::string ReadText(const std::filesystem::path& file) {
@@ -31,44 +33,8 @@ inline std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
-// A fresh folder for the running test, removed when it ends.
-class Scratch {
- public:
-  Scratch() {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ =
-        std::filesystem::temp_directory_path() / ("roboflow_batch_" + std::string(test->test_suite_name()) +
-                                                  "_" + test->name() + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~Scratch() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& relative) const { return path_ / relative; }
-
-  std::filesystem::path Write(const std::string& relative, const std::string& text) const {
-    const std::filesystem::path file = path_ / relative;
-    std::filesystem::create_directories(file.parent_path());
-    std::ofstream(file, std::ios::binary) << text;
-    return file;
-  }
-
- private:
-  std::filesystem::path path_;
-};
-
-inline std::string ActionText(const std::string& name) {
-  return "roboflow_action: 1\nname: " + name +
-         "\narm: right\nlandmarks:\n  block: {dims: [0.05, 0.05, 0.05]}\nsteps:\n"
-         "  - {frame: block, position: [0, 0, 0.1], orientation: [1, 0, 0, 0], gripper: open}\n"
-         "  - {frame: block, position: [0, 0, 0.0], orientation: [1, 0, 0, 0], gripper: closed}\n";
-}
+using Scratch = test_support::TempDir;
+using test_support::ActionFileText;
 
 // look -> pick -> (success: done | otherwise: stuck); its first outputs
 // reach `done`, its last ones `stuck`.
@@ -123,7 +89,7 @@ inline std::string ScenarioText(const std::string& name, bool expect) {
 inline std::filesystem::path WriteSuite(const Scratch& dir) {
   dir.Write("programs/pick_block.flow.yaml", kProgram);
   dir.Write("programs/helpers.flow.yaml", kHelpers);
-  dir.Write("programs/actions/pick_block.action.yaml", ActionText("pick_block"));
+  dir.Write("programs/actions/pick_block.action.yaml", ActionFileText("pick_block"));
   dir.Write("scenarios/a.scenario.yaml", ScenarioText("a", true));
   dir.Write("scenarios/b.scenario.yaml", ScenarioText("b", true));
   dir.Write("scenarios/c.scenario.yaml", ScenarioText("c", false));

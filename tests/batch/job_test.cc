@@ -146,7 +146,7 @@ TEST(PlanSuiteTest, ChangedActionFileOrImportChangesEveryJobOfTheProgram) {
   Scratch dir;
   const auto suite = testing::WriteSuite(dir);
   const std::vector<std::string> before = Ids(suite);
-  dir.Write("programs/actions/pick_block.action.yaml", testing::ActionText("pick_block") + "# retaught\n");
+  dir.Write("programs/actions/pick_block.action.yaml", testing::ActionFileText("pick_block") + "# retaught\n");
   const std::vector<std::string> after_action = Ids(suite);
   dir.Write("programs/helpers.flow.yaml", std::string(testing::kHelpers) + "# edited\n");
   const std::vector<std::string> after_import = Ids(suite);

@@ -1,13 +1,16 @@
+// Test helpers shared by the test folders: a scratch folder per test and a
+// valid action file.
 #pragma once
+
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-namespace roboflow::testing {
+namespace roboflow::test_support {
 
 // A fresh folder for the running test, removed when it ends.
 class TempDir {
@@ -49,4 +52,4 @@ inline std::string ActionFileText(const std::string& name) {
          "  - {frame: block, position: [0, 0, 0.0], orientation: [1, 0, 0, 0], gripper: closed}\n";
 }
 
-}  // namespace roboflow::testing
+}  // namespace roboflow::test_support
