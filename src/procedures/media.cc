@@ -2,9 +2,12 @@
 
 #include "roboflow/procedures/media.h"
 
+#include <utility>
+
 #include <fmt/format.h>
 
 #include "roboflow/render/image.h"
+#include "roboflow/render/state_snapshot.h"
 #include "roboflow/traceviz/contact_sheet.h"
 #include "roboflow/traceviz/overlay.h"
 #include "roboflow/traceviz/trace_frames.h"
@@ -33,7 +36,7 @@ Eigen::Isometry3d ToIsometry(const control::Pose& pose) {
 class TraceMedia::Impl {
  public:
   Impl(SimWorld& sim, fs::path out, MediaOptions options)
-      : sim_(sim), out_(std::move(out)), options_(std::move(options)) {
+      : sim_(sim), out_(std::move(out)), options_(std::move(options)), snapshot_(*sim_.model()) {
     for (const world::CameraEntry& camera : sim_.world().index.cameras) {
       views_.push_back({camera.name, render::NamedCamera{camera.name}});
     }
@@ -48,15 +51,28 @@ class TraceMedia::Impl {
     if (options_.images) fs::create_directories(out_ / "images");
   }
 
+  // Pictures never draw from the live data or with perception's renderer:
+  // they draw the world now from a snapshot of it, with renderers of their
+  // own, so that taking them changes nothing the run depends on
+  // (docs/determinism.md).
+  const mjData& Snapshot() { return snapshot_.Capture(*std::as_const(sim_).data()); }
+
   render::OffscreenRenderer& Report() {
     if (!report_)
       report_ = std::make_unique<render::OffscreenRenderer>(*sim_.model(), render::RenderPreset::kReport);
     return *report_;
   }
 
-  // The head image of a transition: what perception saw, with its boxes,
-  // when the transition perceived; else the head camera now.
-  render::RgbImage HeadImage(const tv::FrameCaption& caption, bool perceived) {
+  render::OffscreenRenderer& Head() {
+    if (!head_)
+      head_ = std::make_unique<render::OffscreenRenderer>(*sim_.model(), render::RenderPreset::kPerception);
+    return *head_;
+  }
+
+  // The head image of a transition: the very frame perception worked on,
+  // with its boxes, when the transition perceived; else the head camera now
+  // (drawn like perception's frames, but by this renderer).
+  render::RgbImage HeadImage(const mjData& state, const tv::FrameCaption& caption, bool perceived) {
     const std::optional<PerceptionResult>& seen = sim_.last_perception();
     if (perceived && seen) {
       const Eigen::Isometry3d X_WB = ToIsometry(seen->X_WB);
@@ -71,15 +87,13 @@ class TraceMedia::Impl {
       }
       return tv::DrawHeadOverlay(seen->frame.rgb, seen->frame.camera, boxes, caption);
     }
-    mj_forward(sim_.model(), sim_.data());
-    const render::RgbdFrame frame =
-        sim_.perception_renderer().Render(*sim_.data(), render::NamedCamera{"head_camera"}, options_.size);
+    const render::RgbdFrame frame = Head().Render(state, render::NamedCamera{"head_camera"}, options_.size);
     return tv::DrawHeadOverlay(frame.rgb, frame.camera, {}, caption);
   }
 
   nlohmann::json Frames(const interpreter::TraceRecord* record) {
     const std::string& program = options_.program;
-    mj_forward(sim_.model(), sim_.data());
+    const mjData& state = Snapshot();
     nlohmann::json files = nlohmann::json::array();
     const int step = record != nullptr ? record->step : 0;
     const std::string graph = record != nullptr ? record->graph : "";
@@ -96,7 +110,7 @@ class TraceMedia::Impl {
     for (const View& view : views_) {
       const tv::FrameCaption caption = caption_for(view.name);
       const render::RgbImage image =
-          tv::DrawObserverOverlay(Report().RenderRgb(*sim_.data(), view.camera, options_.size), caption);
+          tv::DrawObserverOverlay(Report().RenderRgb(state, view.camera, options_.size), caption);
       const std::string name =
           "images/" + tv::TraceImageFileName(step, graph.empty() ? "run" : graph, node, view.name);
       tv::WriteTracePng(image, out_ / name);
@@ -108,7 +122,7 @@ class TraceMedia::Impl {
     tv::FrameCaption caption = caption_for("head");
     // A perceived frame shows the world when the procedure began.
     if (perceived && record != nullptr && record->sim_start) caption.sim_time = *record->sim_start;
-    const render::RgbImage head = HeadImage(caption, perceived);
+    const render::RgbImage head = HeadImage(state, caption, perceived);
     const std::string name =
         "images/" + tv::TraceImageFileName(step, graph.empty() ? "run" : graph, node, "head");
     tv::WriteTracePng(head, out_ / name);
@@ -126,7 +140,7 @@ class TraceMedia::Impl {
   }
 
   void VideoFrame() {
-    mj_forward(sim_.model(), sim_.data());
+    const mjData& state = Snapshot();
     tv::FrameCaption caption;
     caption.program = options_.program;
     const auto [graph, node] = sim_.current_operation();
@@ -135,7 +149,7 @@ class TraceMedia::Impl {
     caption.sim_time = sim_.SimTime().value_or(0.0);
     caption.camera = views_.front().name;
     const render::RgbImage image = tv::DrawObserverOverlay(
-        Report().RenderRgb(*sim_.data(), views_.front().camera, options_.video_size), caption);
+        Report().RenderRgb(state, views_.front().camera, options_.video_size), caption);
     video_->Push(image, caption.sim_time);
   }
 
@@ -153,7 +167,9 @@ class TraceMedia::Impl {
   fs::path out_;
   MediaOptions options_;
   std::vector<View> views_;
+  render::StateSnapshot snapshot_;
   std::unique_ptr<render::OffscreenRenderer> report_;
+  std::unique_ptr<render::OffscreenRenderer> head_;
   tv::ContactSheet sheet_;
   int perceptions_seen_ = 0;
   std::unique_ptr<tv::TraceVideoWriter> video_;

@@ -966,7 +966,6 @@ const mjData* SimWorld::data() const { return impl_->data_.get(); }
 const world::ComposedWorld& SimWorld::world() const { return impl_->world_; }
 std::int64_t SimWorld::steps() const { return impl_->stepper_->steps(); }
 const json& SimWorld::event_log() const { return impl_->event_log_; }
-render::OffscreenRenderer& SimWorld::perception_renderer() { return impl_->Renderer(); }
 const std::optional<PerceptionResult>& SimWorld::last_perception() const { return impl_->last_perception_; }
 const std::vector<std::string>& SimWorld::last_perception_labels() const { return impl_->last_labels_; }
 int SimWorld::perception_count() const { return impl_->perception_count_; }

@@ -133,8 +133,6 @@ class SimWorld : public interpreter::World {
   std::int64_t steps() const;  // physics steps so far
   // Every event that fired, in order.
   const nlohmann::json& event_log() const;
-  // The renderer perception uses (perception preset), made on first use.
-  render::OffscreenRenderer& perception_renderer();
   // The latest perception (manipulate's step 1, or Perceive), how many there
   // have been, and per perceived object the landmark it was matched to ("" for
   // none): for trace pictures.
