@@ -1,8 +1,9 @@
-# Fast tests: goal checks on robot-less worlds, bad inputs of a run, the
+# Fast tests: goal checks on robot-less worlds, bad inputs of a run, trace
+# pictures that change nothing in the world they show, the
 # other ways a run ends (budgets, unstable physics, a missed grasp, no path)
 # on short horizons.
 roboflow_add_test(procedures_test
-  SOURCES goal_test.cc job_inputs_test.cc outcomes_test.cc
+  SOURCES goal_test.cc job_inputs_test.cc media_test.cc outcomes_test.cc
   DEPS roboflow::procedures
   TIMEOUT 120)
 

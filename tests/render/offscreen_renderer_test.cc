@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "roboflow/core/mujoco.h"
+#include "roboflow/test_support/data_bytes.h"
 
 namespace roboflow::render {
 namespace {
@@ -437,6 +438,43 @@ TEST_F(OffscreenRendererTest, SitesAreHiddenUnlessAsked) {
   const RgbdFrame marked = markers.Render(*data, NamedCamera{"front"}, {160, 120});
   ExpectDominantChannel(marked.rgb, 80, 60, 2);
   EXPECT_NEAR(marked.depth.At(80, 60), 0.25, 0.002);
+}
+
+// Perception and pictures share the process's one GL context (issue 16): a
+// perception frame must not depend on what any renderer drew before it, with
+// whichever effects, sizes, cameras or segmentation flags. The same state
+// through the same camera gives the same bytes as a fresh renderer's.
+TEST_F(OffscreenRendererTest, FramesDoNotDependOnWhatAnyRendererDrewBefore) {
+  const ImageSize size{320, 240};
+  OffscreenRenderer fresh(*model_);
+  const RgbdFrame reference = fresh.Render(*data_, NamedCamera{"front"}, size);
+
+  OffscreenRenderer perception(*model_);
+  OffscreenRenderer report(*model_, RenderPreset::kReport);
+  report.RenderRgb(*data_, LookAtCamera{{2.0, -1.6, 1.9}, {1.0, 0.0, 0.1}, 45.0}, {1024, 768});
+  perception.RenderSegmentation(*data_, NamedCamera{"front"}, size);
+  perception.Render(*data_, DefaultFreeCamera{}, {800, 600});  // grows the buffer
+  report.Render(*data_, NamedCamera{"front"}, size);
+  const RgbdFrame after = perception.Render(*data_, NamedCamera{"front"}, size);
+  EXPECT_EQ(after.rgb.pixels, reference.rgb.pixels);
+  EXPECT_EQ(after.depth.metres, reference.depth.metres);
+  EXPECT_TRUE(after.camera.X_WC.isApprox(reference.camera.X_WC, 0.0));
+  EXPECT_EQ(after.camera.intrinsics.fy, reference.camera.intrinsics.fy);
+  EXPECT_EQ(fresh.Render(*data_, NamedCamera{"front"}, size).rgb.pixels, reference.rgb.pixels);
+}
+
+// Every way of drawing only reads the data: the arena (state, warm start,
+// derived quantities) and its counters are the same bytes afterwards.
+TEST_F(OffscreenRendererTest, DrawingWritesNothingIntoTheData) {
+  const test_support::DataBytes before(*model_, *data_);
+  OffscreenRenderer perception(*model_);
+  OffscreenRenderer report(*model_, RenderPreset::kReport);
+  perception.Render(*data_, NamedCamera{"front"}, {640, 480});
+  perception.RenderRgb(*data_, DefaultFreeCamera{}, {320, 240});
+  perception.RenderSegmentation(*data_, NamedCamera{"front"}, {320, 240});
+  perception.View(*data_, NamedCamera{"front"}, {320, 240});
+  report.RenderRgb(*data_, LookAtCamera{{2.0, -1.6, 1.9}, {1.0, 0.0, 0.1}, 45.0}, {640, 480});
+  EXPECT_EQ(before.ChangesIn(*data_), "");
 }
 
 }  // namespace
