@@ -135,6 +135,41 @@ TEST_F(SmallArmIk, NeverTouchesTheLiveSimulation) {
   EXPECT_EQ(site, std::vector<mjtNum>(data_->site_xpos, data_->site_xpos + 3 * model_->nsite));
 }
 
+// The solver keeps a scratch mjData and Jacobian buffers between solves;
+// earlier solves (other references, other targets, a miss that ran every
+// restart) must not show in the next: the same reference, target and
+// generator state give the answer a fresh solver gives, bit for bit.
+TEST_F(SmallArmIk, EarlierSolvesDoNotChangeTheNext) {
+  Pose X_WTool;
+  X_WTool.p = Eigen::Vector3d(0.5, -0.4, 0.9);
+  X_WTool.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()));
+  IkSolver fresh(model_.get(), robot_.arm(Arm::kRight));
+  std::mt19937_64 fresh_rng(11);
+  const IkResult expected = fresh.SolveWorld(data_.get(), X_WTool, std::nullopt, fresh_rng);
+  ASSERT_TRUE(expected.success);
+
+  IkSolver used(model_.get(), robot_.arm(Arm::kRight));
+  core::DataPtr elsewhere = core::MakeData(model_.get());
+  elsewhere->qpos[robot_.base_joints[0].qpos] = 0.4;
+  mj_forward(model_.get(), elsewhere.get());
+  std::mt19937_64 other_rng(3);
+  Pose out_of_reach = X_WTool;
+  out_of_reach.p = Eigen::Vector3d(3.0, 0.0, 0.9);
+  EXPECT_FALSE(used.SolveWorld(elsewhere.get(), out_of_reach, std::nullopt, other_rng).success);
+  used.SolveWorld(elsewhere.get(), X_WTool, ArmJoints{0.3, 0.2, -0.5, -1.0, 0.4, -0.6, 0.9}, other_rng);
+  used.ForwardKinematics(elsewhere.get(), ArmJoints{0.1, 0.1, 0.1, -0.5, 0.1, -0.5, 0.1});
+
+  std::mt19937_64 rng(11);
+  const IkResult result = used.SolveWorld(data_.get(), X_WTool, std::nullopt, rng);
+  EXPECT_EQ(result.joints, expected.joints);
+  EXPECT_EQ(result.position_error, expected.position_error);
+  EXPECT_EQ(result.orientation_error, expected.orientation_error);
+  EXPECT_EQ(result.iterations, expected.iterations);
+  EXPECT_EQ(result.attempts, expected.attempts);
+  EXPECT_EQ(rng(), fresh_rng());
+  EXPECT_EQ(used.BasePose(data_.get()).p, fresh.BasePose(data_.get()).p);
+}
+
 TEST_F(SmallArmIk, BaseFrameTargetsMoveWithTheBase) {
   IkSolver solver(model_.get(), robot_.arm(Arm::kRight));
   Pose X_BaseTool;

@@ -107,6 +107,75 @@ TEST(PerceiveTest, SameFrameSameResultBitForBit) {
   EXPECT_EQ(a.object_labels, b.object_labels);
 }
 
+// Everything two perceptions give, compared exactly.
+void ExpectSamePerception(const Perception& a, const Perception& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.message, b.message);
+  ASSERT_EQ(a.surface.has_value(), b.surface.has_value());
+  if (a.surface) {
+    EXPECT_EQ(a.surface->normal_B, b.surface->normal_B);
+    EXPECT_EQ(a.surface->offset, b.surface->offset);
+    EXPECT_EQ(a.surface->height, b.surface->height);
+    EXPECT_EQ(a.surface->inlier_samples, b.surface->inlier_samples);
+    EXPECT_EQ(a.surface->hull_B, b.surface->hull_B);
+  }
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (std::size_t i = 0; i < a.objects.size(); ++i) {
+    const PerceivedObject& x = a.objects[i];
+    const PerceivedObject& y = b.objects[i];
+    EXPECT_EQ(x.dims, y.dims) << i;
+    EXPECT_EQ(x.X_BL.matrix(), y.X_BL.matrix()) << i;
+    EXPECT_EQ(x.symmetric, y.symmetric) << i;
+    EXPECT_EQ(x.mean_rgb, y.mean_rgb) << i;
+    EXPECT_EQ(x.pixel_count, y.pixel_count) << i;
+    EXPECT_EQ(x.image_box, y.image_box) << i;
+    EXPECT_EQ(x.cut_by_border, y.cut_by_border) << i;
+    EXPECT_EQ(x.occluded, y.occluded) << i;
+    EXPECT_EQ(x.occluded_fraction, y.occluded_fraction) << i;
+    EXPECT_EQ(x.on_support, y.on_support) << i;
+  }
+  ASSERT_EQ(a.markers.size(), b.markers.size());
+  for (std::size_t i = 0; i < a.markers.size(); ++i) {
+    EXPECT_EQ(a.markers[i].id, b.markers[i].id);
+    EXPECT_EQ(a.markers[i].X_BM.matrix(), b.markers[i].X_BM.matrix());
+    EXPECT_EQ(a.markers[i].corners_px, b.markers[i].corners_px);
+    EXPECT_EQ(a.markers[i].distance, b.markers[i].distance);
+  }
+  EXPECT_EQ(a.object_labels, b.object_labels);
+}
+
+// A Perceiver keeps its cloud and segmentation buffers from one frame to the
+// next; what it perceived before must not show in what it perceives now.
+// Earlier frames of another size, of another view (no table: the early
+// return), and masked ones, then the frame: the result of a fresh one-off.
+TEST(PerceiveTest, PerceiverBuffersKeptBetweenFramesDoNotChangeResults) {
+  Shot shot = Take(TabletopScene(), {0.95, 0.0, 0.75});
+  const Perception fresh = Perceive(shot.rgbd, shot.X_WB, Params());
+  ASSERT_EQ(fresh.status, PerceptionStatus::kOk);
+  ASSERT_EQ(fresh.objects.size(), 2u);
+
+  render::OffscreenRenderer renderer(*shot.loaded.model);
+  const render::CameraSpec head = render::NamedCamera{"head_camera"};
+  const render::RgbdFrame small = renderer.Render(*shot.loaded.data, head, {320, 240});
+  // The table and objects elsewhere in the image, then no table at all.
+  AimHead(*shot.loaded.model, *shot.loaded.data, shot.X_WB * Eigen::Vector3d(0.8, 0.3, 0.6));
+  const render::RgbdFrame shifted = renderer.Render(*shot.loaded.data, head, {640, 480});
+  AimHead(*shot.loaded.model, *shot.loaded.data, shot.X_WB * Eigen::Vector3d(0.3, 1.5, 0.0));
+  const render::RgbdFrame away = renderer.Render(*shot.loaded.data, head, {640, 480});
+  cv::Mat mask = cv::Mat::zeros(480, 640, CV_8UC1);
+  mask(cv::Rect(200, 100, 240, 300)).setTo(255);
+
+  Perceiver perceiver(Params());
+  EXPECT_EQ(perceiver.Perceive(small, shot.X_WB).status, PerceptionStatus::kOk);
+  const Perception elsewhere = perceiver.Perceive(shifted, shot.X_WB);
+  EXPECT_EQ(elsewhere.status, PerceptionStatus::kOk);
+  EXPECT_NE(elsewhere.object_labels, fresh.object_labels);
+  perceiver.Perceive(shot.rgbd, shot.X_WB, mask);
+  EXPECT_EQ(perceiver.Perceive(away, shot.X_WB).status, PerceptionStatus::kNoSupportSurface);
+  ExpectSamePerception(perceiver.Perceive(shot.rgbd, shot.X_WB), fresh);
+  ExpectSamePerception(perceiver.Perceive(shot.rgbd, shot.X_WB), fresh);
+}
+
 TEST(PerceiveTest, LookingAwayFromTheTableFindsNoSupportButStillSeesMarkers) {
   Scene scene = TabletopScene();
   // A marker on the floor to the robot's left, the head turned to it.
