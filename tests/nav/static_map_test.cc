@@ -119,6 +119,34 @@ TEST(StaticMapTest, AutoBoundsCoverTheGivenPoints) {
   EXPECT_GE(spec.origin_x + spec.width * spec.resolution, 3.4);  // the table's side still padded
 }
 
+// A run's map grows when a pose goal lies off it (docs/procedures.md), so a
+// later navigation plans on a map shaped by earlier goals. The cells sit on
+// one lattice of the resolution (up to rounding of the origin): the grown
+// map holds every cell of the smaller one, at the same place, occupied or
+// free as before.
+TEST(StaticMapTest, AMapGrownToCoverMoreKeepsTheCellsItHad) {
+  Loaded s =
+      Load(testing::Table("table", 2.0, 0.3, 0.4, 0.6) + testing::Table("shelf", -1.2, -0.8, 0.3, 0.9));
+  StaticMapOptions options;
+  const OccupancyGrid small = BuildStaticMap(s.model.get(), s.data.get(), s.base.robot_body, options).grid;
+  options.cover = {{-3.05, 4.12}, {5.3, -2.7}};
+  const OccupancyGrid grown = BuildStaticMap(s.model.get(), s.data.get(), s.base.robot_body, options).grid;
+  ASSERT_GT(grown.spec().size(), small.spec().size());
+  int occupied = 0;
+  for (int iy = 0; iy < small.spec().height; ++iy) {
+    for (int ix = 0; ix < small.spec().width; ++ix) {
+      const Eigen::Vector2d centre = small.spec().CellCentre({ix, iy});
+      const Cell there = grown.spec().CellOf(centre);
+      ASSERT_TRUE(grown.spec().Contains(there));
+      EXPECT_LT((grown.spec().CellCentre(there) - centre).norm(), 1e-9);
+      EXPECT_EQ(grown.At(there), small.At({ix, iy})) << ix << ", " << iy;
+      occupied += small.At({ix, iy}) != 0;
+    }
+  }
+  EXPECT_GT(occupied, 0);
+  EXPECT_EQ(grown.OccupiedCount(), small.OccupiedCount());
+}
+
 TEST(StaticMapTest, ExcludedBodiesAndArticulatedFurniture) {
   const std::string world =
       testing::FloorBox("parked", 1.0, 1.0, 0.2, 0.2, 0.5) +
