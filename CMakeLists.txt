@@ -47,10 +47,7 @@ if(ROBOFLOW_BUILD_TESTS)
   file(GLOB roboflow_test_lists CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*/CMakeLists.txt)
   foreach(test_list IN LISTS roboflow_test_lists)
     get_filename_component(test_dir ${test_list} DIRECTORY)
-    # Fuzz targets need clang's libFuzzer: only with ROBOFLOW_FUZZ (below).
-    if(NOT test_dir MATCHES "/tests/fuzz$")
-      add_subdirectory(${test_dir})
-    endif()
+    add_subdirectory(${test_dir})
   endforeach()
 endif()
 
@@ -59,6 +56,8 @@ if(ROBOFLOW_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-if(ROBOFLOW_FUZZ)
+# The libFuzzer programs (clang only); with tests on, the loop above has
+# read tests/fuzz already.
+if(ROBOFLOW_FUZZ AND NOT ROBOFLOW_BUILD_TESTS)
   add_subdirectory(tests/fuzz)
 endif()
