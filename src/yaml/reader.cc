@@ -26,17 +26,71 @@ struct KeyCheck {
   std::string_view rule;
   long visits = 0;
   bool duplicates = false;
+  bool bad_text = false;
 };
 
-// Returns false when the visit budget ran out.
+// The offset of the first byte that is not part of well-formed UTF-8 (RFC
+// 3629: no overlong forms, no surrogates, nothing above U+10FFFF), or npos.
+size_t FirstInvalidUtf8(std::string_view text) {
+  size_t i = 0;
+  while (i < text.size()) {
+    const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char lead = byte(i);
+    size_t length = 0;
+    unsigned char low = 0x80, high = 0xBF;  // the allowed range of the second byte
+    if (lead < 0x80) {
+      length = 1;
+    } else if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      if (lead == 0xE0) low = 0xA0;   // overlong
+      if (lead == 0xED) high = 0x9F;  // surrogates
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      if (lead == 0xF0) low = 0x90;   // overlong
+      if (lead == 0xF4) high = 0x8F;  // above U+10FFFF
+    } else {
+      return i;
+    }
+    if (i + length > text.size()) return i;
+    for (size_t k = 1; k < length; ++k) {
+      const unsigned char next = byte(i + k);
+      if (next < (k == 1 ? low : 0x80) || next > (k == 1 ? high : 0xBF)) return i;
+    }
+    i += length;
+  }
+  return std::string_view::npos;
+}
+
+// Every text read from a file ends up in results and JSON output, which hold
+// UTF-8 only: a scalar that is not UTF-8 (raw bytes of another encoding, or
+// an escape such as "\uD800" that names no character) is an error here,
+// located, instead of an exception when the text is written out.
+void CheckText(const YAML::Node& node, KeyCheck& check) {
+  const size_t bad = FirstInvalidUtf8(node.Scalar());
+  if (bad == std::string_view::npos) return;
+  check.sink.Error(std::string(check.rule),
+                   fmt::format("text that is not valid UTF-8 (byte {} of the value is 0x{:02x}); files are "
+                               "read as UTF-8",
+                               bad + 1, static_cast<unsigned char>(node.Scalar()[bad])),
+                   LocationOf(node.Mark(), check.file));
+  check.bad_text = true;
+}
+
+// Reports duplicate keys and text that is not UTF-8. Returns false when the
+// visit budget ran out.
 bool ReportDuplicateKeys(const YAML::Node& node, KeyCheck& check) {
   if (++check.visits > kMaxNodeVisits) return false;
+  if (node.IsScalar()) CheckText(node, check);
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (it->first.IsScalar()) {
+        CheckText(it->first, check);
         const std::string key = it->first.Scalar();
-        if (!seen.insert(key).second) {
+        // A key that is not UTF-8 has its error already; the message would repeat its bytes.
+        if (!seen.insert(key).second && FirstInvalidUtf8(key) == std::string_view::npos) {
           check.sink.Error(std::string(check.rule), fmt::format("duplicate key '{}'", key),
                            LocationOf(it->first.Mark(), check.file));
           check.duplicates = true;
@@ -100,7 +154,7 @@ std::optional<YAML::Node> ParseText(std::string_view text, const std::string& fi
                LocationOf(root.Mark(), file));
     return std::nullopt;
   }
-  if (check.duplicates) return std::nullopt;
+  if (check.duplicates || check.bad_text) return std::nullopt;
   return root;
 }
 

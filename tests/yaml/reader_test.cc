@@ -33,6 +33,29 @@ TEST(ParseTextTest, AliasBombIsRefusedQuickly) {
       "bomb.yaml:1:1: error[syntax]: document too large: its aliases expand to more than 200000 nodes\n");
 }
 
+// Found by fuzzing scenario files: a name in another encoding was accepted
+// and `run` failed writing it back (JSON holds UTF-8 only). Escapes cannot
+// make such text: yaml-cpp rejects "\uD800" itself.
+TEST(ParseTextTest, TextThatIsNotUtf8IsLocated) {
+  core::DiagnosticSink sink;
+  EXPECT_FALSE(
+      ParseText("name: d\xe5mo\nb: [ok, \"\xed\xa0\x80\"]\n\xc0\xaf: 1\n", "f.yaml", sink).has_value());
+  EXPECT_EQ(
+      sink.FormatAll(),
+      "f.yaml:1:7: error[syntax]: text that is not valid UTF-8 (byte 2 of the value is 0xe5); files are "
+      "read as UTF-8\n"
+      "f.yaml:2:9: error[syntax]: text that is not valid UTF-8 (byte 1 of the value is 0xed); files are "
+      "read as UTF-8\n"
+      "f.yaml:3:1: error[syntax]: text that is not valid UTF-8 (byte 1 of the value is 0xc0); files are "
+      "read as UTF-8\n");
+  core::DiagnosticSink escaped;
+  EXPECT_FALSE(ParseText("a: \"\\uD800\"\n", "f.yaml", escaped).has_value());
+  EXPECT_EQ(escaped.FormatAll(), "f.yaml:1:11: error[syntax]: not valid YAML: invalid unicode: 55296\n");
+  core::DiagnosticSink fine;
+  EXPECT_TRUE(ParseText("name: \"bl\xc3\xa9 \\u00e9 \xf0\x9f\xa4\x96\"\n", "f.yaml", fine).has_value());
+  EXPECT_EQ(fine.FormatAll(), "");
+}
+
 TEST(ParseFileTest, UnreadableFileIsOneDiagnostic) {
   core::DiagnosticSink sink;
   EXPECT_FALSE(ParseFile("/nonexistent/x.yaml", sink, "version").has_value());
