@@ -34,7 +34,10 @@ int Run(const Options& options) {
     return core::kExitBadInput;
   }
   if (options.json) {
-    std::cout << batch::ComparisonJson(*comparison).dump(2) << '\n';
+    // Folder names are bytes: ones in another encoding show as U+FFFD.
+    std::cout << batch::ComparisonJson(*comparison)
+                     .dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+              << '\n';
   } else {
     std::cout << batch::ComparisonTable(*comparison, options.all);
   }

@@ -277,7 +277,8 @@ int RunScene(const SceneOptions& options) {
 
   const ordered_json scene = Describe(scenario, world, options.seed);
   if (options.json) {
-    std::cout << scene.dump(2) << '\n';
+    // The file's name is bytes: in another encoding it shows as U+FFFD.
+    std::cout << scene.dump(2, ' ', false, ordered_json::error_handler_t::replace) << '\n';
   } else {
     PrintText(scene);
   }

@@ -179,7 +179,11 @@ int Run(const Options& options) {
     warnings += report.diagnostics.warning_count();
     reports.push_back(std::move(report));
   }
-  if (options.json) std::cout << ToJson(reports).dump(2) << '\n';
+  // File names are bytes and may be in another encoding: JSON holds UTF-8
+  // only, so such bytes show as U+FFFD rather than failing the command.
+  if (options.json)
+    std::cout << ToJson(reports).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+              << '\n';
   std::cerr << fmt::format("validate: {} of {} valid ({}, {})\n", valid,
                            Plural(static_cast<int>(reports.size()), "file"), Plural(errors, "error"),
                            Plural(warnings, "warning"));

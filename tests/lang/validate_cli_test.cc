@@ -175,6 +175,23 @@ TEST(ValidateCommandTest, JsonOnStdout) {
             "validate: 1 of 2 files valid (1 error, 0 warnings)\n");
 }
 
+// File names are bytes on Linux and texts are read as UTF-8: JSON (UTF-8
+// only) shows a name in another encoding with U+FFFD instead of failing,
+// and a first key in another encoding is an error of the file.
+TEST(ValidateCommandTest, JsonOfNamesThatAreNotUtf8) {
+  const fs::path folder = Scratch();
+  std::ofstream(folder / "caf\xe9.flow.yaml") << "roboflow: 1\n";
+  std::ofstream(folder / "k.yaml") << "k\xe9y: 1\n";
+  Outcome run = Roboflow("validate --json caf?.flow.yaml k.yaml", folder);
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  const nlohmann::json json = nlohmann::json::parse(run.out);
+  ASSERT_EQ(json["files"].size(), 2u);
+  EXPECT_EQ(json["files"][0]["file"], "caf\xef\xbf\xbd.flow.yaml");
+  EXPECT_EQ(json["files"][1]["diagnostics"][0]["message"],
+            "the first key 'k\xef\xbf\xbdy' names no kind of file (expected roboflow, roboflow_action, "
+            "roboflow_scenario, roboflow_demo or roboflow_suite)");
+}
+
 TEST(ValidateCommandTest, NoFileIsABadCommandLine) {
   Outcome run = Roboflow("validate");
   EXPECT_EQ(run.exit_code, 2);
