@@ -23,6 +23,16 @@ void EmitSweep(YAML::Emitter& out, const std::optional<double>& similarity) {
 
 std::string ShardText(const Shard& shard) { return fmt::format("{}/{}", shard.index, shard.count); }
 
+// What JobId writes. Ids name folders under jobs/ and anchors in
+// report.html, so a hand-edited one must not be a path or markup.
+bool IsJobId(std::string_view id) {
+  if (id.size() != static_cast<size_t>(kJobIdDigits)) return false;
+  for (char c : id) {
+    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string ManifestYaml(const Manifest& manifest) {
@@ -113,6 +123,10 @@ std::optional<Manifest> ReadManifest(const fs::path& dir, std::string& error) {
     for (const YAML::Node& item : batch["jobs"]) {
       Job job;
       job.id = item["job"].as<std::string>();
+      if (!IsJobId(job.id))
+        throw std::runtime_error(
+            fmt::format("job {}: the id '{}' is not {} lower-case hex digits (as roboflow batch writes it)",
+                        plan.jobs.size() + 1, job.id, kJobIdDigits));
       job.index = item["index"].as<int>();
       job.entry = item["entry"].as<int>();
       if (job.entry < 0 || static_cast<size_t>(job.entry) >= plan.entries.size())

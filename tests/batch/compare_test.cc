@@ -12,9 +12,12 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using testing::Scratch;
 
-// The same suite after its files changed: every job has a new id.
+// The same suite after its files changed: every job has a new id (each hex
+// digit of the old one shifted by one).
 Manifest Renumbered(Manifest manifest) {
-  for (Job& job : manifest.plan.jobs) job.id = "new" + job.id.substr(3);
+  for (Job& job : manifest.plan.jobs) {
+    for (char& digit : job.id) digit = "123456789abcdef0"[digit <= '9' ? digit - '0' : digit - 'a' + 10];
+  }
   return manifest;
 }
 

@@ -1,5 +1,7 @@
 #include "roboflow/batch/merge.h"
 
+#include <fstream>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -84,6 +86,30 @@ TEST_F(MergeTest, AnInputThatIsNotABatchFolderIsBadInput) {
   EXPECT_EQ(summary.exit_code, 3);
   EXPECT_THAT(summary.error,
               HasSubstr((dir_ / "empty/suite.yaml").string() + ": cannot read the batch's suite.yaml"));
+}
+
+// Found while writing the batch-folder fuzz target: merge used a
+// hand-edited job id as a path under jobs/ (copied from, removed, renamed
+// to) and the report wrote it into its HTML unescaped. An id that is not
+// what the batch writes is bad input, and nothing outside the folders is
+// read or touched.
+TEST_F(MergeTest, AJobIdThatIsAPathIsBadInput) {
+  std::filesystem::create_directories(dir_ / "victim");
+  std::ofstream(dir_ / "victim/keep.txt") << "kept\n";
+  const std::string id = jobs_[0].id;
+  for (const char* file : {"suite.yaml", "results.jsonl"}) {
+    std::string text = testing::ReadText(dir_ / "shard1" / file);
+    for (size_t at = text.find(id); at != std::string::npos; at = text.find(id))
+      text.replace(at, id.size(), "../../victim");
+    std::ofstream(dir_ / "shard1" / file) << text;
+  }
+  const MergeSummary summary = MergeBatches({dir_ / "shard1"}, dir_ / "merged");
+  EXPECT_EQ(summary.exit_code, 3);
+  EXPECT_THAT(summary.error,
+              HasSubstr((dir_ / "shard1/suite.yaml").string() +
+                        ": cannot read the batch's suite.yaml: job 1: the id '../../victim' is not "
+                        "12 lower-case hex digits (as roboflow batch writes it)"));
+  EXPECT_EQ(testing::ReadText(dir_ / "victim/keep.txt"), "kept\n");
 }
 
 }  // namespace

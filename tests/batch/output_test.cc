@@ -72,6 +72,25 @@ TEST(ManifestTest, MissingOrForeignSuiteYamlIsAnError) {
   EXPECT_THAT(error, HasSubstr("no `batch` key (not written by roboflow batch)"));
 }
 
+// Job ids become folder names under jobs/ and anchors in report.html: a
+// hand-edited id must not name a path or hold markup.
+TEST(ManifestTest, AJobIdThatIsNotTwelveHexDigitsIsAnError) {
+  Scratch dir;
+  const Manifest manifest = testing::SuiteManifest(dir);
+  const std::string yaml = ManifestYaml(manifest);
+  const std::string id = manifest.plan.jobs[1].id;
+  for (const std::string bad : {"../x", "0123456789AB", "0123456789a", "\\\"><b>"}) {
+    std::string text = yaml;
+    text.replace(text.find(id), id.size(), bad);
+    dir.Write("out/suite.yaml", text);
+    std::string error;
+    EXPECT_FALSE(ReadManifest(dir / "out", error)) << bad;
+    const std::string shown = bad == "\\\"><b>" ? "\"><b>" : bad;
+    EXPECT_THAT(error, HasSubstr(": cannot read the batch's suite.yaml: job 2: the id '" + shown +
+                                 "' is not 12 lower-case hex digits (as roboflow batch writes it)"));
+  }
+}
+
 TEST(LoadBatchDirTest, KeepsTheFirstRecordPerJobAndCountsStaleOnes) {
   Scratch dir;
   const Manifest manifest = testing::SuiteManifest(dir);
