@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <memory>
+#include <mutex>
 
 #include <fmt/format.h>
 #include <graphviz/cgraph.h>
@@ -99,6 +100,26 @@ class GraphvizErrors {
   agerrlevel_t previous_;
 };
 
+// The one Graphviz context of the process, created on first use and never
+// freed. Graphviz 2.42's pango text-layout plugin caches the name of the
+// last font it loaded as a pointer into the context's font dictionary, and
+// gvFreeContext frees that dictionary: with a context per render, the next
+// render's first label compares against freed memory (Graphviz fixed this
+// in 2.46 by caching a copy of the name). With one context for the process
+// the dictionary, and so the cached name, lives as long as the plugin. A
+// context serves any number of graphs; Graphviz keeps more process-wide
+// state besides (error level, plugin caches), so renders are serialised
+// under `mutex`.
+struct Graphviz {
+  GVC_t* context = gvContext();
+  std::mutex mutex;
+};
+
+Graphviz& SharedGraphviz() {
+  static Graphviz* shared = new Graphviz();  // reachable until exit: not a leak
+  return *shared;
+}
+
 }  // namespace
 
 std::string ProgramToDot(const lang::Program& program, const DotOptions& options) {
@@ -176,18 +197,27 @@ RenderStatus RenderDot(std::string_view dot, const std::filesystem::path& file, 
     if (!stream) return {fmt::format("cannot write {}", file.string())};
     return {};
   }
+  Graphviz& graphviz = SharedGraphviz();
+  const std::lock_guard<std::mutex> lock(graphviz.mutex);
+  GVC_t* context = graphviz.context;
+  if (context == nullptr) return {"cannot start Graphviz (gvContext failed)"};
   GraphvizErrors errors;
-  std::unique_ptr<GVC_t, decltype(&gvFreeContext)> context(gvContext(), &gvFreeContext);
-  if (!context) return {"cannot start Graphviz (gvContext failed)"};
   const std::string text(dot);
   std::unique_ptr<Agraph_t, decltype(&agclose)> graph(agmemread(text.c_str()), &agclose);
   if (!graph) return {"Graphviz cannot read the DOT text: " + errors.Last("syntax error")};
-  if (gvLayout(context.get(), graph.get(), "dot") != 0) {
+  // The layout's data hang off the graph: free them before the graph, also
+  // when the layout or the rendering failed half-way.
+  struct LayoutGuard {
+    GVC_t* context;
+    Agraph_t* graph;
+    ~LayoutGuard() { gvFreeLayout(context, graph); }
+  };
+  const LayoutGuard layout{context, graph.get()};
+  if (gvLayout(context, graph.get(), "dot") != 0) {
     return {"Graphviz layout failed: " + errors.Last("no message")};
   }
   const char* name = format == DotFormat::kSvg ? "svg" : "png";
-  const int rendered = gvRenderFilename(context.get(), graph.get(), name, file.c_str());
-  gvFreeLayout(context.get(), graph.get());
+  const int rendered = gvRenderFilename(context, graph.get(), name, file.c_str());
   // An output file that cannot be opened is reported as an error but not
   // always through the return code.
   if (rendered != 0 || agerrors() > 0 || !std::filesystem::exists(file)) {

@@ -1,8 +1,11 @@
 #include "roboflow/authoring/dot.h"
 
+#include <array>
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <graphviz/cgraph.h>
@@ -204,6 +207,55 @@ TEST(DotTest, RendersSvgAndPng) {
   const RenderStatus text_file = RenderDot(dot, dir / "p.dot", DotFormat::kDot);
   ASSERT_TRUE(text_file.ok()) << text_file.error;
   EXPECT_EQ(ReadAll(dir / "p.dot"), dot);
+}
+
+// Graphviz 2.42's text-layout plugin keeps a pointer to the last font name
+// it used, which lived in the gvContext of the render before. Rendering
+// again and again in one process, with failures and several fonts in
+// between, must only ever read live memory: scripts/test --sanitize runs
+// this under AddressSanitizer, which reported a heap-use-after-free here
+// while each render had its own context.
+TEST(DotTest, RendersAgainAndAgainInOneProcess) {
+  test_support::TempDir dir;
+  const std::string program = ProgramToDot(WithCall());
+  const std::string fonts =
+      "digraph { a [fontname=Courier, fontsize=9]; b [fontname=Times, fontsize=20]; a -> b [label=x] }";
+  for (int round = 0; round < 3; ++round) {
+    for (const std::string& dot : {program, fonts, std::string("digraph { a -> }"), program}) {
+      const std::filesystem::path svg = dir / ("r" + std::to_string(round) + ".svg");
+      const RenderStatus status = RenderDot(dot, svg, DotFormat::kSvg);
+      if (dot.ends_with("a -> }")) {
+        EXPECT_THAT(status.error, HasSubstr("syntax error"));
+        continue;
+      }
+      ASSERT_TRUE(status.ok()) << status.error;
+      EXPECT_THAT(ReadAll(svg), HasSubstr("</svg>"));
+      const RenderStatus png = RenderDot(dot, dir / "r.png", DotFormat::kPng);
+      ASSERT_TRUE(png.ok()) << png.error;
+      EXPECT_THAT(ReadAll(dir / "r.png"), StartsWith("\x89PNG"));
+    }
+  }
+}
+
+// Graphviz keeps process-wide state (its context, error level, the
+// plugin's font cache): renders from several threads take turns.
+TEST(DotTest, RendersFromTwoThreadsAtOnce) {
+  test_support::TempDir dir;
+  const std::string dot = ProgramToDot(WithCall());
+  std::array<std::string, 2> errors;
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t) {
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 3; ++i) {
+        const RenderStatus status = RenderDot(dot, dir / ("t" + std::to_string(t) + ".svg"), DotFormat::kSvg);
+        if (!status.ok()) errors[t] += status.error + "\n";
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  EXPECT_EQ(errors[0] + errors[1], "");
+  EXPECT_THAT(ReadAll(dir / "t0.svg"), HasSubstr("</svg>"));
+  EXPECT_THAT(ReadAll(dir / "t1.svg"), HasSubstr("</svg>"));
 }
 
 TEST(DotTest, RenderErrorsAreReported) {

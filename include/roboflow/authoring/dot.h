@@ -37,7 +37,9 @@ struct RenderStatus {
 
 // Lays `dot` out with Graphviz's dot engine and writes it to `file` as SVG
 // or PNG through libgvc; kDot writes the text itself. Graphviz's messages
-// come back in `error` instead of on stderr.
+// come back in `error` instead of on stderr. One Graphviz context serves the
+// whole process and renders take turns, so any number of renders, from any
+// thread, is safe (dot.cc says why that matters with Graphviz 2.42).
 RenderStatus RenderDot(std::string_view dot, const std::filesystem::path& file, DotFormat format);
 
 }  // namespace roboflow::authoring
