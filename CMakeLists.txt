@@ -13,6 +13,7 @@ option(ROBOFLOW_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(ROBOFLOW_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ROBOFLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(ROBOFLOW_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(ROBOFLOW_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test --sanitize)" OFF)
 
 # Third-party packages, all from Debian bookworm (scripts/setup installs them).
 find_package(mujoco 2.2.2 REQUIRED)
@@ -31,6 +32,13 @@ pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libgvc libcgraph)
 
 include(cmake/RoboflowModules.cmake)
 
+if(ROBOFLOW_SANITIZE)
+  # docs/testing.md: every target of the tree is instrumented; the Debian
+  # libraries (MuJoCo, OpenCV, Graphviz, ...) are not.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # One folder per module under src/, each with its own CMakeLists.txt and one
 # library target roboflow::<module>. Modules are discovered, so adding one does
 # not touch this file.
@@ -48,6 +56,18 @@ if(ROBOFLOW_BUILD_TESTS)
   foreach(test_list IN LISTS roboflow_test_lists)
     get_filename_component(test_dir ${test_list} DIRECTORY)
     add_subdirectory(${test_dir})
+  endforeach()
+
+  # roboflow_unit_tests: every test executable that does not run the
+  # `roboflow` binary (those are the command-line end-to-end tests), which is
+  # what scripts/test --sanitize builds and runs.
+  add_custom_target(roboflow_unit_tests)
+  get_property(roboflow_test_targets GLOBAL PROPERTY ROBOFLOW_TEST_TARGETS)
+  foreach(test_target IN LISTS roboflow_test_targets)
+    get_target_property(test_dependencies ${test_target} MANUALLY_ADDED_DEPENDENCIES)
+    if(NOT "roboflow" IN_LIST test_dependencies)
+      add_dependencies(roboflow_unit_tests ${test_target})
+    endif()
   endforeach()
 endif()
 
