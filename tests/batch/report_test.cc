@@ -193,5 +193,25 @@ TEST(ReportHtmlTest, AProgramThatNoLongerLoadsIsNamedNotDrawn) {
   EXPECT_THAT(html, HasSubstr("error["));
 }
 
+// A coordinator draws every program of its report with Graphviz, and a
+// process may write several reports. With Graphviz 2.42 the second drawing
+// in a process read freed memory while each had its own Graphviz context
+// (docs/testing.md); scripts/test --sanitize runs this under
+// AddressSanitizer.
+TEST(ReportHtmlTest, DrawsTheGraphOfEveryReportOfAProcess) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const PlanResult planned = PlanSuite(suite);
+  ASSERT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
+  Manifest manifest{*planned.plan, {}, {}};
+  std::map<std::string, Record> records;
+  std::filesystem::create_directories(dir / "out");
+  for (int report = 0; report < 3; ++report) {
+    const std::string html = ReportHtml({&manifest, manifest.plan.jobs, &records, dir / "out"});
+    EXPECT_THAT(html, HasSubstr("<svg")) << "report " << report;
+    EXPECT_THAT(html, Not(HasSubstr("could not be drawn"))) << "report " << report;
+  }
+}
+
 }  // namespace
 }  // namespace roboflow::batch
