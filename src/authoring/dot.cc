@@ -202,7 +202,13 @@ RenderStatus RenderDot(std::string_view dot, const std::filesystem::path& file, 
   GVC_t* context = graphviz.context;
   if (context == nullptr) return {"cannot start Graphviz (gvContext failed)"};
   GraphvizErrors errors;
-  const std::string text(dot);
+  // cgraph's reader counts lines in a process-wide counter that agmemread
+  // does not reset, and a newline after the previous graph's closing brace
+  // is counted into the next read: without both measures a syntax error
+  // names a later line than its own once the process has read a graph.
+  std::string text(dot);
+  text.erase(text.find_last_not_of(" \t\r\n") + 1);
+  agreadline(1);
   std::unique_ptr<Agraph_t, decltype(&agclose)> graph(agmemread(text.c_str()), &agclose);
   if (!graph) return {"Graphviz cannot read the DOT text: " + errors.Last("syntax error")};
   // The layout's data hang off the graph: free them before the graph, also

@@ -221,11 +221,13 @@ TEST(DotTest, RendersAgainAndAgainInOneProcess) {
   const std::string fonts =
       "digraph { a [fontname=Courier, fontsize=9]; b [fontname=Times, fontsize=20]; a -> b [label=x] }";
   for (int round = 0; round < 3; ++round) {
-    for (const std::string& dot : {program, fonts, std::string("digraph { a -> }"), program}) {
+    // The syntax error follows a graph whose text ends with a newline.
+    for (const std::string& dot : {fonts, program, std::string("digraph { a -> }"), program}) {
       const std::filesystem::path svg = dir / ("r" + std::to_string(round) + ".svg");
       const RenderStatus status = RenderDot(dot, svg, DotFormat::kSvg);
       if (dot.ends_with("a -> }")) {
-        EXPECT_THAT(status.error, HasSubstr("syntax error"));
+        // Its own line, not counted on from the graphs read before.
+        EXPECT_THAT(status.error, HasSubstr("syntax error in line 1 near '}'"));
         continue;
       }
       ASSERT_TRUE(status.ok()) << status.error;
