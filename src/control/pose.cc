@@ -30,6 +30,20 @@ Pose Pose::Inverse() const {
   return X_BA;
 }
 
+Eigen::Isometry3d ToIsometry(const Pose& X_AB) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = X_AB.q.normalized().toRotationMatrix();
+  X.translation() = X_AB.p;
+  return X;
+}
+
+Pose ToPose(const Eigen::Isometry3d& X_AB) {
+  Pose pose;
+  pose.p = X_AB.translation();
+  pose.q = Eigen::Quaterniond(X_AB.linear()).normalized();
+  return pose;
+}
+
 double RotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   // |a·b| = cos(theta / 2), whichever of the two signs each quaternion has.
   const double dot = std::min(1.0, std::abs(a.normalized().dot(b.normalized())));

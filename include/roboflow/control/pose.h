@@ -20,6 +20,12 @@ struct Pose {
   Pose Inverse() const;
 };
 
+// The same transform as an Eigen isometry, and back (the quaternion
+// normalised on both ways): perception and the trace pictures work with
+// Eigen::Isometry3d, control with Pose.
+Eigen::Isometry3d ToIsometry(const Pose& X_AB);
+Pose ToPose(const Eigen::Isometry3d& X_AB);
+
 // The angle (rad, in [0, pi]) of the rotation that takes a to b.
 double RotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
 
