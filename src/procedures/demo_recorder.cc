@@ -18,6 +18,7 @@
 #include "roboflow/lang/parser.h"
 #include "roboflow/procedures/job.h"
 #include "roboflow/procedures/sim_world.h"
+#include "roboflow/procedures/trace_json.h"
 #include "roboflow/scenario/demo.h"
 #include "roboflow/world/compose.h"
 
@@ -46,13 +47,6 @@ Eigen::Quaterniond FromRpy(const std::array<double, 3>& rpy) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
                             Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
                             Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
-}
-
-Eigen::Isometry3d ToIsometry(const control::Pose& pose) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = pose.q.normalized().toRotationMatrix();
-  X.translation() = pose.p;
-  return X;
 }
 
 std::array<double, 3> Rounded3(const Eigen::Vector3d& v, int digits) {
@@ -85,8 +79,8 @@ class Recorder {
       throw DemoError{"the demonstration's world cannot be built", {demo_.file.string(), 1, 1}};
     world_ = std::move(composed.world);
     SimOptions options;
-    options.sim_time_limit = scenario_.limits.sim_time;
-    options.seed = scenario_.seed;
+    options.robot.sim_time_limit = scenario_.limits.sim_time;
+    options.robot.seed = scenario_.seed;
     sim_ = std::make_unique<SimWorld>(*world_, scenario_, ActionLibrary{}, options);
 
     for (const scenario::DemoStep& step : demo_.steps) {
@@ -203,7 +197,7 @@ class Recorder {
           authoring::ProcedureInstance& instance) {
     RememberInitialPositions();
     // What the robot sees before the teacher moves its arm: the landmarks.
-    const PerceptionResult seen = sim_->Perceive();
+    const PerceptionResult seen = sim_->robot().Perceive();
     std::vector<Candidate> candidates;
     for (size_t i = 0; i < seen.perception.objects.size(); ++i) {
       const perception::PerceivedObject& object = seen.perception.objects[i];
@@ -222,7 +216,7 @@ class Recorder {
     action.name = show.action;
     action.arm = ToActionArm(show.arm);
     std::vector<int> used;  // candidate indices, in order of first use
-    const control::Pose X_WB = sim_->BasePose();
+    const control::Pose X_WB = sim_->robot().BasePose();
     for (const scenario::DemoPose& pose : show.poses) {
       // Where the object was when the demonstration began: a pose relative to
       // a block the hand has since picked up means where the block was.
@@ -240,7 +234,7 @@ class Recorder {
       X_OT.q = FromRpy(pose.rpy);
       const control::Pose X_BT_goal = X_WB.Inverse() * X_WO * X_OT;
 
-      const SkillResult moved = sim_->MoveArm(action.arm, X_BT_goal, std::nullopt);
+      const SkillResult moved = sim_->robot().MoveArm(action.arm, X_BT_goal, std::nullopt);
       json entry = {{"relative_to", pose.relative_to}, {"move", moved.details}};
       if (!moved.ok) {
         throw DemoError{fmt::format("the teacher's pose relative to '{}' cannot be reached: {}",
@@ -248,10 +242,10 @@ class Recorder {
                         pose.location};
       }
       // The pose as the robot measured it: forward kinematics of its joints.
-      const control::ArmJoints joints = sim_->ArmJoints(action.arm);
-      const control::Pose X_BT = sim_->ToolPoseInBase(action.arm);
+      const control::ArmJoints joints = sim_->robot().ArmJoints(action.arm);
+      const control::Pose X_BT = sim_->robot().ToolPoseInBase(action.arm);
       const actions::Gripper gripper = ToActionGripper(pose.gripper);
-      const SkillResult gripped = sim_->SetGripper(action.arm, gripper);
+      const SkillResult gripped = sim_->robot().SetGripper(action.arm, gripper);
       if (gripped.details.contains("grasp")) entry["grasp"] = gripped.details["grasp"];
 
       // The nearest perceived landmark by x-y distance from the tool frame.
@@ -271,7 +265,7 @@ class Recorder {
       std::array<double, 7> seed{};
       for (int k = 0; k < 7; ++k) seed[k] = Round(joints[k], 6);
       recorded.joints = seed;
-      Eigen::Isometry3d X_LT = ToIsometry(X_BT);
+      Eigen::Isometry3d X_LT = control::ToIsometry(X_BT);
       if (best >= 0) {
         Candidate& landmark = candidates[best];
         if (landmark.name.empty()) {

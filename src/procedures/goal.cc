@@ -1,4 +1,4 @@
-// Ground-truth goal checks (scenarios.md §1 `goal`).
+// Ground-truth goal checks (docs/scenarios.md `goal`, docs/procedures.md).
 
 #include "roboflow/procedures/goal.h"
 

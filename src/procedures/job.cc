@@ -16,6 +16,7 @@
 #include "roboflow/interpreter/interpreter.h"
 #include "roboflow/procedures/goal.h"
 #include "roboflow/procedures/media.h"
+#include "roboflow/procedures/trace_json.h"
 #include "roboflow/world/compose.h"
 
 namespace roboflow::procedures {
@@ -244,8 +245,8 @@ RunReport RunJob(const RunRequest& request) {
   try {
     SimOptions options;
     options.similarity_override = request.similarity;
-    options.sim_time_limit = scenario->limits.sim_time;
-    options.seed = scenario->seed + request.seed;
+    options.robot.sim_time_limit = scenario->limits.sim_time;
+    options.robot.seed = scenario->seed + request.seed;
     options.main_graph = program.main_graph;
     SimWorld sim(world, *scenario, std::move(library), options);
     std::optional<TraceMedia> media;

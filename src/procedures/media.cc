@@ -21,13 +21,6 @@ struct View {
   render::CameraSpec camera;
 };
 
-Eigen::Isometry3d ToIsometry(const control::Pose& pose) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = pose.q.normalized().toRotationMatrix();
-  X.translation() = pose.p;
-  return X;
-}
-
 }  // namespace
 
 class TraceMedia::Impl {
@@ -40,7 +33,7 @@ class TraceMedia::Impl {
     if (views_.empty()) {
       // A scenario without observer cameras still gets an overview from the
       // robot's front right, looking at what is in front of it.
-      const control::Pose X_WB = sim_.BasePose();
+      const control::Pose X_WB = sim_.robot().BasePose();
       const Eigen::Vector3d eye = X_WB * Eigen::Vector3d(2.0, -1.6, 1.9);
       const Eigen::Vector3d target = X_WB * Eigen::Vector3d(0.7, 0.0, 0.75);
       views_.push_back({"overview", render::LookAtCamera{eye, target, 45.0}});
@@ -57,10 +50,10 @@ class TraceMedia::Impl {
   // The head image of a transition: what perception saw, with its boxes,
   // when the transition perceived; else the head camera now.
   render::RgbImage HeadImage(const tv::FrameCaption& caption, bool perceived) {
-    const std::optional<PerceptionResult>& seen = sim_.last_perception();
+    const std::optional<PerceptionResult>& seen = sim_.robot().last_perception();
     if (perceived && seen) {
-      const Eigen::Isometry3d X_WB = ToIsometry(seen->X_WB);
-      const std::vector<std::string>& labels = sim_.last_perception_labels();
+      const Eigen::Isometry3d X_WB = control::ToIsometry(seen->X_WB);
+      const std::vector<std::string>& labels = sim_.robot().last_perception_labels();
       std::vector<tv::OverlayBox> boxes;
       for (size_t i = 0; i < seen->perception.objects.size(); ++i) {
         const perception::PerceivedObject& o = seen->perception.objects[i];
@@ -72,8 +65,8 @@ class TraceMedia::Impl {
       return tv::DrawHeadOverlay(seen->frame.rgb, seen->frame.camera, boxes, caption);
     }
     mj_forward(sim_.model(), sim_.data());
-    const render::RgbdFrame frame =
-        sim_.perception_renderer().Render(*sim_.data(), render::NamedCamera{"head_camera"}, options_.size);
+    const render::RgbdFrame frame = sim_.robot().perception_renderer().Render(
+        *sim_.data(), render::NamedCamera{"head_camera"}, options_.size);
     return tv::DrawHeadOverlay(frame.rgb, frame.camera, {}, caption);
   }
 
@@ -103,8 +96,8 @@ class TraceMedia::Impl {
       sheet_.Add(image, caption);
       files.push_back(name);
     }
-    const bool perceived = sim_.perception_count() != perceptions_seen_;
-    perceptions_seen_ = sim_.perception_count();
+    const bool perceived = sim_.robot().perception_count() != perceptions_seen_;
+    perceptions_seen_ = sim_.robot().perception_count();
     tv::FrameCaption caption = caption_for("head");
     // A perceived frame shows the world when the procedure began.
     if (perceived && record != nullptr && record->sim_start) caption.sim_time = *record->sim_start;
@@ -122,7 +115,7 @@ class TraceMedia::Impl {
     options.sample_period_s = options_.video_interval;
     video_ = std::make_unique<tv::TraceVideoWriter>(out_ / "video", options);
     VideoFrame();
-    sim_.SetFrameHook(options_.video_interval, [this] { VideoFrame(); });
+    sim_.robot().SetFrameHook(options_.video_interval, [this] { VideoFrame(); });
   }
 
   void VideoFrame() {
@@ -140,7 +133,7 @@ class TraceMedia::Impl {
   }
 
   void Finish() {
-    sim_.SetFrameHook(0.0, {});
+    sim_.robot().SetFrameHook(0.0, {});
     if (video_) {
       VideoFrame();
       summary_ = video_->Close();
@@ -163,7 +156,7 @@ class TraceMedia::Impl {
 TraceMedia::TraceMedia(SimWorld& sim, std::filesystem::path out, MediaOptions options)
     : impl_(std::make_unique<Impl>(sim, std::move(out), std::move(options))) {}
 TraceMedia::~TraceMedia() {
-  if (impl_) impl_->sim_.SetFrameHook(0.0, {});
+  if (impl_) impl_->sim_.robot().SetFrameHook(0.0, {});
 }
 
 void TraceMedia::Start() {

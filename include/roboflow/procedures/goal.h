@@ -10,7 +10,7 @@
 #include "roboflow/scenario/scenario.h"
 #include "roboflow/world/compose.h"
 
-// The scenario's goal (scenarios.md §1 `goal`), checked against the
+// The scenario's goal (docs/scenarios.md `goal`), checked against the
 // simulator's ground truth when a run ends. Ground truth is allowed here: it
 // judges the program, it never informs it. Thresholds are in docs/procedures.md.
 namespace roboflow::procedures {

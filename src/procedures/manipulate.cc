@@ -1,0 +1,294 @@
+// manipulate on the simulated PR2, phase by phase (docs/procedures.md).
+
+#include "roboflow/procedures/manipulate.h"
+
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "roboflow/perception/matching.h"
+#include "roboflow/procedures/outputs.h"
+#include "roboflow/procedures/trace_json.h"
+
+namespace roboflow::procedures {
+namespace {
+
+using interpreter::RunStatus;
+using nlohmann::json;
+
+int ArmIndex(actions::Arm arm) { return arm == actions::Arm::kRight ? 0 : 1; }
+
+control::Pose StepPose(const actions::Step& step) {
+  control::Pose pose;
+  pose.p = Eigen::Vector3d(step.position[0], step.position[1], step.position[2]);
+  pose.q =
+      Eigen::Quaterniond(step.orientation[0], step.orientation[1], step.orientation[2], step.orientation[3])
+          .normalized();
+  return pose;
+}
+
+std::vector<perception::Landmark> LandmarksOf(const actions::Action& action) {
+  std::vector<perception::Landmark> landmarks;
+  for (const actions::Landmark& landmark : action.landmarks) {
+    perception::Landmark l;
+    l.name = landmark.name;
+    if (landmark.marker) {
+      l.kind = perception::MarkerId{*landmark.marker};
+    } else {
+      l.kind = perception::ObjectDims{*landmark.dims};
+    }
+    landmarks.push_back(std::move(l));
+  }
+  return landmarks;
+}
+
+}  // namespace
+
+std::optional<size_t> ContainerOf(const std::vector<perception::PerceivedObject>& objects, size_t i) {
+  const perception::PerceivedObject& inner = objects[i];
+  const Eigen::Vector3d p_B = inner.X_BL.translation();
+  for (size_t j = 0; j < objects.size(); ++j) {
+    const perception::PerceivedObject& outer = objects[j];
+    if (j == i || outer.dims[1] <= inner.dims[1]) continue;
+    // The landmark frame has x along the longer side (docs/perception.md).
+    const Eigen::Vector3d local = outer.X_BL.inverse() * p_B;
+    // A symmetric object's frame has the base's yaw, not its sides': only the
+    // inscribed square is known to be inside.
+    const double half_x = outer.symmetric ? outer.dims[0] / 2 : outer.dims[1] / 2;
+    const bool over = std::abs(local.x()) <= half_x && std::abs(local.y()) <= outer.dims[0] / 2;
+    if (over && local.z() < outer.dims[2] / 2) return j;
+  }
+  return std::nullopt;
+}
+
+bool OccludedOnlyByContents(const perception::Perception& p, const render::DepthImage& depth, size_t index,
+                            const perception::ObjectParams& params) {
+  std::vector<bool> content(p.objects.size(), false);
+  bool has_contents = false;
+  for (size_t i = 0; i < p.objects.size(); ++i) {
+    if (i != index && ContainerOf(p.objects, i) == index) content[i] = has_contents = true;
+  }
+  if (!has_contents || p.object_labels.size() != depth.metres.size()) return false;
+  const int w = depth.width, h = depth.height;
+  const int label = static_cast<int>(index);
+  int foreign = 0;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const size_t at = static_cast<size_t>(v) * w + u;
+      if (p.object_labels[at] != label) continue;
+      const float z = depth.metres[at];
+      const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+      for (int k = 0; k < 4; ++k) {
+        const int nu = u + du[k], nv = v + dv[k];
+        if (nu < 0 || nv < 0 || nu >= w || nv >= h) continue;
+        const size_t n = static_cast<size_t>(nv) * w + nu;
+        const int other = p.object_labels[n];
+        if (other == label) continue;
+        const float zn = depth.metres[n];
+        if (zn == render::DepthImage::kNoSurface || zn >= z - params.occlusion_depth_step) continue;
+        if (other >= 0 && content[static_cast<size_t>(other)]) continue;
+        ++foreign;
+      }
+    }
+  }
+  return foreign < params.occlusion_min_pixels;
+}
+
+std::optional<LandmarkFrames> FindLandmarks(SimRobot& robot, const actions::Action& action, double threshold,
+                                            json& d) {
+  // One fresh frame from the current head pose.
+  const PerceptionResult seen = robot.Perceive();
+  d["perception"] = seen.details;
+  const perception::Perception& p = seen.perception;
+  if (p.status == perception::PerceptionStatus::kInvalidInput ||
+      p.status == perception::PerceptionStatus::kRenderFailed) {
+    throw RunEndedError({RunStatus::kError, "perception failed: " + p.message});
+  }
+  const std::vector<perception::Landmark> landmarks = LandmarksOf(action);
+  // Objects inside another perceived object (a block in the box) are that
+  // object's contents, not free objects on the table: they are no
+  // candidates for a landmark. Decided from the perceived boxes alone.
+  std::vector<perception::PerceivedObject> candidates;
+  std::vector<int> candidate_index;  // into p.objects
+  json contained = json::array();
+  for (size_t i = 0; i < p.objects.size(); ++i) {
+    if (const std::optional<size_t> container = ContainerOf(p.objects, i)) {
+      contained.push_back({{"object", i}, {"inside", *container}});
+      continue;
+    }
+    candidates.push_back(p.objects[i]);
+    candidate_index.push_back(static_cast<int>(i));
+  }
+  d["contained"] = contained;
+  // A container seen from above borders its contents, which are nearer to
+  // the camera: perception flags it occluded, though its walls, and so its
+  // box, are all in view. Occluded only by what it contains, it is whole.
+  json whole = json::array();
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    perception::PerceivedObject& object = candidates[k];
+    if (!object.occluded || object.cut_by_border) continue;
+    if (OccludedOnlyByContents(p, seen.frame.depth, static_cast<size_t>(candidate_index[k]),
+                               robot.options().perception.objects)) {
+      object.occluded = false;
+      whole.push_back(candidate_index[k]);
+    }
+  }
+  d["occluded_by_contents_only"] = whole;
+  perception::MatchOptions match_options;
+  match_options.threshold = threshold;
+  perception::LandmarkAssignment assignment =
+      perception::MatchLandmarks(landmarks, candidates, p.markers, match_options);
+  for (perception::LandmarkMatch& match : assignment.matches) {
+    if (match.matched() && !match.is_marker) match.index = candidate_index[match.index];
+  }
+  if (assignment.status == perception::MatchStatus::kInvalidInput) {
+    throw RunEndedError({RunStatus::kError, "landmark matching refused its input: " + assignment.error});
+  }
+  json matches = json::array();
+  LandmarkFrames X_BL;
+  for (const perception::LandmarkMatch& match : assignment.matches) {
+    json entry = {{"landmark", match.landmark}, {"matched", match.matched()}};
+    if (match.matched()) {
+      entry[match.is_marker ? "marker" : "object"] = match.index;
+      if (!match.is_marker) entry["dissimilarity"] = Round(match.dissimilarity, 5);
+      X_BL[match.landmark] = match.is_marker ? p.markers[match.index].X_BM : p.objects[match.index].X_BL;
+      if (!match.is_marker) robot.LabelPerceivedObject(static_cast<size_t>(match.index), match.landmark);
+    } else {
+      entry["reason"] = match.reason;
+    }
+    matches.push_back(entry);
+  }
+  d["assignment"] = matches;
+  d["total_dissimilarity"] = Round(assignment.total_dissimilarity, 5);
+  if (assignment.status == perception::MatchStatus::kNotFound) {
+    d["failed_check"] = failed_check::kLandmarksPresent;
+    return std::nullopt;
+  }
+  return X_BL;
+}
+
+ReachPlan SolveReach(SimRobot& robot, const actions::Action& action, const LandmarkFrames& X_BL, json& d) {
+  const size_t n = action.steps.size();
+  ReachPlan plan;
+  plan.X_BT.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const actions::Step& step = action.steps[i];
+    const Eigen::Isometry3d X_BLi =
+        step.frame == actions::kBaseFrame ? Eigen::Isometry3d::Identity() : X_BL.at(step.frame);
+    plan.X_BT[i] = control::ToPose(X_BLi) * StepPose(step);
+  }
+  plan.solutions.resize(n);
+  plan.all_reachable = true;
+  for (actions::Arm arm : {actions::Arm::kRight, actions::Arm::kLeft}) {
+    std::vector<size_t> indices;
+    std::vector<control::ReachTarget> targets;
+    for (size_t i = 0; i < n; ++i) {
+      if (action.steps[i].arm != arm) continue;
+      indices.push_back(i);
+      std::optional<control::ArmJoints> seed;
+      if (action.steps[i].joints) seed = *action.steps[i].joints;
+      targets.push_back({plan.X_BT[i], seed});
+    }
+    if (targets.empty()) continue;
+    const control::ReachabilityReport reach =
+        control::CheckReachability(robot.Solver(arm), robot.data(), targets, robot.rng());
+    plan.all_reachable = plan.all_reachable && reach.all_reachable;
+    for (size_t k = 0; k < indices.size(); ++k) plan.solutions[indices[k]] = reach.steps[k];
+  }
+  json ik = json::array();
+  for (size_t i = 0; i < n; ++i) {
+    json entry = IkJson(plan.solutions[i]);
+    entry["step"] = i + 1;
+    entry["frame"] = action.steps[i].frame;
+    entry["arm"] = actions::ArmName(action.steps[i].arm);
+    entry["target"] = PoseJson(plan.X_BT[i]);
+    ik.push_back(entry);
+    if (!plan.solutions[i].success && !plan.first_unreachable) plan.first_unreachable = i;
+  }
+  d["ik"] = ik;
+  if (!plan.all_reachable) {
+    const size_t first = *plan.first_unreachable;
+    d["failed_check"] = failed_check::kReachable;
+    d["first_unreachable_step"] = first + 1;
+    const control::IkResult& worst = plan.solutions[first];
+    const Eigen::Vector3d& p_BT = plan.X_BT[first].p;
+    d["reason"] = fmt::format(
+        "step {} (relative to {}) is out of the {} arm's reach: the target at [{:.3f}, {:.3f}, {:.3f}] in "
+        "the base frame was missed by {:.3f} m / {:.3f} rad{}",
+        first + 1, action.steps[first].frame, actions::ArmName(action.steps[first].arm), p_BT.x(), p_BT.y(),
+        p_BT.z(), worst.position_error, worst.orientation_error,
+        worst.within_limits ? "" : ", outside the joint limits");
+  }
+  return plan;
+}
+
+std::string RunSteps(SimRobot& robot, const actions::Action& action, const ReachPlan& plan, json& d) {
+  json moves = json::array();
+  std::array<bool, 2> holding = {false, false};
+  std::array<std::optional<control::Pose>, 2> last_target;
+  // The moves are in the details once the steps end, however they end.
+  auto fail = [&](std::string_view check, std::string message) {
+    d["moves"] = moves;
+    d["failed_check"] = check;
+    d["reason"] = std::move(message);
+    return std::string(output::kFailure);
+  };
+  for (size_t i = 0; i < action.steps.size(); ++i) {
+    const actions::Step& step = action.steps[i];
+    const int a = ArmIndex(step.arm);
+    const control::Pose X_B_from = last_target[a] ? *last_target[a] : robot.ToolPoseInBase(step.arm);
+    const control::MotionReport report =
+        robot.MoveJoints(step.arm, X_B_from, plan.X_BT[i], plan.solutions[i].joints);
+    last_target[a] = plan.X_BT[i];
+    json entry = MotionJson(report);
+    entry["step"] = i + 1;
+    if (report.outcome == control::MotionOutcome::kObstructed) {
+      moves.push_back(entry);
+      return fail(failed_check::kObstructed,
+                  fmt::format("step {}: the {} arm was obstructed ({} off by {:.3f} rad)", i + 1,
+                              actions::ArmName(step.arm), report.worst_joint_name, report.worst_error));
+    }
+    control::GripperController& gripper = robot.GripperOf(step.arm);
+    if (holding[a] && gripper.slip()) {
+      entry["slip"] = std::string(control::SlipReasonName(gripper.slip()->reason));
+      moves.push_back(entry);
+      return fail(failed_check::kSlip,
+                  fmt::format("step {}: the grasped object slipped ({}, at t={:.3f} s)", i + 1,
+                              control::SlipReasonName(gripper.slip()->reason), gripper.slip()->time));
+    }
+    if (step.gripper != robot.gripper_state(step.arm)) {
+      const bool grasping = step.gripper == actions::Gripper::kClosed;
+      const std::optional<control::GraspReport> grasp = robot.Grip(step.arm, step.gripper);
+      entry["gripper"] = actions::GripperName(step.gripper);
+      if (grasping) {
+        entry["grasp"] = GraspJson(*grasp);
+        if (grasp->outcome != control::GraspOutcome::kObject) {
+          moves.push_back(entry);
+          return fail(
+              failed_check::kGrasp,
+              fmt::format("step {}: the gripper closed on nothing (gap {:.4f} m)", i + 1, grasp->gap));
+        }
+        holding[a] = true;
+      } else {
+        holding[a] = false;
+      }
+    }
+    moves.push_back(entry);
+  }
+  d["moves"] = moves;
+  return std::string(output::kSuccess);
+}
+
+std::string Manipulate(SimRobot& robot, const actions::Action& action, double threshold, json& d) {
+  d["action"] = action.name;
+  d["threshold"] = threshold;
+  d["failed_check"] = nullptr;
+  const std::optional<LandmarkFrames> X_BL = FindLandmarks(robot, action, threshold, d);
+  if (!X_BL) return std::string(output::kNotFound);
+  const ReachPlan plan = SolveReach(robot, action, *X_BL, d);
+  if (!plan.all_reachable) return std::string(output::kUnreachable);
+  return RunSteps(robot, action, plan, d);
+}
+
+}  // namespace roboflow::procedures

@@ -1,0 +1,127 @@
+// navigate on the simulated PR2: drive, then untuck (docs/procedures.md).
+
+#include "roboflow/procedures/navigate.h"
+
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "roboflow/procedures/outputs.h"
+#include "roboflow/procedures/trace_json.h"
+
+namespace roboflow::procedures {
+namespace {
+
+using interpreter::RunStatus;
+using nlohmann::json;
+
+// Slack on top of what an arm move needs before its controller reports;
+// reaching it is a bug, reported as an error.
+constexpr double kCommandSlack = 5.0;  // s
+// Each stage of untucking after a drive, like the navigator's tucking
+// (stretched by the arm controller when a joint cannot go that fast).
+constexpr double kUntuckDuration = 2.0;  // s
+
+}  // namespace
+
+Navigation::Navigation(SimRobot& robot, std::vector<Eigen::Vector2d> cover)
+    : robot_(robot), cover_(std::move(cover)) {}
+
+Navigation::~Navigation() {
+  // The stepper does not own its controllers; detach before this one goes.
+  if (navigator_) robot_.RemoveController(navigator_.get());
+}
+
+std::string Navigation::Navigate(double x, double y, double yaw, json& d) {
+  mj_forward(robot_.model(), robot_.data());
+  if (!base_) base_ = nav::ResolveBase(robot_.model(), robot_.data());
+  CoverGoal(Eigen::Vector2d(x, y));
+  std::array<std::optional<control::ArmJoints>, 2> before;  // the arms as they were before tucking
+  for (actions::Arm arm : {actions::Arm::kRight, actions::Arm::kLeft}) {
+    if (const control::ArmController* controller = robot_.FindArm(arm))
+      before[arm == actions::Arm::kRight ? 0 : 1] = control::ReadArmJoints(robot_.data(), controller->arm());
+  }
+  const nav::NavReport& report = Drive(x, y, yaw, d);
+  d["navigation"] = nav::ToJson(report);
+  d["path_length"] = Round(report.planned_length, 4);
+  // The arms are tucked only for driving: once the base stands, they go
+  // back to where they were, so that the next manipulation starts from the
+  // pose the robot had (a tucked arm swung up to a table hits its edge).
+  json untuck = json::array();
+  std::optional<std::string> obstructed;
+  if (report.arms_tucked) obstructed = Untuck(before, untuck);
+  d["untuck"] = untuck;
+  if (report.outcome == nav::NavOutcome::kSuccess && !obstructed) return std::string(output::kSuccess);
+  if (report.outcome == nav::NavOutcome::kSuccess) {
+    d["failed_check"] = failed_check::kUntuck;
+    d["reason"] = *obstructed;
+    return std::string(output::kFailure);
+  }
+  d["failed_check"] = std::string(nav::ToString(report.outcome));
+  d["reason"] = report.message;
+  return std::string(output::kFailure);
+}
+
+void Navigation::CoverGoal(const Eigen::Vector2d& goal) {
+  // The map covers the furniture, the robot and every place the program
+  // may drive to: the scenario's locations and this goal (a pose goal out
+  // in the open rebuilds it), each padded by the map's margin, so that a
+  // goal away from all furniture is not off the map.
+  if (map_ && map_->grid.spec().Contains(map_->grid.spec().CellOf(goal))) return;
+  nav::StaticMapOptions map_options;
+  map_options.cover = cover_;
+  map_goals_.push_back(goal);
+  map_options.cover.insert(map_options.cover.end(), map_goals_.begin(), map_goals_.end());
+  map_ = nav::BuildStaticMap(robot_.model(), robot_.data(), base_->robot_body, map_options);
+}
+
+const nav::NavReport& Navigation::Drive(double x, double y, double yaw, json& d) {
+  if (navigator_) robot_.RemoveController(navigator_.get());
+  std::vector<control::ArmController*> arms;
+  for (actions::Arm arm : {actions::Arm::kRight, actions::Arm::kLeft}) {
+    if (control::ArmController* controller = robot_.FindArm(arm)) arms.push_back(controller);
+  }
+  navigator_ = std::make_unique<nav::Navigator>(robot_.model(), *map_, *base_, nav::Pose2d{x, y, yaw},
+                                                nav::NavigatorOptions{}, arms);
+  // It stays registered after it is done and holds the base there until
+  // the next navigation replaces it.
+  robot_.AddController(navigator_.get());
+  d["goal"] = {Round(x), Round(y), Round(yaw)};
+  // The navigator ends itself (its own time limit): no timeout here.
+  robot_.Advance([&] { return navigator_->done(); }, std::numeric_limits<double>::infinity());
+  return navigator_->report();
+}
+
+std::optional<std::string> Navigation::Untuck(const std::array<std::optional<control::ArmJoints>, 2>& before,
+                                              json& stages) {
+  // The reverse of the navigator's tuck plan (pr2_tuck_arms, fact table S8,
+  // as src/nav/navigator.cc stages it): the tucked arms cross in front of
+  // the body, so the right arm comes out through its approach and clear
+  // poses and is lifted, the left arm goes to its clear pose, and only then
+  // both go back to where they were. Straight joint paths between tucked
+  // and untucked poses jam the arms into each other.
+  control::ArmController* right = robot_.FindArm(actions::Arm::kRight);
+  control::ArmController* left = robot_.FindArm(actions::Arm::kLeft);
+  if (right == nullptr || left == nullptr || !before[0] || !before[1]) return std::nullopt;
+  const std::vector<nav::TuckStage> plan =
+      nav::ReverseTuck(nav::PlanTuck(true, true, *before[0], *before[1]), *before[0], *before[1]);
+  for (const nav::TuckStage& stage : plan) {
+    const bool is_right = stage.arm == control::Arm::kRight;
+    control::ArmController& arm = is_right ? *right : *left;
+    const double planned = arm.MoveTo(robot_.data(), stage.goal, kUntuckDuration);
+    if (!robot_.Advance([&] { return !arm.moving(); }, planned + 1.0 + kCommandSlack)) {
+      throw RunEndedError({RunStatus::kError, "an arm's controller did not finish untucking"});
+    }
+    const control::MotionReport& moved = *arm.report();
+    json entry = MotionJson(moved);
+    entry["arm"] = is_right ? "right" : "left";
+    stages.push_back(entry);
+    if (moved.outcome == control::MotionOutcome::kObstructed) {
+      return fmt::format("the {} arm was obstructed untucking ({} off by {:.3f} rad)",
+                         is_right ? "right" : "left", moved.worst_joint_name, moved.worst_error);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace roboflow::procedures

@@ -1,0 +1,270 @@
+// The simulated PR2's skills (docs/procedures.md "The world").
+
+#include "roboflow/procedures/sim_robot.h"
+
+#include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
+
+#include "roboflow/procedures/trace_json.h"
+
+namespace roboflow::procedures {
+namespace {
+
+using interpreter::RunStatus;
+
+constexpr const char* kHeadCamera = "head_camera";
+// Slack on top of what a command's own controller needs before it reports;
+// reaching it means the controller never finished, which is a bug, not an
+// outcome (it is reported as an error naming the command).
+constexpr double kCommandSlack = 5.0;    // s
+constexpr double kGripperTimeout = 4.0;  // s; the gripper settles or gives up within 2 s
+
+int ArmIndex(actions::Arm arm) { return arm == actions::Arm::kRight ? 0 : 1; }
+
+}  // namespace
+
+SimRobot::SimRobot(const world::ComposedWorld& world, RobotOptions options)
+    : world_(world), options_(std::move(options)), rng_(options_.seed) {
+  const mjModel* m = world_.model.get();
+  data_ = core::MakeData(m);
+  world::ResetToInitialState(world_, data_.get());
+  robot_ = control::ResolveRobot(m);
+  if (!robot_.head) throw std::runtime_error("the robot model has no head (head_pan_joint, head_tilt_joint)");
+  stepper_ = std::make_unique<control::Stepper>(m, data_.get(), robot_);
+  for (actions::Arm arm : {actions::Arm::kRight, actions::Arm::kLeft}) {
+    const int i = ArmIndex(arm);
+    const auto& layout = arm == actions::Arm::kRight ? robot_.right_arm : robot_.left_arm;
+    const auto& gripper = arm == actions::Arm::kRight ? robot_.right_gripper : robot_.left_gripper;
+    if (layout) {
+      arms_[i] = std::make_unique<control::ArmController>(m, *layout);
+      arms_[i]->Hold(data_.get());
+      stepper_->AddController(arms_[i].get());
+      ik_[i] = std::make_unique<control::IkSolver>(m, *layout);
+    }
+    if (gripper) {
+      grippers_[i] = std::make_unique<control::GripperController>(m, *gripper);
+      stepper_->AddController(grippers_[i].get());
+      // What the gripper holds at the start decides whether the first
+      // close of an action is a grasp: an open hand closing is.
+      gripper_state_[i] = grippers_[i]->Gap(data_.get()) > 0.5 * gripper->max_gap ? actions::Gripper::kOpen
+                                                                                  : actions::Gripper::kClosed;
+    }
+  }
+  head_ = std::make_unique<control::HeadController>(m, *robot_.head);
+  stepper_->AddController(head_.get());
+
+  // The robot's own geoms, for the self-filter: bodies of the robot's tree.
+  const int root = m->body_rootid[robot_.base_body];
+  robot_geom_.assign(static_cast<size_t>(m->ngeom), false);
+  for (int g = 0; g < m->ngeom; ++g) robot_geom_[g] = m->body_rootid[m->geom_bodyid[g]] == root;
+  mj_forward(m, data_.get());
+}
+
+SimRobot::~SimRobot() = default;
+
+// ------------------------------------------------------------------ stepping
+
+bool SimRobot::Advance(const std::function<bool()>& done, double timeout) {
+  const double start = stepper_->time();
+  while (!done()) {
+    if (stepper_->time() - start >= timeout) return false;
+    if (stepper_->time() >= options_.sim_time_limit) {
+      throw RunEndedError(
+          {RunStatus::kTimeout, fmt::format("simulated-time budget of {} s spent", options_.sim_time_limit)});
+    }
+    if (before_step_) before_step_();
+    if (stepper_->Step() != control::SimStatus::kOk)
+      throw RunEndedError({RunStatus::kSimError, stepper_->failure()});
+    if (frame_hook_ && stepper_->time() >= next_frame_) {
+      next_frame_ += frame_interval_;
+      frame_hook_();
+    }
+  }
+  return true;
+}
+
+void SimRobot::SetBeforeStepHook(std::function<void()> hook) { before_step_ = std::move(hook); }
+
+void SimRobot::SetFrameHook(double interval, std::function<void()> hook) {
+  frame_hook_ = std::move(hook);
+  frame_interval_ = interval > 0.0 ? interval : world_.model->opt.timestep;
+  next_frame_ = stepper_->time() + frame_interval_;
+}
+
+void SimRobot::AddController(control::Controller* controller) { stepper_->AddController(controller); }
+void SimRobot::RemoveController(control::Controller* controller) { stepper_->RemoveController(controller); }
+double SimRobot::time() const { return stepper_->time(); }
+std::int64_t SimRobot::steps() const { return stepper_->steps(); }
+
+// ---------------------------------------------------------------- perception
+
+render::OffscreenRenderer& SimRobot::perception_renderer() {
+  if (!renderer_)
+    renderer_ = std::make_unique<render::OffscreenRenderer>(*world_.model, render::RenderPreset::kPerception);
+  return *renderer_;
+}
+
+PerceptionResult SimRobot::Perceive() {
+  const mjModel* m = world_.model.get();
+  mj_forward(m, data_.get());
+  PerceptionResult result;
+  render::OffscreenRenderer& renderer = perception_renderer();
+  const render::NamedCamera camera{kHeadCamera};
+  result.frame = renderer.Render(*data_, camera, options_.perception_size);
+  cv::Mat mask;
+  if (options_.self_filter) {
+    // The robot's own body from its kinematic model at the current joint
+    // angles (as a robot's self-filter does with its URDF meshes): only
+    // robot geoms are taken from the render, nothing about the world.
+    const render::SegmentationImage segmentation =
+        renderer.RenderSegmentation(*data_, camera, options_.perception_size);
+    mask = cv::Mat::zeros(segmentation.height, segmentation.width, CV_8UC1);
+    for (int v = 0; v < segmentation.height; ++v) {
+      auto* row = mask.ptr<std::uint8_t>(v);
+      for (int u = 0; u < segmentation.width; ++u) {
+        const int geom = segmentation.At(u, v);
+        if (geom >= 0 && geom < static_cast<int>(robot_geom_.size()) && robot_geom_[geom]) row[u] = 255;
+      }
+    }
+    // Edge pixels mix robot and background depth: widen the mask a little.
+    cv::dilate(mask, mask, cv::Mat::ones(3, 3, CV_8UC1), cv::Point(-1, -1), 2);
+  }
+  result.X_WB = BasePose();
+  result.perception =
+      perception::Perceive(result.frame, control::ToIsometry(result.X_WB), options_.perception, mask);
+  const perception::Perception& p = result.perception;
+  result.details = {{"status", perception::ToString(p.status)},
+                    {"objects", ObjectsJson(p.objects)},
+                    {"markers", MarkersJson(p.markers)}};
+  if (!p.message.empty()) result.details["message"] = p.message;
+  if (p.surface) result.details["support_height"] = Round(p.surface->height, 4);
+  last_perception_ = result;
+  last_labels_.assign(p.objects.size(), "");
+  ++perception_count_;
+  return result;
+}
+
+const std::optional<PerceptionResult>& SimRobot::last_perception() const { return last_perception_; }
+const std::vector<std::string>& SimRobot::last_perception_labels() const { return last_labels_; }
+int SimRobot::perception_count() const { return perception_count_; }
+
+void SimRobot::LabelPerceivedObject(size_t index, const std::string& landmark) {
+  if (index < last_labels_.size()) last_labels_[index] = landmark;
+}
+
+// -------------------------------------------------------------------- skills
+
+control::IkSolver& SimRobot::Solver(actions::Arm arm) const {
+  const auto& solver = ik_[ArmIndex(arm)];
+  if (!solver) throw std::runtime_error(fmt::format("the robot has no {} arm", actions::ArmName(arm)));
+  return *solver;
+}
+
+control::ArmController& SimRobot::ArmOf(actions::Arm arm) const {
+  control::ArmController* controller = FindArm(arm);
+  if (controller == nullptr)
+    throw std::runtime_error(fmt::format("the robot has no {} arm", actions::ArmName(arm)));
+  return *controller;
+}
+
+control::ArmController* SimRobot::FindArm(actions::Arm arm) const { return arms_[ArmIndex(arm)].get(); }
+
+control::GripperController& SimRobot::GripperOf(actions::Arm arm) const {
+  const auto& controller = grippers_[ArmIndex(arm)];
+  if (!controller)
+    throw std::runtime_error(fmt::format("the robot has no {} gripper", actions::ArmName(arm)));
+  return *controller;
+}
+
+control::HeadController& SimRobot::head() const { return *head_; }
+std::mt19937_64& SimRobot::rng() { return rng_; }
+
+control::Pose SimRobot::ToolPoseInBase(actions::Arm arm) const {
+  control::IkSolver& solver = Solver(arm);
+  const control::Pose X_WT =
+      solver.ForwardKinematics(data_.get(), control::ReadArmJoints(data_.get(), solver.arm()));
+  return solver.BasePose(data_.get()).Inverse() * X_WT;
+}
+
+control::ArmJoints SimRobot::ArmJoints(actions::Arm arm) const {
+  return control::ReadArmJoints(data_.get(), Solver(arm).arm());
+}
+
+control::Pose SimRobot::BasePose() const {
+  control::IkSolver* solver = ik_[0] ? ik_[0].get() : ik_[1].get();
+  if (solver != nullptr) return solver->BasePose(data_.get());
+  return control::BodyPose(data_.get(), robot_.base_body);
+}
+
+actions::Gripper SimRobot::gripper_state(actions::Arm arm) const { return gripper_state_[ArmIndex(arm)]; }
+
+control::MotionReport SimRobot::MoveJoints(actions::Arm arm, const control::Pose& X_B_from,
+                                           const control::Pose& X_B_to, const control::ArmJoints& goal) {
+  control::ArmController& controller = ArmOf(arm);
+  const double duration = control::MoveDuration(X_B_from, X_B_to);
+  const double planned = controller.MoveTo(data_.get(), goal, duration);
+  if (!Advance([&] { return !controller.moving(); }, planned + 1.0 + kCommandSlack)) {
+    throw RunEndedError(
+        {RunStatus::kError, fmt::format("the {} arm's controller did not finish a {:.2f} s move",
+                                        actions::ArmName(arm), planned)});
+  }
+  return *controller.report();
+}
+
+std::optional<control::GraspReport> SimRobot::Grip(actions::Arm arm, actions::Gripper state) {
+  control::GripperController& gripper = GripperOf(arm);
+  if (state == actions::Gripper::kClosed) {
+    gripper.Close(data_.get());
+  } else {
+    gripper.Open(data_.get());
+  }
+  if (!Advance([&] { return !gripper.busy(); }, kGripperTimeout + kCommandSlack)) {
+    throw RunEndedError(
+        {RunStatus::kError, fmt::format("the {} gripper did not settle", actions::ArmName(arm))});
+  }
+  gripper_state_[ArmIndex(arm)] = state;
+  if (state == actions::Gripper::kClosed) return gripper.grasp();
+  return std::nullopt;
+}
+
+SkillResult SimRobot::MoveArm(actions::Arm arm, const control::Pose& X_BT,
+                              const std::optional<control::ArmJoints>& seed) {
+  SkillResult result;
+  const control::Pose X_B_from = ToolPoseInBase(arm);
+  const control::IkResult ik = Solver(arm).SolveInBase(data_.get(), X_BT, seed, rng_);
+  result.details["target"] = PoseJson(X_BT);
+  result.details["ik"] = IkJson(ik);
+  if (!ik.success) {
+    result.message = fmt::format("no IK solution for the {} arm: {:.4f} m / {:.4f} rad from the pose{}",
+                                 actions::ArmName(arm), ik.position_error, ik.orientation_error,
+                                 ik.within_limits ? "" : ", outside the joint limits");
+    return result;
+  }
+  const control::MotionReport report = MoveJoints(arm, X_B_from, X_BT, ik.joints);
+  result.details["move"] = MotionJson(report);
+  if (report.outcome == control::MotionOutcome::kObstructed) {
+    result.message = fmt::format("the {} arm was obstructed ({} off by {:.3f} rad)", actions::ArmName(arm),
+                                 report.worst_joint_name, report.worst_error);
+    return result;
+  }
+  result.ok = true;
+  return result;
+}
+
+SkillResult SimRobot::SetGripper(actions::Arm arm, actions::Gripper state) {
+  SkillResult result;
+  const std::optional<control::GraspReport> grasp = Grip(arm, state);
+  if (grasp) result.details["grasp"] = GraspJson(*grasp);
+  result.ok = true;
+  return result;
+}
+
+// --------------------------------------------------------------------- state
+
+const RobotOptions& SimRobot::options() const { return options_; }
+const world::ComposedWorld& SimRobot::world() const { return world_; }
+const mjModel* SimRobot::model() const { return world_.model.get(); }
+mjData* SimRobot::data() { return data_.get(); }
+const mjData* SimRobot::data() const { return data_.get(); }
+
+}  // namespace roboflow::procedures
