@@ -20,6 +20,7 @@
 #include "roboflow/batch/output.h"
 #include "roboflow/batch/process.h"
 #include "roboflow/core/exit_codes.h"
+#include "roboflow/record/run_record.h"
 
 namespace roboflow::batch {
 namespace {
@@ -163,7 +164,7 @@ class Coordinator {
     std::set<std::string> in_scope;
     for (const Job& job : jobs_) in_scope.insert(job.id);
     for (Record& record : results.records) {
-      const std::string id = *StringField(record, "job");
+      const std::string id = *JobIdOf(record);
       if (!ids.contains(id)) {
         ++summary_.stale;
         continue;
@@ -192,8 +193,9 @@ class Coordinator {
       std::error_code error;
       if (!fs::is_regular_file(file, error)) continue;
       Record record = Record::parse(durable::ReadFile(file), nullptr, false);
-      if (record.is_discarded() || !record.is_object() || StringField(record, "job") != job.id ||
-          !IsStatus(StringField(record, "status").value_or(""))) {
+      if (record.is_discarded() || !record.is_object()) continue;
+      const record::ParsedRecord parsed = record::FromJson(record);
+      if (parsed.record.job != job.id || !parsed.status_valid) {
         continue;  // not a record this batch wrote: the job runs again
       }
       AppendRecord(ResultsPath(), record);
@@ -212,7 +214,7 @@ class Coordinator {
     argv.push_back(folder.string());
     if (job.similarity) {
       argv.push_back("--similarity");
-      argv.push_back(FormatNumber(*job.similarity));
+      argv.push_back(record::FormatNumber(*job.similarity));
     }
     if (options_.images) argv.push_back("--images");
     return argv;
@@ -323,18 +325,15 @@ void ProgressPrinter::operator()(const Progress& progress) {
   }
   if (progress.job == nullptr || progress.record == nullptr) return;
   const Job& job = *progress.job;
-  const Record& record = *progress.record;
-  auto text = [&record](std::string_view key) {
-    auto found = record.find(std::string(key));
-    if (found == record.end() || found->is_null()) return std::string("null");
-    return found->is_string() ? found->get<std::string>() : found->dump();
-  };
-  std::string line = fmt::format("[{}/{}] {} {} result={} goal={} expected={}: {} on {} seed {}",
-                                 progress.done, progress.total, job.id, text("status"), text("result"),
-                                 text("goal"), text("expected"), job.program, job.scenario, job.seed);
-  if (job.similarity) line += " similarity " + FormatNumber(*job.similarity);
-  if (auto wall = NumberField(record, "wall_time")) line += fmt::format(" ({:.1f} s)", *wall);
-  if (auto error = StringField(record, "error")) line += ": " + error->substr(0, error->find('\n'));
+  const record::RunRecord record = record::FromJson(*progress.record).record;
+  std::string line = fmt::format(
+      "[{}/{}] {} {} result={} goal={} expected={}: {} on {} seed {}", progress.done, progress.total, job.id,
+      record::RunStatusName(record.status), record.result ? record::ResultName(*record.result) : "null",
+      record.goal ? record::GoalName(*record.goal) : "null",
+      !record.expected ? "null" : (*record.expected ? "true" : "false"), job.program, job.scenario, job.seed);
+  if (job.similarity) line += " similarity " + record::FormatNumber(*job.similarity);
+  if (record.wall_time) line += fmt::format(" ({:.1f} s)", *record.wall_time);
+  if (record.error) line += ": " + record.error->substr(0, record.error->find('\n'));
   std::fprintf(stream_, "%s\n", line.c_str());
   std::fflush(stream_);
 }

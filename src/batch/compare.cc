@@ -7,35 +7,30 @@
 #include <fmt/format.h>
 
 #include "roboflow/batch/output.h"
+#include "roboflow/record/run_record.h"
 
 namespace roboflow::batch {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Key(const Record& record) {
-  auto text = [&record](std::string_view key) {
-    auto found = record.find(std::string(key));
-    return found == record.end() ? std::string("null") : RecordLine(*found);
-  };
-  return text("program") + '\x1f' + text("scenario") + '\x1f' + text("seed") + '\x1f' + text("sweep");
+using record::RunRecord;
+
+// What a job ran, as text: compare matches jobs by it.
+std::string Key(const RunRecord& record) {
+  return record.program + '\x1f' + record.scenario + '\x1f' + std::to_string(record.seed) + '\x1f' +
+         RecordLine(record::SweepJson(record.similarity));
 }
 
-std::string Show(const Record& record, std::string_view key) {
-  auto found = record.find(std::string(key));
-  if (found == record.end() || found->is_null()) return "null";
-  if (found->is_string()) return found->get<std::string>();
-  return RecordLine(*found);
+std::string StatusText(const RunRecord& record) { return std::string(record::RunStatusName(record.status)); }
+std::string ResultText(const RunRecord& record) {
+  return record.result ? std::string(record::ResultName(*record.result)) : "null";
 }
-
-std::map<std::string, long long> Edges(const Record& record) {
-  std::map<std::string, long long> edges;
-  auto found = record.find("edges");
-  if (found == record.end() || !found->is_object()) return edges;
-  for (auto it = found->begin(); it != found->end(); ++it) {
-    if (it.value().is_number_integer()) edges[it.key()] = it.value().get<long long>();
-  }
-  return edges;
+std::string GoalText(const RunRecord& record) {
+  return record.goal ? std::string(record::GoalName(*record.goal)) : "null";
+}
+std::string ExpectedText(const RunRecord& record) {
+  return !record.expected ? "null" : (*record.expected ? "true" : "false");
 }
 
 // Records in job order, keyed by what they ran.
@@ -43,16 +38,17 @@ std::vector<std::pair<std::string, const Record*>> Keyed(const BatchDir& batch) 
   std::vector<std::pair<std::string, const Record*>> keyed;
   for (const Job& job : batch.manifest.plan.jobs) {
     auto found = batch.records.find(job.id);
-    if (found != batch.records.end()) keyed.emplace_back(Key(found->second), &found->second);
+    if (found != batch.records.end())
+      keyed.emplace_back(Key(record::FromJson(found->second).record), &found->second);
   }
   return keyed;
 }
 
 void Describe(JobComparison& job) {
-  const Record& before = *job.baseline;
-  const Record& after = *job.current;
-  const std::string status_before = Show(before, "status");
-  const std::string status_after = Show(after, "status");
+  const RunRecord before = record::FromJson(*job.baseline).record;
+  const RunRecord after = record::FromJson(*job.current).record;
+  const std::string status_before = StatusText(before);
+  const std::string status_after = StatusText(after);
   if (status_before != status_after) {
     const std::string text = fmt::format("status {} -> {}", status_before, status_after);
     if (status_before == "ok") {
@@ -63,8 +59,8 @@ void Describe(JobComparison& job) {
       job.other_changes.push_back(text);
     }
   }
-  const std::string goal_before = Show(before, "goal");
-  const std::string goal_after = Show(after, "goal");
+  const std::string goal_before = GoalText(before);
+  const std::string goal_after = GoalText(after);
   if (goal_before != goal_after) {
     const std::string text = fmt::format("goal {} -> {}", goal_before, goal_after);
     if (goal_before == "pass" && goal_after == "fail") {
@@ -75,8 +71,8 @@ void Describe(JobComparison& job) {
       job.other_changes.push_back(text);
     }
   }
-  const std::string expected_before = Show(before, "expected");
-  const std::string expected_after = Show(after, "expected");
+  const std::string expected_before = ExpectedText(before);
+  const std::string expected_after = ExpectedText(after);
   if (expected_before != expected_after) {
     const std::string text = fmt::format("expected {} -> {}", expected_before, expected_after);
     if (expected_before == "true" && expected_after == "false") {
@@ -87,13 +83,13 @@ void Describe(JobComparison& job) {
       job.other_changes.push_back(text);
     }
   }
-  const std::string result_before = Show(before, "result");
-  const std::string result_after = Show(after, "result");
+  const std::string result_before = ResultText(before);
+  const std::string result_after = ResultText(after);
   if (result_before != result_after)
     job.other_changes.push_back(fmt::format("result {} -> {}", result_before, result_after));
 
-  const std::map<std::string, long long> edges_before = Edges(before);
-  const std::map<std::string, long long> edges_after = Edges(after);
+  const std::map<std::string, long long> edges_before(before.edges.begin(), before.edges.end());
+  const std::map<std::string, long long> edges_after(after.edges.begin(), after.edges.end());
   std::set<std::string> keys;
   for (const auto& [key, count] : edges_before) keys.insert(key);
   for (const auto& [key, count] : edges_after) keys.insert(key);
@@ -117,33 +113,32 @@ void Describe(JobComparison& job) {
   }
 }
 
-JobComparison FromRecord(const Record& record) {
+JobComparison FromRecord(const Record& json) {
+  const RunRecord record = record::FromJson(json).record;
   JobComparison job;
-  job.program = Show(record, "program");
-  job.scenario = Show(record, "scenario");
-  if (auto seed = record.find("seed"); seed != record.end() && seed->is_number_unsigned())
-    job.seed = seed->get<std::uint64_t>();
-  if (auto sweep = record.find("sweep"); sweep != record.end() && sweep->is_object()) job.sweep = *sweep;
+  job.program = record.program;
+  job.scenario = record.scenario;
+  job.seed = record.seed;
+  job.sweep = record::SweepJson(record.similarity);
   return job;
 }
 
 std::string SweepText(const Record& sweep) {
   std::string text;
   for (auto it = sweep.begin(); it != sweep.end(); ++it) {
-    text += fmt::format(
-        " {} {}", it.key(),
-        it.value().is_number_float() ? FormatNumber(it.value().get<double>()) : RecordLine(it.value()));
+    text += fmt::format(" {} {}", it.key(),
+                        it.value().is_number_float() ? record::FormatNumber(it.value().get<double>())
+                                                     : RecordLine(it.value()));
   }
   return text;
 }
 
-nlohmann::ordered_json Brief(const std::optional<Record>& record) {
-  if (!record) return nullptr;
+nlohmann::ordered_json Brief(const std::optional<Record>& json) {
+  if (!json) return nullptr;
+  const nlohmann::ordered_json full = record::ToJson(record::FromJson(*json).record);
   nlohmann::ordered_json brief;
-  for (std::string_view key : {"job", "status", "result", "goal", "expected"}) {
-    auto found = record->find(std::string(key));
-    brief[std::string(key)] = found == record->end() ? nlohmann::ordered_json(nullptr) : *found;
-  }
+  for (std::string_view key : {"job", "status", "result", "goal", "expected"})
+    brief[std::string(key)] = full[std::string(key)];
   return brief;
 }
 

@@ -18,46 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::uint64_t kFnvPrime = 0x100000001b3ull;
-
-// Length-prefixed, so that ("ab", "c") and ("a", "bc") hash differently.
-std::uint64_t HashField(std::uint64_t state, std::string_view bytes) {
-  state = Fnv1a64(std::to_string(bytes.size()), state);
-  state = Fnv1a64(":", state);
-  return Fnv1a64(bytes, state);
-}
-
 fs::path Normal(const fs::path& path) { return fs::absolute(path).lexically_normal(); }
-
-// Meshes of objects present at load time and of objects `place` events bring in.
-std::vector<fs::path> MeshFiles(const scenario::Scenario& scenario) {
-  std::vector<fs::path> files;
-  auto add = [&files](const scenario::Object& object) {
-    if (const auto* mesh = std::get_if<scenario::MeshSpec>(&object.spec)) files.push_back(mesh->file);
-  };
-  for (const scenario::Object& object : scenario.objects) add(object);
-  for (const scenario::Event& event : scenario.events) {
-    if (const auto* place = std::get_if<scenario::PlaceAction>(&event.action)) {
-      if (const auto* object = std::get_if<scenario::Object>(&place->item)) add(*object);
-    }
-  }
-  return files;
-}
-
-// Everything a program reads: the file, its imports, its action files.
-std::vector<fs::path> ProgramFiles(const lang::Program& program) {
-  std::vector<fs::path> files{program.file};
-  files.insert(files.end(), program.imported_files.begin(), program.imported_files.end());
-  std::set<fs::path> actions;
-  for (const lang::Graph& graph : program.graphs) {
-    for (const lang::Node& node : graph.nodes) {
-      if (const auto* manipulate = std::get_if<lang::ManipulateParams>(&node.params))
-        actions.insert(Normal(manipulate->action_file));
-    }
-  }
-  files.insert(files.end(), actions.begin(), actions.end());
-  return files;
-}
 
 struct ProgramInfo {
   std::vector<fs::path> files;
@@ -68,34 +29,6 @@ struct ScenarioInfo {
 };
 
 }  // namespace
-
-std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t state) {
-  for (unsigned char byte : bytes) {
-    state ^= byte;
-    state *= kFnvPrime;
-  }
-  return state;
-}
-
-std::string FormatNumber(double value) {
-  char buffer[64];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return error == std::errc() ? std::string(buffer, end) : fmt::format("{}", value);
-}
-
-std::string JobId(const JobIdInput& input) {
-  std::uint64_t state = HashField(kFnvOffsetBasis, "roboflow-job-1");
-  state = HashField(state, input.program);
-  state = HashField(state, input.scenario);
-  state = HashField(state, std::to_string(input.seed));
-  state = HashField(state, input.similarity ? "similarity=" + FormatNumber(*input.similarity) : "");
-  state = HashField(state, std::to_string(input.files.size()));
-  for (const JobIdInput::File& file : input.files) {
-    state = HashField(state, file.name);
-    state = HashField(state, file.contents);
-  }
-  return fmt::format("{:016x}", state).substr(0, kJobIdDigits);
-}
 
 PlanResult PlanSuite(const fs::path& suite_file) {
   PlanResult result;
@@ -130,7 +63,7 @@ PlanResult PlanSuite(const fs::path& suite_file) {
         sink.Append(program.diagnostics);
         programs[program_path] = std::nullopt;
       } else {
-        programs[program_path] = ProgramInfo{ProgramFiles(*program.program)};
+        programs[program_path] = ProgramInfo{record::ProgramInputs(*program.program)};
       }
     }
     for (const scenario::SuitePath& path : entry.scenarios) {
@@ -145,8 +78,7 @@ PlanResult PlanSuite(const fs::path& suite_file) {
         continue;
       }
       ScenarioInfo info;
-      info.files.push_back(scenario_path);
-      for (const fs::path& mesh : MeshFiles(*scene.scenario)) info.files.push_back(mesh);
+      info.files = record::ScenarioInputs(*scene.scenario);
       info.has_expectation = scene.scenario->expect.has_value();
       scenarios[scenario_path] = std::move(info);
     }
@@ -155,7 +87,7 @@ PlanResult PlanSuite(const fs::path& suite_file) {
 
   // Each file is read once per plan, not once per job.
   std::map<fs::path, std::string> contents;
-  auto read_all = [&](const std::vector<fs::path>& files, JobIdInput& input) {
+  auto read_all = [&](const std::vector<fs::path>& files, record::JobIdInput& input) {
     for (const fs::path& file : files) {
       const fs::path normal = Normal(file);
       auto found = contents.find(normal);
@@ -168,10 +100,7 @@ PlanResult PlanSuite(const fs::path& suite_file) {
         }
         found = contents.emplace(normal, std::move(*text.text)).first;
       }
-      const std::string name = normal.lexically_relative(base).string();
-      bool duplicate = false;
-      for (const JobIdInput::File& file_seen : input.files) duplicate = duplicate || file_seen.name == name;
-      if (!duplicate) input.files.push_back({name, found->second});
+      input.AddFile(record::JobFileName(normal, base), found->second);
     }
   };
 
@@ -189,7 +118,7 @@ PlanResult PlanSuite(const fs::path& suite_file) {
   for (const scenario::SuiteJob& suite_job : jobs) {
     const fs::path program_path = Normal(suite_job.program.path);
     const fs::path scenario_path = Normal(suite_job.scenario.path);
-    JobIdInput input;
+    record::JobIdInput input;
     input.program = suite_job.program.relative;
     input.scenario = suite_job.scenario.relative;
     input.seed = suite_job.seed;
@@ -199,7 +128,7 @@ PlanResult PlanSuite(const fs::path& suite_file) {
     if (sink.has_errors()) return result;
 
     Job job;
-    job.id = JobId(input);
+    job.id = record::JobId(input);
     job.index = index;
     job.entry = entry_of_job.at(static_cast<size_t>(index));
     job.program = suite_job.program.relative;

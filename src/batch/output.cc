@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 void EmitSweep(YAML::Emitter& out, const std::optional<double>& similarity) {
   out << YAML::Flow << YAML::BeginMap;
-  if (similarity) out << YAML::Key << "similarity" << YAML::Value << FormatNumber(*similarity);
+  if (similarity) out << YAML::Key << "similarity" << YAML::Value << record::FormatNumber(*similarity);
   out << YAML::EndMap;
 }
 
@@ -46,7 +46,7 @@ std::string ManifestYaml(const Manifest& manifest) {
     if (!entry.similarity.empty()) {
       out << YAML::Key << "sweep" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "similarity"
           << YAML::Value << YAML::Flow << YAML::BeginSeq;
-      for (double value : entry.similarity) out << FormatNumber(value);
+      for (double value : entry.similarity) out << record::FormatNumber(value);
       out << YAML::EndSeq << YAML::EndMap;
     }
     out << YAML::EndMap;
@@ -155,7 +155,7 @@ std::optional<BatchDir> LoadBatchDir(const fs::path& dir, std::string& error) {
     ResultsFile results = ReadResults(dir / "results.jsonl", false);
     batch.problems = std::move(results.problems);
     for (Record& record : results.records) {
-      const std::string id = *StringField(record, "job");
+      const std::string id = *JobIdOf(record);
       if (!known.contains(id)) {
         ++batch.stale;
       } else if (!batch.records.emplace(id, std::move(record)).second) {

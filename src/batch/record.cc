@@ -11,22 +11,16 @@
 #include <system_error>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "durable.h"
 #include "roboflow/core/version.h"
+#include "roboflow/record/run_record.h"
 
 namespace roboflow::batch {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr std::array<std::string_view, 5> kStatuses = {"ok", "timeout", "sim_error", "error", "crash"};
-
-// The §4 fields in the spec's order.
-constexpr std::array<std::string_view, 20> kRecordFields = {
-    "job",    "suite",    "program",  "scenario",    "seed",     "sweep",     "status",
-    "result", "goal",     "expected", "transitions", "sim_time", "wall_time", "steps",
-    "edges",  "outcomes", "error",    "versions",    "trace",    "worker"};
 
 std::string SignalName(int signal) {
   const char* abbreviation = sigabbrev_np(signal);
@@ -51,39 +45,26 @@ const Record* Field(const Record& record, std::string_view key) {
 
 }  // namespace
 
-bool IsStatus(std::string_view status) {
-  for (std::string_view known : kStatuses) {
-    if (status == known) return true;
-  }
-  return false;
-}
+bool IsStatus(std::string_view status) { return record::ParseRunStatus(status).has_value(); }
 
-Record SweepJson(const std::optional<double>& similarity) {
-  Record sweep = Record::object();
-  if (similarity) sweep["similarity"] = *similarity;
-  return sweep;
-}
+Record SweepJson(const std::optional<double>& similarity) { return record::SweepJson(similarity); }
 
 Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& outcome) {
-  const Record worker = outcome.result && outcome.result->is_object() ? *outcome.result : Record::object();
-  auto from_worker = [&worker](std::string_view key, Record fallback) {
-    const Record* value = Field(worker, key);
-    return value != nullptr ? *value : fallback;
-  };
-
+  const record::ParsedRecord worker = outcome.result && outcome.result->is_object()
+                                          ? record::FromJson(*outcome.result)
+                                          : record::ParsedRecord{};
   // Who decides the status: the batch when the worker did not finish
   // properly, the worker otherwise.
-  std::optional<std::string> override_status;
+  std::optional<record::RunStatus> override_status;
   std::string override_error;
-  const std::optional<std::string> worker_status = StringField(worker, "status");
   if (outcome.timed_out) {
-    override_status = "timeout";
+    override_status = record::RunStatus::kTimeout;
     override_error =
         WithLogTail(fmt::format("wall-clock limit of {} s (--timeout) exceeded: the batch killed the worker",
-                                FormatNumber(outcome.timeout_s)),
+                                record::FormatNumber(outcome.timeout_s)),
                     outcome.log_tail);
   } else if (outcome.signal) {
-    override_status = "crash";
+    override_status = record::RunStatus::kCrash;
     override_error = WithLogTail(
         fmt::format("worker died from {} ({})", SignalName(*outcome.signal), strsignal(*outcome.signal)),
         outcome.log_tail);
@@ -91,53 +72,39 @@ Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& o
     const int code = outcome.exit_code.value_or(-1);
     // Codes 2..4 are the command's own verdicts on its input (cli.md): an
     // error it understood. Anything else without a result is a crash.
-    override_status = code >= 2 && code <= 4 ? "error" : "crash";
+    override_status = code >= 2 && code <= 4 ? record::RunStatus::kError : record::RunStatus::kCrash;
     override_error = WithLogTail(fmt::format("worker exited with code {} without a usable result.json ({})",
                                              code, outcome.result_error),
                                  outcome.log_tail);
-  } else if (!worker_status || !IsStatus(*worker_status)) {
-    override_status = "error";
-    override_error = fmt::format("worker's result.json has no valid status (got {})",
-                                 worker.contains("status") ? worker["status"].dump() : "none");
+  } else if (!worker.status_valid) {
+    override_status = record::RunStatus::kError;
+    override_error =
+        fmt::format("worker's result.json has no valid status (got {})",
+                    outcome.result->contains("status") ? (*outcome.result)["status"].dump() : "none");
+  } else if (!worker.ok()) {
+    override_status = record::RunStatus::kError;
+    override_error =
+        fmt::format("worker's result.json is not a result record: {}", fmt::join(worker.problems, "; "));
   }
 
-  Record record;
-  record["job"] = job.id;
-  record["suite"] = suite;
-  record["program"] = job.program;
-  record["scenario"] = job.scenario;
-  record["seed"] = job.seed;
-  record["sweep"] = SweepJson(job.similarity);
-  record["status"] = override_status ? *override_status : *worker_status;
-  record["result"] = from_worker("result", nullptr);
-  record["goal"] = from_worker("goal", nullptr);
+  // The worker's fields, the job's where the batch knows better.
+  record::RunRecord r = worker.record;
+  r.job = job.id;
+  r.suite = std::string(suite);
+  r.program = job.program;
+  r.scenario = job.scenario;
+  r.seed = job.seed;
+  r.similarity = job.similarity;
   if (override_status) {
-    record["expected"] = job.has_expectation ? Record(false) : Record(nullptr);
-  } else {
-    record["expected"] = from_worker("expected", nullptr);
+    r.status = *override_status;
+    r.expected = job.has_expectation ? std::optional<bool>(false) : std::nullopt;
+    r.error = override_error;
   }
-  record["transitions"] = from_worker("transitions", nullptr);
-  record["sim_time"] = from_worker("sim_time", nullptr);
-  record["wall_time"] = from_worker("wall_time", outcome.wall_time);
-  record["steps"] = from_worker("steps", nullptr);
-  record["edges"] = from_worker("edges", Record::object());
-  record["outcomes"] = from_worker("outcomes", Record::object());
-  record["error"] = override_status ? Record(override_error) : from_worker("error", nullptr);
-  record["versions"] = from_worker(
-      "versions", Record{{"roboflow", core::RoboflowVersion()}, {"mujoco", core::MujocoVersion()}});
-  record["trace"] = outcome.has_trace ? Record("jobs/" + job.id + "/trace.jsonl") : Record(nullptr);
-  Record process;
-  process["exit_code"] = outcome.exit_code ? Record(*outcome.exit_code) : Record(nullptr);
-  process["signal"] = outcome.signal ? Record(*outcome.signal) : Record(nullptr);
-  process["log"] = "jobs/" + job.id + "/worker.log";
-  record["worker"] = process;
-  // Whatever else the worker reported follows, unchanged.
-  for (auto it = worker.begin(); it != worker.end(); ++it) {
-    bool known = false;
-    for (std::string_view field : kRecordFields) known = known || it.key() == field;
-    if (!known) record[it.key()] = it.value();
-  }
-  return record;
+  if (!r.wall_time) r.wall_time = outcome.wall_time;
+  if (!r.versions) r.versions = record::Versions{core::RoboflowVersion(), core::MujocoVersion()};
+  r.trace = outcome.has_trace ? std::optional<std::string>("jobs/" + job.id + "/trace.jsonl") : std::nullopt;
+  r.worker = record::WorkerInfo{outcome.exit_code, outcome.signal, "jobs/" + job.id + "/worker.log"};
+  return record::ToJson(r);
 }
 
 std::string RecordLine(const Record& record) {
@@ -167,7 +134,7 @@ ResultsFile ReadResults(const fs::path& file, bool repair) {
     begin = end + 1;
     if (content.find_first_not_of(" \t\r") == std::string_view::npos) continue;
     Record record = Record::parse(content, nullptr, false);
-    if (record.is_discarded() || !record.is_object() || !StringField(record, "job")) {
+    if (record.is_discarded() || !record.is_object() || !JobIdOf(record)) {
       results.problems.push_back(fmt::format(
           "{}:{}: not a result record (a JSON object with a job id); ignored", file.string(), line));
       continue;
@@ -199,26 +166,12 @@ void AppendRecord(const fs::path& file, const Record& record) {
   if (!existed) durable::Sync(file.parent_path().empty() ? fs::path(".") : file.parent_path());
 }
 
-std::optional<std::string> StringField(const Record& record, std::string_view key) {
-  const Record* value = Field(record, key);
-  if (value == nullptr || !value->is_string()) return std::nullopt;
-  return value->get<std::string>();
+std::optional<std::string> JobIdOf(const Record& record) {
+  const Record* job = Field(record, "job");
+  if (job == nullptr || !job->is_string()) return std::nullopt;
+  return job->get<std::string>();
 }
 
-std::optional<bool> BoolField(const Record& record, std::string_view key) {
-  const Record* value = Field(record, key);
-  if (value == nullptr || !value->is_boolean()) return std::nullopt;
-  return value->get<bool>();
-}
-
-std::optional<double> NumberField(const Record& record, std::string_view key) {
-  const Record* value = Field(record, key);
-  if (value == nullptr || !value->is_number()) return std::nullopt;
-  return value->get<double>();
-}
-
-bool RecordFailed(const Record& record) {
-  return StringField(record, "status").value_or("") != "ok" || BoolField(record, "expected") == false;
-}
+bool RecordFailed(const Record& record) { return record::Failed(record::FromJson(record).record); }
 
 }  // namespace roboflow::batch

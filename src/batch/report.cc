@@ -15,6 +15,7 @@
 #include "roboflow/authoring/dot.h"
 #include "roboflow/interpreter/trace.h"
 #include "roboflow/lang/parser.h"
+#include "roboflow/record/run_record.h"
 
 namespace roboflow::batch {
 namespace {
@@ -27,26 +28,77 @@ constexpr std::uintmax_t kMaxImageBytes = 8u << 20;
 constexpr int kMaxFailedJobsShown = 200;
 constexpr int kLogTailLines = 30;
 
-std::string CsvValue(const Record& record, std::string_view key) {
-  auto found = record.find(std::string(key));
-  if (found == record.end() || found->is_null()) return "";
-  if (found->is_string()) return found->get<std::string>();
-  if (found->is_boolean()) return found->get<bool>() ? "true" : "false";
-  if (found->is_number_float()) return FormatNumber(found->get<double>());
-  if (found->is_number()) return found->dump();
-  return RecordLine(*found);
+using record::RunRecord;
+
+// A record field as the summary and the report show it: numbers in their
+// shortest exact form, booleans true/false; nullopt for null.
+using FieldText = std::optional<std::string> (*)(const RunRecord&);
+
+template <typename T>
+std::optional<std::string> Decimal(const std::optional<T>& value) {
+  return value ? std::optional<std::string>(std::to_string(*value)) : std::nullopt;
+}
+std::optional<std::string> Number(const std::optional<double>& value) {
+  return value ? std::optional<std::string>(record::FormatNumber(*value)) : std::nullopt;
 }
 
-std::string Text(const Record& record, std::string_view key, std::string_view absent = "null") {
-  auto found = record.find(std::string(key));
-  if (found == record.end() || found->is_null()) return std::string(absent);
-  if (found->is_string()) return found->get<std::string>();
-  if (found->is_number_float()) return FormatNumber(found->get<double>());
-  return RecordLine(*found);
+struct Column {
+  std::string_view name;
+  FieldText text;
+};
+
+// The columns of summary.csv (kSummaryColumns), which the report's tables
+// show too.
+constexpr std::array<Column, kSummaryColumns.size()> kColumns = {{
+    {"job", [](const RunRecord& r) -> std::optional<std::string> { return r.job; }},
+    {"program", [](const RunRecord& r) -> std::optional<std::string> { return r.program; }},
+    {"scenario", [](const RunRecord& r) -> std::optional<std::string> { return r.scenario; }},
+    {"seed", [](const RunRecord& r) -> std::optional<std::string> { return std::to_string(r.seed); }},
+    {"sweep_similarity", [](const RunRecord& r) { return Number(r.similarity); }},
+    {"status",
+     [](const RunRecord& r) -> std::optional<std::string> {
+       return std::string(record::RunStatusName(r.status));
+     }},
+    {"result",
+     [](const RunRecord& r) -> std::optional<std::string> {
+       if (!r.result) return std::nullopt;
+       return std::string(record::ResultName(*r.result));
+     }},
+    {"goal",
+     [](const RunRecord& r) -> std::optional<std::string> {
+       if (!r.goal) return std::nullopt;
+       return std::string(record::GoalName(*r.goal));
+     }},
+    {"expected",
+     [](const RunRecord& r) -> std::optional<std::string> {
+       if (!r.expected) return std::nullopt;
+       return *r.expected ? "true" : "false";
+     }},
+    {"transitions", [](const RunRecord& r) { return Decimal(r.transitions); }},
+    {"sim_time", [](const RunRecord& r) { return Number(r.sim_time); }},
+    {"wall_time", [](const RunRecord& r) { return Number(r.wall_time); }},
+    {"steps", [](const RunRecord& r) { return Decimal(r.steps); }},
+    {"error", [](const RunRecord& r) { return r.error; }},
+}};
+
+constexpr bool ColumnsAreTheSummarys() {
+  for (size_t i = 0; i < kColumns.size(); ++i) {
+    if (kColumns[i].name != kSummaryColumns[i]) return false;
+  }
+  return true;
+}
+static_assert(ColumnsAreTheSummarys(), "kColumns must list kSummaryColumns in order");
+
+// The record's `column` as text, `absent` for null.
+std::string Text(const RunRecord& record, std::string_view column, std::string_view absent = "null") {
+  for (const Column& known : kColumns) {
+    if (known.name == column) return known.text(record).value_or(std::string(absent));
+  }
+  return std::string(absent);
 }
 
 std::string SweepText(const std::optional<double>& similarity) {
-  return similarity ? "similarity " + FormatNumber(*similarity) : "";
+  return similarity ? "similarity " + record::FormatNumber(*similarity) : "";
 }
 
 std::string Percent(int part, int whole) {
@@ -64,15 +116,15 @@ struct Rates {
   int with_expectation = 0;
   int as_expected = 0;
 
-  void Add(const Job& job, const Record* record) {
+  void Add(const Job& job, const RunRecord* record) {
     ++jobs;
     if (job.has_expectation) ++with_expectation;
     if (record == nullptr) return;
     ++recorded;
-    ok += StringField(*record, "status") == "ok";
-    success += StringField(*record, "result") == "success";
-    goal_pass += StringField(*record, "goal") == "pass";
-    as_expected += BoolField(*record, "expected") == true;
+    ok += record->status == record::RunStatus::kOk;
+    success += record->result == scenario::ProgramResult::kSuccess;
+    goal_pass += record->goal == scenario::GoalResult::kPass;
+    as_expected += record->expected == true;
   }
 };
 
@@ -98,15 +150,15 @@ section.job { border-left: 4px solid #d9534f; padding-left: 0.8em; margin-bottom
 )";
 
 // The CSS class of a job's cell: green when it did what was asked.
-std::string CellClass(const Record* record) {
-  if (record == nullptr) return "missing";
-  if (RecordFailed(*record) || StringField(*record, "goal") == "fail") return "fail";
-  if (StringField(*record, "goal") == "pass" || BoolField(*record, "expected") == true) return "pass";
-  return "other";
+bool ShowAsFailed(const RunRecord& record) {
+  return record::Failed(record) || record.goal == scenario::GoalResult::kFail;
 }
 
-bool ShowAsFailed(const Record& record) {
-  return RecordFailed(record) || StringField(record, "goal") == "fail";
+std::string CellClass(const RunRecord* record) {
+  if (record == nullptr) return "missing";
+  if (ShowAsFailed(*record)) return "fail";
+  if (record->goal == scenario::GoalResult::kPass || record->expected == true) return "pass";
+  return "other";
 }
 
 // Graphviz writes SVG only to files; the report wants the element itself,
@@ -149,7 +201,12 @@ class ReportWriter {
   explicit ReportWriter(const ReportInput& input) : input_(input) {
     for (const Job& job : input.jobs) {
       auto found = input.records->find(job.id);
-      records_[job.id] = found == input.records->end() ? nullptr : &found->second;
+      if (found == input.records->end()) {
+        records_[job.id] = nullptr;
+      } else {
+        const RunRecord& read = parsed_.emplace(job.id, record::FromJson(found->second).record).first->second;
+        records_[job.id] = &read;
+      }
     }
   }
 
@@ -169,12 +226,12 @@ class ReportWriter {
   }
 
  private:
-  const Record* RecordOf(const Job& job) const { return records_.at(job.id); }
+  const RunRecord* RecordOf(const Job& job) const { return records_.at(job.id); }
 
   // Where a job's cell links: its failure section when it failed, its row
   // in the table of all jobs otherwise.
   std::string Anchor(const Job& job) const {
-    const Record* record = RecordOf(job);
+    const RunRecord* record = RecordOf(job);
     return (record != nullptr && ShowAsFailed(*record) ? "#fail-" : "#job-") + job.id;
   }
 
@@ -190,8 +247,10 @@ class ReportWriter {
     }
     std::set<std::string> versions;
     for (const auto& [id, record] : records_) {
-      if (record != nullptr && record->contains("versions"))
-        versions.insert(RecordLine((*record)["versions"]));
+      if (record != nullptr && record->versions) {
+        versions.insert(RecordLine(
+            Record{{"roboflow", record->versions->roboflow}, {"mujoco", record->versions->mujoco}}));
+      }
     }
     for (const std::string& version : versions) out_ << ", versions " << HtmlEscape(version);
     out_ << ".</p>\n<table>\n<tr><th>jobs</th><th>recorded</th><th>status ok</th><th>program success</th>"
@@ -245,7 +304,7 @@ class ReportWriter {
             continue;
           }
           const Job& job = *found->second;
-          const Record* record = RecordOf(job);
+          const RunRecord* record = RecordOf(job);
           rates.Add(job, record);
           total.Add(job, record);
           by_sweep[s].Add(job, record);
@@ -253,7 +312,7 @@ class ReportWriter {
                << Anchor(job) << "\">";
           if (record == nullptr) {
             out_ << "missing";
-          } else if (StringField(*record, "status") != "ok") {
+          } else if (record->status != record::RunStatus::kOk) {
             out_ << HtmlEscape(Text(*record, "status"));
           } else {
             out_ << HtmlEscape(Text(*record, "result")) << "<br>"
@@ -293,14 +352,10 @@ class ReportWriter {
       std::map<std::string, long long> sums;
       int jobs = 0;
       for (const Job& job : input_.jobs) {
-        const Record* record = RecordOf(job);
+        const RunRecord* record = RecordOf(job);
         if (job.program != name || record == nullptr) continue;
         ++jobs;
-        auto edges = record->find("edges");
-        if (edges == record->end() || !edges->is_object()) continue;
-        for (auto it = edges->begin(); it != edges->end(); ++it) {
-          if (it.value().is_number_integer()) sums[it.key()] += it.value().get<long long>();
-        }
+        for (const auto& [edge, count] : record->edges) sums[edge] += count;
       }
       std::map<std::string, int> counts;
       for (const auto& [edge, sum] : sums) counts[edge] = static_cast<int>(std::min<long long>(sum, INT_MAX));
@@ -353,13 +408,13 @@ class ReportWriter {
     // What a regression run is after comes first: jobs that did not end as
     // their scenario's `expect` says (or have no expectation), then those
     // that failed as expected (a scenario built to fail).
-    std::vector<std::pair<const Job*, const Record*>> unexpected, as_expected;
+    std::vector<std::pair<const Job*, const RunRecord*>> unexpected, as_expected;
     for (const Job& job : input_.jobs) {
-      const Record* record = RecordOf(job);
+      const RunRecord* record = RecordOf(job);
       if (record == nullptr || !ShowAsFailed(*record)) continue;
-      (Text(*record, "expected") == "true" ? as_expected : unexpected).emplace_back(&job, record);
+      (record->expected == true ? as_expected : unexpected).emplace_back(&job, record);
     }
-    std::vector<std::pair<const Job*, const Record*>> ordered = unexpected;
+    std::vector<std::pair<const Job*, const RunRecord*>> ordered = unexpected;
     ordered.insert(ordered.end(), as_expected.begin(), as_expected.end());
     if (!ordered.empty()) {
       out_ << "<p>" << unexpected.size() << " not as expected (or without an expectation), "
@@ -367,11 +422,11 @@ class ReportWriter {
     }
     for (const auto& [job_pointer, record_pointer] : ordered) {
       const Job& job = *job_pointer;
-      const Record* record = record_pointer;
+      const RunRecord* record = record_pointer;
       ++failed;
       if (shown >= kMaxFailedJobsShown) continue;
       ++shown;
-      const bool expected = Text(*record, "expected") == "true";
+      const bool expected = record->expected == true;
       out_ << "<section class=\"job\" id=\"fail-" << job.id << "\">\n<h3>Job " << job.id << ": "
            << HtmlEscape(job.program) << " on " << HtmlEscape(job.scenario) << ", seed " << job.seed;
       if (job.similarity) out_ << ", " << HtmlEscape(SweepText(job.similarity));
@@ -388,8 +443,7 @@ class ReportWriter {
         out_ << "<td>" << HtmlEscape(Text(*record, key)) << "</td>";
       }
       out_ << "</tr></table>\n";
-      if (auto error = StringField(*record, "error"))
-        out_ << "<p>Error:</p><pre>" << HtmlEscape(*error) << "</pre>\n";
+      if (record->error) out_ << "<p>Error:</p><pre>" << HtmlEscape(*record->error) << "</pre>\n";
       const fs::path folder = input_.dir / "jobs" / job.id;
       const std::string log = durable::ReadTail(folder / "worker.log", kLogTailLines, 16384);
       if (!log.empty()) {
@@ -462,7 +516,7 @@ class ReportWriter {
             "<th>seed</th><th>sweep</th><th>status</th><th>result</th><th>goal</th><th>expected</th>"
             "<th>transitions</th><th>sim_time</th><th>wall_time</th></tr>\n";
     for (const Job& job : input_.jobs) {
-      const Record* record = RecordOf(job);
+      const RunRecord* record = RecordOf(job);
       out_ << "<tr id=\"job-" << job.id << "\" class=\"" << CellClass(record) << "\"><td>";
       if (record != nullptr && ShowAsFailed(*record)) {
         out_ << "<a href=\"#fail-" << job.id << "\">" << job.id << "</a>";
@@ -481,7 +535,8 @@ class ReportWriter {
   }
 
   const ReportInput& input_;
-  std::map<std::string, const Record*> records_;
+  std::map<std::string, RunRecord> parsed_;          // the records of the report's jobs, read
+  std::map<std::string, const RunRecord*> records_;  // by job id; nullptr: no record
   std::ostringstream out_;
 };
 
@@ -510,15 +565,9 @@ std::string SummaryCsv(const std::vector<Job>& jobs, const std::map<std::string,
   for (const Job& job : jobs) {
     auto found = records.find(job.id);
     if (found == records.end()) continue;
-    const Record& record = found->second;
-    std::string similarity;
-    if (auto sweep = record.find("sweep"); sweep != record.end() && sweep->is_object()) {
-      similarity = CsvValue(*sweep, "similarity");
-    }
-    for (size_t i = 0; i < kSummaryColumns.size(); ++i) {
-      const std::string_view column = kSummaryColumns[i];
-      const std::string value = column == "sweep_similarity" ? similarity : CsvValue(record, column);
-      csv += (i == 0 ? "" : ",") + CsvField(value);
+    const RunRecord record = record::FromJson(found->second).record;
+    for (size_t i = 0; i < kColumns.size(); ++i) {
+      csv += (i == 0 ? "" : ",") + CsvField(kColumns[i].text(record).value_or(""));
     }
     csv += "\r\n";
   }

@@ -13,67 +13,7 @@ namespace {
 using ::testing::HasSubstr;
 using testing::Scratch;
 
-TEST(Fnv1a64Test, MatchesPublishedVectors) {
-  // From the FNV reference test suite (isthe.com/chongo/tech/comp/fnv).
-  EXPECT_EQ(Fnv1a64(""), 0xcbf29ce484222325ull);
-  EXPECT_EQ(Fnv1a64("a"), 0xaf63dc4c8601ec8cull);
-  EXPECT_EQ(Fnv1a64("foobar"), 0x85944171f73967e8ull);
-}
-
-JobIdInput SampleInput() {
-  JobIdInput input;
-  input.program = "blocks/blocks.flow.yaml";
-  input.scenario = "blocks/three.scenario.yaml";
-  input.seed = 1;
-  input.similarity = 0.075;
-  input.files = {{"blocks/blocks.flow.yaml", "roboflow: 1\n"}, {"blocks/three.scenario.yaml", "x: 1\n"}};
-  return input;
-}
-
-TEST(JobIdTest, IsTwelveHexDigitsAndStable) {
-  const std::string id = JobId(SampleInput());
-  EXPECT_EQ(id.size(), 12u);
-  EXPECT_EQ(id.find_first_not_of("0123456789abcdef"), std::string::npos);
-  EXPECT_EQ(JobId(SampleInput()), id);
-  // Pinned: a change of the hashed byte string would re-run every finished
-  // job of every batch folder, so it must be deliberate (docs/batch.md).
-  EXPECT_EQ(id, "04eb2bbd65c4");
-}
-
-TEST(JobIdTest, ChangesWithEveryInput) {
-  const std::string base = JobId(SampleInput());
-  std::set<std::string> ids{base};
-  auto vary = [&](auto change) {
-    JobIdInput input = SampleInput();
-    change(input);
-    const std::string id = JobId(input);
-    EXPECT_NE(id, base);
-    EXPECT_TRUE(ids.insert(id).second) << id;
-  };
-  vary([](JobIdInput& in) { in.program = "blocks/other.flow.yaml"; });
-  vary([](JobIdInput& in) { in.scenario = "blocks/two.scenario.yaml"; });
-  vary([](JobIdInput& in) { in.seed = 2; });
-  vary([](JobIdInput& in) { in.similarity = 0.05; });
-  vary([](JobIdInput& in) { in.similarity.reset(); });
-  vary([](JobIdInput& in) { in.files[0].contents += "# comment\n"; });
-  vary([](JobIdInput& in) { in.files[1].name = "blocks/renamed.scenario.yaml"; });
-  vary([](JobIdInput& in) { in.files.push_back({"blocks/actions/a.action.yaml", ""}); });
-}
-
-TEST(JobIdTest, FieldsAreLengthPrefixed) {
-  JobIdInput a = SampleInput();
-  JobIdInput b = SampleInput();
-  a.files = {{"ab", "c"}};
-  b.files = {{"a", "bc"}};
-  EXPECT_NE(JobId(a), JobId(b));
-}
-
-TEST(FormatNumberTest, IsShortestRoundTrip) {
-  EXPECT_EQ(FormatNumber(0.075), "0.075");
-  EXPECT_EQ(FormatNumber(0.1), "0.1");
-  EXPECT_EQ(FormatNumber(2.0), "2");
-  EXPECT_EQ(std::stod(FormatNumber(1.0 / 3.0)), 1.0 / 3.0);
-}
+// The job id itself (the hash, FormatNumber) is tested in tests/record/job_id_test.cc.
 
 TEST(PlanSuiteTest, ExpandsEntriesScenariosSeedsAndSweepInOrder) {
   Scratch dir;
@@ -146,7 +86,8 @@ TEST(PlanSuiteTest, ChangedActionFileOrImportChangesEveryJobOfTheProgram) {
   Scratch dir;
   const auto suite = testing::WriteSuite(dir);
   const std::vector<std::string> before = Ids(suite);
-  dir.Write("programs/actions/pick_block.action.yaml", testing::ActionFileText("pick_block") + "# retaught\n");
+  dir.Write("programs/actions/pick_block.action.yaml",
+            testing::ActionFileText("pick_block") + "# retaught\n");
   const std::vector<std::string> after_action = Ids(suite);
   dir.Write("programs/helpers.flow.yaml", std::string(testing::kHelpers) + "# edited\n");
   const std::vector<std::string> after_import = Ids(suite);

@@ -8,41 +8,12 @@
 #include <vector>
 
 #include "roboflow/core/diagnostics.h"
+#include "roboflow/record/job_id.h"
 
-// The jobs of a suite (shared/spec/scenarios.md §3) with their stable ids.
+// The jobs of a suite (docs/scenarios.md "Suite") with their stable ids
+// (record::JobId over record::JobInputs, names relative to the suite's
+// folder).
 namespace roboflow::batch {
-
-// 64-bit FNV-1a: offset basis 0xcbf29ce484222325, prime 0x100000001b3.
-inline constexpr std::uint64_t kFnvOffsetBasis = 0xcbf29ce484222325ull;
-std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t state = kFnvOffsetBasis);
-
-// What a job id is a hash of: the job's inputs as written in the suite and
-// every file the job reads, by name (relative to the suite's folder) and
-// contents. The ids of a suite's jobs change when any of these does.
-struct JobIdInput {
-  std::string program;   // as written relative to the suite's folder
-  std::string scenario;  // likewise
-  std::uint64_t seed = 0;
-  std::optional<double> similarity;
-  struct File {
-    std::string name;
-    std::string contents;
-  };
-  std::vector<File> files;  // program, imports, action files, scenario, meshes
-};
-
-// Number of hex digits of a job id: the top 48 bits of the hash, so that the
-// chance of two ids clashing in a suite of 10 000 jobs stays below 1e-6.
-inline constexpr int kJobIdDigits = 12;
-
-// Lower-case hex of the top kJobIdDigits*4 bits of Fnv1a64 over
-// "roboflow-job-1" and each field and file, every one length-prefixed so
-// that no two inputs share a byte string (docs/batch.md).
-std::string JobId(const JobIdInput& input);
-
-// A sweep value as text: the shortest decimal that reads back to the same
-// double ("0.075"), as it appears in ids, command lines and reports.
-std::string FormatNumber(double value);
 
 // One (program, scenario, seed, sweep value) of a suite.
 struct Job {

@@ -10,11 +10,13 @@
 
 #include "roboflow/batch/job.h"
 
-// The result record of one job (shared/spec/scenarios.md §4) and the
+// The records the batch keeps, one per job (record::RunRecord, as JSON:
+// docs/scenarios.md "Result record", docs/batch.md "The record"), and the
 // append-only results.jsonl that holds one per line.
 namespace roboflow::batch {
 
-// Keys keep the order they were set in, so records read like the spec.
+// A record as stored: record::ToJson of a RunRecord, or a line read back
+// (keys in the order written). Read its fields through record::FromJson.
 using Record = nlohmann::ordered_json;
 
 // "ok", "timeout", "sim_error", "error", "crash".
@@ -33,11 +35,12 @@ struct WorkerOutcome {
   bool has_trace = false;  // trace.jsonl exists in the job's folder
 };
 
-// The record the batch keeps for `job`: the worker's fields in spec order
-// (with any extra fields it added after them), the batch-level fields (job,
-// suite, program, scenario, seed, sweep, trace) set from the job, and
-// status/error overridden when the worker crashed, timed out or left no
-// usable result. Adds `worker`: {exit_code, signal, log}.
+// The record the batch keeps for `job`: the worker's fields in the
+// documented order (with any extra fields it added after them), the
+// batch-level fields (job, suite, program, scenario, seed, sweep, trace) set
+// from the job, and status/error overridden when the worker crashed, timed
+// out or left no usable result (a result.json without a valid status, or
+// with a field of the wrong type). Adds `worker`: {exit_code, signal, log}.
 Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& outcome);
 
 // `sweep` of a record: {"similarity": v} or {} without a sweep.
@@ -62,10 +65,8 @@ ResultsFile ReadResults(const std::filesystem::path& file, bool repair);
 // repairs. Throws std::system_error.
 void AppendRecord(const std::filesystem::path& file, const Record& record);
 
-// Field access that tolerates absent keys and nulls.
-std::optional<std::string> StringField(const Record& record, std::string_view key);
-std::optional<bool> BoolField(const Record& record, std::string_view key);
-std::optional<double> NumberField(const Record& record, std::string_view key);
+// The record's job id, when it has one (a string `job`).
+std::optional<std::string> JobIdOf(const Record& record);
 
 // A job's record failed its check: status not ok, or `expected` false.
 bool RecordFailed(const Record& record);
