@@ -1,5 +1,5 @@
 // `roboflow demo DEMO [-o DIR]`: records a demonstration into action files
-// and the default program (procedures/demo_recorder.h). Exit 0 when recorded,
+// and the default program (run/demo_recorder.h). Exit 0 when recorded,
 // 3 for a bad demonstration (or one the robot cannot carry out), 4 for an
 // internal error.
 #include <iostream>
@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "command.h"
-#include "roboflow/procedures/demo_recorder.h"
+#include "roboflow/run/demo_recorder.h"
 
 namespace roboflow::cli {
 namespace {
@@ -20,10 +20,10 @@ struct Options {
 };
 
 int Run(const Options& options) {
-  procedures::DemoRequest request;
+  run::DemoRequest request;
   request.demo = options.demo;
   if (!options.out.empty()) request.out = options.out;
-  const procedures::DemoReport report = procedures::RecordDemo(request);
+  const run::DemoReport report = run::RecordDemo(request);
   std::cerr << report.diagnostics.FormatAll();
   if (report.exit_code != 0) return report.exit_code;
   for (const auto& file : report.written) std::cerr << "wrote " << file.string() << '\n';

@@ -1,5 +1,5 @@
 // `roboflow run PROGRAM SCENARIO [--seed N] [--out DIR] [--images] [--video]
-// [--video-interval S] [--similarity M]`: one job (procedures/job.h). Diagnostics and messages go
+// [--video-interval S] [--similarity M]`: one job (run/job.h). Diagnostics and messages go
 // to stderr, the one-line verdict to stdout. Exit 0 when the job's status is
 // ok (whatever the program's result), 1 for timeout / sim_error, 3 for bad
 // input, 4 for an internal error (cli.md).
@@ -16,7 +16,7 @@
 #include <fmt/format.h>
 
 #include "command.h"
-#include "roboflow/procedures/job.h"
+#include "roboflow/run/job.h"
 
 namespace roboflow::cli {
 namespace {
@@ -60,7 +60,7 @@ void InjectTestFault(const Options& options) {
 }
 
 int Run(const Options& options) {
-  procedures::RunRequest request;
+  run::RunRequest request;
   request.program = options.program;
   request.scenario = options.scenario;
   request.seed = options.seed;
@@ -70,7 +70,7 @@ int Run(const Options& options) {
   request.video = options.video;
   request.video_interval = options.video_interval;
   InjectTestFault(options);
-  const procedures::RunReport report = procedures::RunJob(request);
+  const run::RunReport report = run::RunJob(request);
   std::cerr << report.diagnostics.FormatAll();
   if (report.exit_code != 0 && report.result.contains("error") && report.result["error"].is_string() &&
       report.diagnostics.diagnostics().empty()) {

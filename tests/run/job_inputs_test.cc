@@ -1,4 +1,4 @@
-// Bad inputs of `roboflow run` (procedures::RunJob): each is a clear,
+// Bad inputs of `roboflow run` (run::RunJob): each is a clear,
 // located error with exit code 3, found before any simulation starts, and
 // still leaves a result.json with status "error".
 
@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "roboflow/core/exit_codes.h"
-#include "roboflow/procedures/job.h"
+#include "roboflow/run/job.h"
 
-namespace roboflow::procedures {
+namespace roboflow::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -171,4 +171,4 @@ TEST(RunJobInputs, NonPositiveSimilarityOrVideoIntervalAndImagesWithoutOut) {
 }
 
 }  // namespace
-}  // namespace roboflow::procedures
+}  // namespace roboflow::run

@@ -10,10 +10,11 @@
 #include "roboflow/actions/action.h"
 #include "roboflow/core/diagnostics.h"
 
-// `roboflow demo DEMO [-o DIR]` (scenarios.md §2, actions.md §4): runs a
-// teacher's scripted guidance in the demonstration's scenario on the
-// simulated PR2 and records what it showed: one action file per
-// `demonstrate` step and the default program of language.md §5.
+// `roboflow demo DEMO [-o DIR]` (docs/scenarios.md "2. Demonstration",
+// docs/procedures.md "The demonstration recorder"): runs a teacher's
+// scripted guidance in the demonstration's scenario on the simulated PR2 and
+// records what it showed: one action file per `demonstrate` step and the
+// default program (docs/semantics.md).
 //
 // The teacher knows where the scenario's objects are (ground truth is allowed
 // for the teacher, not for the robot): each pose is reached by moving the arm
@@ -23,9 +24,9 @@
 // of the demonstration (by x-y distance from the tool frame, within
 // kLandmarkRadius), else the base; the landmark's perceived dims; the joints
 // as the IK seed.
-namespace roboflow::procedures {
+namespace roboflow::run {
 
-inline constexpr double kLandmarkRadius = 0.3;  // m, actions.md §4
+inline constexpr double kLandmarkRadius = 0.3;  // m
 
 struct DemoRequest {
   std::filesystem::path demo;
@@ -48,4 +49,4 @@ struct DemoReport {
 // pose that could not be carried out).
 DemoReport RecordDemo(const DemoRequest& request);
 
-}  // namespace roboflow::procedures
+}  // namespace roboflow::run

@@ -18,18 +18,21 @@
 #include "roboflow/core/exit_codes.h"
 #include "roboflow/interpreter/interpreter.h"
 #include "roboflow/lang/parser.h"
-#include "roboflow/procedures/job.h"
 #include "roboflow/procedures/sim_world.h"
+#include "roboflow/run/inputs.h"
+#include "roboflow/run/job.h"
 #include "roboflow/scenario/scenario.h"
 #include "roboflow/test_support/mujoco_warnings.h"
 #include "roboflow/world/compose.h"
 #include "run_files.h"
 
-namespace roboflow::procedures {
+namespace roboflow::run {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using procedures::SimOptions;
+using procedures::SimWorld;
 using ::testing::HasSubstr;
 
 const fs::path kScenarios = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "blocks_in_box";
@@ -186,4 +189,4 @@ TEST(RunOutcomes, UnstablePhysicsIsASimError) {
 }
 
 }  // namespace
-}  // namespace roboflow::procedures
+}  // namespace roboflow::run

@@ -17,11 +17,12 @@
 #include "roboflow/actions/action.h"
 #include "roboflow/core/exit_codes.h"
 #include "roboflow/lang/parser.h"
-#include "roboflow/procedures/demo_recorder.h"
-#include "roboflow/procedures/job.h"
+#include "roboflow/run/demo_recorder.h"
+#include "roboflow/run/inputs.h"
+#include "roboflow/run/job.h"
 #include "run_files.h"
 
-namespace roboflow::procedures {
+namespace roboflow::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -277,4 +278,4 @@ TEST(RunEndToEnd, ARecordedDemonstrationValidatesAndRuns) {
 }
 
 }  // namespace
-}  // namespace roboflow::procedures
+}  // namespace roboflow::run

@@ -1,6 +1,6 @@
 // Trace images and the observer video of a run, drawn by roboflow::traceviz.
 
-#include "roboflow/procedures/media.h"
+#include "roboflow/run/media.h"
 
 #include <fmt/format.h>
 
@@ -10,7 +10,7 @@
 #include "roboflow/traceviz/trace_frames.h"
 #include "roboflow/traceviz/video.h"
 
-namespace roboflow::procedures {
+namespace roboflow::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -25,7 +25,7 @@ struct View {
 
 class TraceMedia::Impl {
  public:
-  Impl(SimWorld& sim, fs::path out, MediaOptions options)
+  Impl(procedures::SimWorld& sim, fs::path out, MediaOptions options)
       : sim_(sim), out_(std::move(out)), options_(std::move(options)) {
     for (const world::CameraEntry& camera : sim_.world().index.cameras) {
       views_.push_back({camera.name, render::NamedCamera{camera.name}});
@@ -50,7 +50,7 @@ class TraceMedia::Impl {
   // The head image of a transition: what perception saw, with its boxes,
   // when the transition perceived; else the head camera now.
   render::RgbImage HeadImage(const tv::FrameCaption& caption, bool perceived) {
-    const std::optional<PerceptionResult>& seen = sim_.robot().last_perception();
+    const std::optional<procedures::PerceptionResult>& seen = sim_.robot().last_perception();
     if (perceived && seen) {
       const Eigen::Isometry3d X_WB = control::ToIsometry(seen->X_WB);
       const std::vector<std::string>& labels = sim_.robot().last_perception_labels();
@@ -142,7 +142,7 @@ class TraceMedia::Impl {
     if (options_.images && sheet_.frames_added() > 0) sheet_.WritePng(out_ / "images" / "contact_sheet.png");
   }
 
-  SimWorld& sim_;
+  procedures::SimWorld& sim_;
   fs::path out_;
   MediaOptions options_;
   std::vector<View> views_;
@@ -153,7 +153,7 @@ class TraceMedia::Impl {
   std::optional<tv::VideoSummary> summary_;
 };
 
-TraceMedia::TraceMedia(SimWorld& sim, std::filesystem::path out, MediaOptions options)
+TraceMedia::TraceMedia(procedures::SimWorld& sim, std::filesystem::path out, MediaOptions options)
     : impl_(std::make_unique<Impl>(sim, std::move(out), std::move(options))) {}
 TraceMedia::~TraceMedia() {
   if (impl_) impl_->sim_.robot().SetFrameHook(0.0, {});
@@ -172,4 +172,4 @@ std::optional<std::string> TraceMedia::video_file() const {
   return impl_->summary_->path.filename().string();
 }
 
-}  // namespace roboflow::procedures
+}  // namespace roboflow::run

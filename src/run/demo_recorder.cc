@@ -1,6 +1,6 @@
-// Recording a demonstration (scenarios.md §2, actions.md §4).
+// Recording a demonstration (docs/procedures.md "The demonstration recorder").
 
-#include "roboflow/procedures/demo_recorder.h"
+#include "roboflow/run/demo_recorder.h"
 
 #include <cmath>
 #include <fstream>
@@ -16,17 +16,18 @@
 #include "roboflow/core/exit_codes.h"
 #include "roboflow/interpreter/interpreter.h"
 #include "roboflow/lang/parser.h"
-#include "roboflow/procedures/job.h"
 #include "roboflow/procedures/sim_world.h"
 #include "roboflow/procedures/trace_json.h"
+#include "roboflow/run/inputs.h"
 #include "roboflow/scenario/demo.h"
 #include "roboflow/world/compose.h"
 
-namespace roboflow::procedures {
+namespace roboflow::run {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using procedures::Round;
 
 // A demonstration step that could not be carried out: the teacher's guidance
 // is the bad input.
@@ -78,10 +79,10 @@ class Recorder {
     if (!composed.world)
       throw DemoError{"the demonstration's world cannot be built", {demo_.file.string(), 1, 1}};
     world_ = std::move(composed.world);
-    SimOptions options;
+    procedures::SimOptions options;
     options.robot.sim_time_limit = scenario_.limits.sim_time;
     options.robot.seed = scenario_.seed;
-    sim_ = std::make_unique<SimWorld>(*world_, scenario_, ActionLibrary{}, options);
+    sim_ = std::make_unique<procedures::SimWorld>(*world_, scenario_, procedures::ActionLibrary{}, options);
 
     for (const scenario::DemoStep& step : demo_.steps) {
       authoring::ProcedureInstance instance;
@@ -143,7 +144,7 @@ class Recorder {
     if (!loaded.program)
       throw DemoError{fmt::format("called program '{}' is not valid", call.program), step.location};
     core::DiagnosticSink sink;
-    ActionLibrary library = LoadProgramActions(*loaded.program, sink);
+    procedures::ActionLibrary library = LoadProgramActions(*loaded.program, sink);
     report_.diagnostics.Append(sink);
     if (sink.has_errors())
       throw DemoError{fmt::format("called program '{}' has invalid actions", call.program), step.location};
@@ -177,7 +178,8 @@ class Recorder {
   // callee's own actions.
   class CalledWorld : public interpreter::World {
    public:
-    CalledWorld(SimWorld& sim, ActionLibrary actions) : sim_(sim), actions_(std::move(actions)) {}
+    CalledWorld(procedures::SimWorld& sim, procedures::ActionLibrary actions)
+        : sim_(sim), actions_(std::move(actions)) {}
     interpreter::OperationResult Execute(const lang::Graph& graph, const lang::Node& node) override {
       if (node.kind == lang::NodeKind::kManipulate) {
         const auto& params = std::get<lang::ManipulateParams>(node.params);
@@ -189,15 +191,15 @@ class Recorder {
     std::optional<double> SimTime() const override { return sim_.SimTime(); }
 
    private:
-    SimWorld& sim_;
-    ActionLibrary actions_;
+    procedures::SimWorld& sim_;
+    procedures::ActionLibrary actions_;
   };
 
   void Do(const scenario::DemoDemonstrate& show, const scenario::DemoStep& /*step*/,
           authoring::ProcedureInstance& instance) {
     RememberInitialPositions();
     // What the robot sees before the teacher moves its arm: the landmarks.
-    const PerceptionResult seen = sim_->robot().Perceive();
+    const procedures::PerceptionResult seen = sim_->robot().Perceive();
     std::vector<Candidate> candidates;
     for (size_t i = 0; i < seen.perception.objects.size(); ++i) {
       const perception::PerceivedObject& object = seen.perception.objects[i];
@@ -234,7 +236,7 @@ class Recorder {
       X_OT.q = FromRpy(pose.rpy);
       const control::Pose X_BT_goal = X_WB.Inverse() * X_WO * X_OT;
 
-      const SkillResult moved = sim_->robot().MoveArm(action.arm, X_BT_goal, std::nullopt);
+      const procedures::SkillResult moved = sim_->robot().MoveArm(action.arm, X_BT_goal, std::nullopt);
       json entry = {{"relative_to", pose.relative_to}, {"move", moved.details}};
       if (!moved.ok) {
         throw DemoError{fmt::format("the teacher's pose relative to '{}' cannot be reached: {}",
@@ -245,7 +247,7 @@ class Recorder {
       const control::ArmJoints joints = sim_->robot().ArmJoints(action.arm);
       const control::Pose X_BT = sim_->robot().ToolPoseInBase(action.arm);
       const actions::Gripper gripper = ToActionGripper(pose.gripper);
-      const SkillResult gripped = sim_->robot().SetGripper(action.arm, gripper);
+      const procedures::SkillResult gripped = sim_->robot().SetGripper(action.arm, gripper);
       if (gripped.details.contains("grasp")) entry["grasp"] = gripped.details["grasp"];
 
       // The nearest perceived landmark by x-y distance from the tool frame.
@@ -390,7 +392,7 @@ class Recorder {
   DemoReport& report_;
   scenario::Scenario scenario_;
   std::optional<world::ComposedWorld> world_;
-  std::unique_ptr<SimWorld> sim_;
+  std::unique_ptr<procedures::SimWorld> sim_;
   std::vector<authoring::ProcedureInstance> steps_;
   std::vector<authoring::ProgramImport> imports_;
   std::set<std::string> names_;
@@ -424,4 +426,4 @@ DemoReport RecordDemo(const DemoRequest& request) {
   return report;
 }
 
-}  // namespace roboflow::procedures
+}  // namespace roboflow::run

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace roboflow::procedures::testing {
+namespace roboflow::run::testing {
 
 inline std::string ReadAll(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -35,4 +35,4 @@ inline std::filesystem::path FreshFolder(const std::string& area, const std::str
   return folder;
 }
 
-}  // namespace roboflow::procedures::testing
+}  // namespace roboflow::run::testing

@@ -17,7 +17,7 @@
 // the boxes perception found (matched ones labelled with their landmark) when
 // the transition perceived; a contact sheet of them all; and an observer
 // video sampled at a fixed rate of simulated time.
-namespace roboflow::procedures {
+namespace roboflow::run {
 
 struct MediaOptions {
   bool images = true;
@@ -30,7 +30,7 @@ struct MediaOptions {
 
 class TraceMedia {
  public:
-  TraceMedia(SimWorld& sim, std::filesystem::path out, MediaOptions options);
+  TraceMedia(procedures::SimWorld& sim, std::filesystem::path out, MediaOptions options);
   ~TraceMedia();
 
   // The state before the first transition, as image 0.
@@ -49,4 +49,4 @@ class TraceMedia {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace roboflow::procedures
+}  // namespace roboflow::run

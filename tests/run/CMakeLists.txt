@@ -1,0 +1,23 @@
+# The run module, fast or on short horizons: what a job reads and its id,
+# loading and cross-checking its inputs, the bad inputs of a run, the other
+# ways a run ends (budgets, unstable physics, a missed grasp, no path), and
+# the demonstration recorder on a few poses.
+roboflow_add_test(run_test
+  SOURCES job_test.cc inputs_test.cc job_inputs_test.cc outcomes_test.cc demo_recorder_test.cc
+  DEPS roboflow::run roboflow::batch
+  TIMEOUT 300)
+
+# End to end on the real simulation: a few runs of the blocks_in_box loop and
+# a recorded demonstration (tens of seconds).
+roboflow_add_test(run_e2e_test
+  SOURCES run_e2e_test.cc
+  DEPS roboflow::run
+  TIMEOUT 900)
+
+# The `roboflow run` / `roboflow demo` commands: exit codes and messages.
+roboflow_add_test(run_cli_test
+  SOURCES run_cli_test.cc
+  DEPS roboflow::core
+  TIMEOUT 300)
+add_dependencies(run_cli_test roboflow)
+target_compile_definitions(run_cli_test PRIVATE ROBOFLOW_BINARY="$<TARGET_FILE:roboflow>")
