@@ -5,12 +5,10 @@
 
 #include "roboflow/procedures/sim_world.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "roboflow/core/files.h"
 #include "roboflow/lang/parser.h"
 #include "sim_scene.h"
 
@@ -44,10 +42,7 @@ graphs:
 // The one-block scenario with a second block, b2 (for a move onto its spot),
 // and extra lines (events) at its end.
 std::string OneBlockWith(const std::string& extra) {
-  std::ifstream in(testing::kBlocksInBox / "one_block.scenario.yaml");
-  std::ostringstream text;
-  text << in.rdbuf() << extra;
-  std::string scenario = text.str();
+  std::string scenario = core::ReadExistingFile(testing::kBlocksInBox / "one_block.scenario.yaml") + extra;
   const std::string objects = "  objects:\n";
   scenario.insert(
       scenario.find(objects) + objects.size(),

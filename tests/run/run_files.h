@@ -1,23 +1,20 @@
-// Reading what a run wrote, for the procedures tests: whole files, the
+// Reading what a run wrote, for the run tests: whole files, the
 // trace's lines, and a fresh scratch folder per test.
 #pragma once
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "roboflow/core/files.h"
+
 namespace roboflow::run::testing {
 
-inline std::string ReadAll(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+// The whole file; empty when it is not there.
+inline std::string ReadAll(const std::filesystem::path& file) { return core::ReadFile(file).value_or(""); }
 
 // One JSON value per line of a trace.jsonl.
 inline std::vector<nlohmann::json> TraceLines(const std::filesystem::path& file) {
