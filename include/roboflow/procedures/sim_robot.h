@@ -120,8 +120,6 @@ class SimRobot {
   // the base frame (odometry), the robot's own pixels left out when
   // RobotOptions::self_filter.
   PerceptionResult Perceive();
-  // The renderer perception uses (perception preset), made on first use.
-  render::OffscreenRenderer& perception_renderer();
   // The latest perception, how many there have been, and per perceived
   // object the landmark it was matched to ("" for none): for trace pictures.
   const std::optional<PerceptionResult>& last_perception() const;
@@ -171,6 +169,11 @@ class SimRobot {
   const mjData* data() const;
 
  private:
+  // The renderer perception uses (perception preset), made on first use;
+  // perception's own: pictures draw with renderers of theirs
+  // (docs/determinism.md).
+  render::OffscreenRenderer& perception_renderer();
+
   const world::ComposedWorld& world_;
   RobotOptions options_;
   std::mt19937_64 rng_;
