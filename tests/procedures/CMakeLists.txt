@@ -1,35 +1,10 @@
-# Fast tests: goal checks on robot-less worlds, bad inputs of a run, trace
-# pictures that change nothing in the world they show, the
-# other ways a run ends (budgets, unstable physics, a missed grasp, no path)
-# on short horizons.
+# The procedures' parts, each on its own: trace details, output names,
+# scenario events and goal checks on robot-less worlds (fast); the robot's
+# skills, look_at, navigate, manipulate's phases and the world adapter on
+# small PR2 scenes with short horizons.
 roboflow_add_test(procedures_test
-  SOURCES goal_test.cc job_inputs_test.cc media_test.cc outcomes_test.cc
+  SOURCES goal_test.cc trace_json_test.cc outputs_test.cc scenario_events_test.cc sim_robot_test.cc
+          look_at_test.cc navigate_test.cc manipulate_test.cc sim_world_test.cc
   DEPS roboflow::procedures
-  TIMEOUT 120)
-
-# End to end on the real simulation: a few runs of the blocks_in_box loop and
-# a recorded demonstration (tens of seconds).
-roboflow_add_test(procedures_e2e_test
-  SOURCES run_e2e_test.cc
-  DEPS roboflow::procedures
-  TIMEOUT 900)
-
-# The `roboflow run` / `roboflow demo` commands: exit codes and messages.
-roboflow_add_test(run_cli_test
-  SOURCES run_cli_test.cc
-  DEPS roboflow::core
   TIMEOUT 300)
-add_dependencies(run_cli_test roboflow)
-target_compile_definitions(run_cli_test PRIVATE ROBOFLOW_BINARY="$<TARGET_FILE:roboflow>")
 
-# The pictures contract (docs/determinism.md): every scenario of the default
-# suite run with --images --video, with --images and without pictures gives
-# the same trace and result. 33 short runs of the built binary, one test per
-# scenario; `ctest -L contract` runs it alone.
-roboflow_add_test(images_contract_test
-  SOURCES images_contract_test.cc
-  DEPS roboflow::scenario nlohmann_json::nlohmann_json
-  LABELS contract
-  TIMEOUT 900)
-add_dependencies(images_contract_test roboflow)
-target_compile_definitions(images_contract_test PRIVATE ROBOFLOW_BINARY="$<TARGET_FILE:roboflow>")

@@ -6,7 +6,7 @@
 // same state perceived again, after other frames and pictures, gives the same
 // frame and result.
 
-#include "roboflow/procedures/media.h"
+#include "roboflow/run/media.h"
 
 #include <filesystem>
 #include <string>
@@ -20,10 +20,14 @@
 #include "roboflow/world/compose.h"
 #include "run_files.h"
 
-namespace roboflow::procedures {
+namespace roboflow::run {
 namespace {
 
 namespace fs = std::filesystem;
+using procedures::ActionLibrary;
+using procedures::PerceptionResult;
+using procedures::SimOptions;
+using procedures::SimWorld;
 using test_support::DataBytes;
 
 const fs::path kScenarios = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "blocks_in_box";
@@ -89,8 +93,8 @@ TEST(TraceMedia, PicturesAndVideoWriteNothingIntoTheWorldTheyShow) {
   EXPECT_EQ(DataBytes(model, *quiet.data()).ChangesIn(*pictured.data()), "");
 
   // Perception on the pictured world sees what it sees on the quiet one.
-  const PerceptionResult seen_quiet = quiet.Perceive();
-  const PerceptionResult seen_pictured = pictured.Perceive();
+  const PerceptionResult seen_quiet = quiet.robot().Perceive();
+  const PerceptionResult seen_pictured = pictured.robot().Perceive();
   EXPECT_EQ(seen_pictured.details, seen_quiet.details);
   EXPECT_EQ(seen_pictured.frame.rgb.pixels, seen_quiet.frame.rgb.pixels);
   EXPECT_EQ(seen_pictured.frame.depth.metres, seen_quiet.frame.depth.metres);
@@ -108,11 +112,11 @@ TEST(TraceMedia, PicturesAndVideoWriteNothingIntoTheWorldTheyShow) {
 
   // The same state perceived again, after a frame, a self-filter mask and
   // pictures of it: the same frame and result.
-  const PerceptionResult again = pictured.Perceive();
+  const PerceptionResult again = pictured.robot().Perceive();
   EXPECT_EQ(again.details, seen_pictured.details);
   EXPECT_EQ(again.frame.rgb.pixels, seen_pictured.frame.rgb.pixels);
   EXPECT_EQ(again.frame.depth.metres, seen_pictured.frame.depth.metres);
 }
 
 }  // namespace
-}  // namespace roboflow::procedures
+}  // namespace roboflow::run

@@ -26,7 +26,7 @@
 #include "roboflow/scenario/suite.h"
 #include "run_files.h"
 
-namespace roboflow::procedures {
+namespace roboflow::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -139,4 +139,4 @@ INSTANTIATE_TEST_SUITE_P(DefaultSuite, PicturesContract, ::testing::ValuesIn(Def
                          [](const ::testing::TestParamInfo<ContractCase>& info) { return info.param.name; });
 
 }  // namespace
-}  // namespace roboflow::procedures
+}  // namespace roboflow::run

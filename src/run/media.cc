@@ -1,6 +1,6 @@
 // Trace images and the observer video of a run, drawn by roboflow::traceviz.
 
-#include "roboflow/procedures/media.h"
+#include "roboflow/run/media.h"
 
 #include <utility>
 
@@ -13,7 +13,7 @@
 #include "roboflow/traceviz/trace_frames.h"
 #include "roboflow/traceviz/video.h"
 
-namespace roboflow::procedures {
+namespace roboflow::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -24,18 +24,11 @@ struct View {
   render::CameraSpec camera;
 };
 
-Eigen::Isometry3d ToIsometry(const control::Pose& pose) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = pose.q.normalized().toRotationMatrix();
-  X.translation() = pose.p;
-  return X;
-}
-
 }  // namespace
 
 class TraceMedia::Impl {
  public:
-  Impl(SimWorld& sim, fs::path out, MediaOptions options)
+  Impl(procedures::SimWorld& sim, fs::path out, MediaOptions options)
       : sim_(sim), out_(std::move(out)), options_(std::move(options)), snapshot_(*sim_.model()) {
     for (const world::CameraEntry& camera : sim_.world().index.cameras) {
       views_.push_back({camera.name, render::NamedCamera{camera.name}});
@@ -43,7 +36,7 @@ class TraceMedia::Impl {
     if (views_.empty()) {
       // A scenario without observer cameras still gets an overview from the
       // robot's front right, looking at what is in front of it.
-      const control::Pose X_WB = sim_.BasePose();
+      const control::Pose X_WB = sim_.robot().BasePose();
       const Eigen::Vector3d eye = X_WB * Eigen::Vector3d(2.0, -1.6, 1.9);
       const Eigen::Vector3d target = X_WB * Eigen::Vector3d(0.7, 0.0, 0.75);
       views_.push_back({"overview", render::LookAtCamera{eye, target, 45.0}});
@@ -73,10 +66,10 @@ class TraceMedia::Impl {
   // with its boxes, when the transition perceived; else the head camera now
   // (drawn like perception's frames, but by this renderer).
   render::RgbImage HeadImage(const mjData& state, const tv::FrameCaption& caption, bool perceived) {
-    const std::optional<PerceptionResult>& seen = sim_.last_perception();
+    const std::optional<procedures::PerceptionResult>& seen = sim_.robot().last_perception();
     if (perceived && seen) {
-      const Eigen::Isometry3d X_WB = ToIsometry(seen->X_WB);
-      const std::vector<std::string>& labels = sim_.last_perception_labels();
+      const Eigen::Isometry3d X_WB = control::ToIsometry(seen->X_WB);
+      const std::vector<std::string>& labels = sim_.robot().last_perception_labels();
       std::vector<tv::OverlayBox> boxes;
       for (size_t i = 0; i < seen->perception.objects.size(); ++i) {
         const perception::PerceivedObject& o = seen->perception.objects[i];
@@ -117,8 +110,8 @@ class TraceMedia::Impl {
       sheet_.Add(image, caption);
       files.push_back(name);
     }
-    const bool perceived = sim_.perception_count() != perceptions_seen_;
-    perceptions_seen_ = sim_.perception_count();
+    const bool perceived = sim_.robot().perception_count() != perceptions_seen_;
+    perceptions_seen_ = sim_.robot().perception_count();
     tv::FrameCaption caption = caption_for("head");
     // A perceived frame shows the world when the procedure began.
     if (perceived && record != nullptr && record->sim_start) caption.sim_time = *record->sim_start;
@@ -136,7 +129,7 @@ class TraceMedia::Impl {
     options.sample_period_s = options_.video_interval;
     video_ = std::make_unique<tv::TraceVideoWriter>(out_ / "video", options);
     VideoFrame();
-    sim_.SetFrameHook(options_.video_interval, [this] { VideoFrame(); });
+    sim_.robot().SetFrameHook(options_.video_interval, [this] { VideoFrame(); });
   }
 
   void VideoFrame() {
@@ -154,7 +147,7 @@ class TraceMedia::Impl {
   }
 
   void Finish() {
-    sim_.SetFrameHook(0.0, {});
+    sim_.robot().SetFrameHook(0.0, {});
     if (video_) {
       VideoFrame();
       summary_ = video_->Close();
@@ -163,7 +156,7 @@ class TraceMedia::Impl {
     if (options_.images && sheet_.frames_added() > 0) sheet_.WritePng(out_ / "images" / "contact_sheet.png");
   }
 
-  SimWorld& sim_;
+  procedures::SimWorld& sim_;
   fs::path out_;
   MediaOptions options_;
   std::vector<View> views_;
@@ -176,10 +169,10 @@ class TraceMedia::Impl {
   std::optional<tv::VideoSummary> summary_;
 };
 
-TraceMedia::TraceMedia(SimWorld& sim, std::filesystem::path out, MediaOptions options)
+TraceMedia::TraceMedia(procedures::SimWorld& sim, std::filesystem::path out, MediaOptions options)
     : impl_(std::make_unique<Impl>(sim, std::move(out), std::move(options))) {}
 TraceMedia::~TraceMedia() {
-  if (impl_) impl_->sim_.SetFrameHook(0.0, {});
+  if (impl_) impl_->sim_.robot().SetFrameHook(0.0, {});
 }
 
 void TraceMedia::Start() {
@@ -195,4 +188,4 @@ std::optional<std::string> TraceMedia::video_file() const {
   return impl_->summary_->path.filename().string();
 }
 
-}  // namespace roboflow::procedures
+}  // namespace roboflow::run
