@@ -5,6 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <numbers>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <Eigen/Geometry>
@@ -21,6 +26,28 @@ struct Box {
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
   double min_z = 0.0;  // lowest corner
   double max_z = 0.0;  // highest corner
+
+  // Angle between the object's own +z and the world's +z, in degrees.
+  double TiltDeg() const { return std::acos(std::clamp(R_W(2, 2), -1.0, 1.0)) * 180.0 / std::numbers::pi; }
+
+  // Whether the vertical line through q_W passes through the box: "over" it
+  // in the world, whichever way the box is turned.
+  bool UnderVerticalThrough(const Eigen::Vector3d& q_W) const {
+    const Eigen::Vector3d origin = Local(q_W);
+    const Eigen::Vector3d up = R_W.transpose() * Eigen::Vector3d::UnitZ();
+    double t_low = -std::numeric_limits<double>::infinity(), t_high = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(up[i]) < 1e-12) {
+        if (std::abs(origin[i]) > half[i]) return false;
+        continue;
+      }
+      double t0 = (-half[i] - origin[i]) / up[i], t1 = (half[i] - origin[i]) / up[i];
+      if (t0 > t1) std::swap(t0, t1);
+      t_low = std::max(t_low, t0);
+      t_high = std::min(t_high, t1);
+    }
+    return t_low <= t_high;
+  }
 
   // The point in the box's own frame.
   Eigen::Vector3d Local(const Eigen::Vector3d& q_W) const { return R_W.transpose() * (q_W - p_W); }
@@ -139,15 +166,27 @@ GoalCheckResult RestingOn(const world::ComposedWorld& world, const mjData* data,
   if (world::IsOffStage(world, data, object_name))
     return Fail(check, fmt::format("{} is off stage", object_name));
   if (world.index.FindObject(support) != nullptr) {
+    // Everything in the world frame: over the support means straight above
+    // some part of it, on it means its bottom between the support's lowest
+    // and highest points (nested cups sink into the one below), and its
+    // centre higher than the support's (tipped objects side by side are
+    // level) or, in an upright container, higher than the container's floor.
     const std::optional<Box> below = ObjectBox(world, data, support);
-    const Eigen::Vector3d local = below->Local(object->p_W);
-    const bool over = std::abs(local.x()) <= below->half.x() && std::abs(local.y()) <= below->half.y();
+    if (world::IsOffStage(world, data, support)) return Fail(check, fmt::format("{} is off stage", support));
+    const world::ObjectEntry* support_entry = world.index.FindObject(support);
+    const bool over = below->UnderVerticalThrough(object->p_W);
     const bool height = object->min_z >= below->min_z - 1e-3 && object->min_z <= below->max_z + kRestingGap;
-    return {
-        check, over && height,
-        fmt::format(
-            "{}'s centre is at {} in {}'s frame (half size {}); its bottom at z {:.3f}, {}'s top at {:.3f}",
-            object_name, Vec(local), support, Vec(below->half), object->min_z, support, below->max_z)};
+    const bool in_upright_container =
+        support_entry->geometry.container && below->TiltDeg() <= kUprightTiltDeg;
+    const double above_z = in_upright_container ? below->min_z + support_entry->geometry.inner_floor
+                                                : below->p_W.z() + kAboveMargin;
+    const bool above = object->p_W.z() >= above_z;
+    return {check, over && height && above,
+            fmt::format("{}'s centre is at {}, {} {} (centre {}){}; its bottom at z {:.3f}, {} spans z "
+                        "{:.3f} to {:.3f}",
+                        object_name, Vec(object->p_W), over ? "straight above" : "not above", support,
+                        Vec(below->p_W), above ? "" : fmt::format(", but not higher than z {:.3f}", above_z),
+                        object->min_z, support, below->min_z, below->max_z)};
   }
   if (std::optional<SurfaceNow> surface = Surface(world, data, support)) {
     // In a container standing on the surface is not on the surface.
@@ -170,6 +209,140 @@ GoalCheckResult RestingOn(const world::ComposedWorld& world, const mjData* data,
                     surface->half.x(), surface->half.y())};
   }
   return Fail(check, fmt::format("no surface or object '{}' in the world", support));
+}
+
+// The height of the floor (the ground plane of every composed world).
+constexpr double kFloorZ = 0.0;
+
+bool OnFloor(const Box& box) { return box.min_z <= kFloorZ + kRestingGap; }
+
+GoalCheckResult NotPresent(const world::ComposedWorld& world, const mjData* data,
+                           const scenario::NotPresentCheck& spec) {
+  const std::string check = fmt::format("not_present [{}, {}]", spec.object, spec.surface);
+  GoalCheckResult on = RestingOn(world, data, spec.object, spec.surface, "");
+  if (on.pass) return {check, false, on.reason};
+  // Knocked off is not cleared away: an object that ended on the floor does
+  // not count as gone unless the goal says so.
+  const std::optional<Box> object = ObjectBox(world, data, spec.object);
+  if (!spec.allow_floor && object && !world::IsOffStage(world, data, spec.object) && OnFloor(*object)) {
+    return {check, false,
+            fmt::format("{} is on the floor (its bottom at z {:.3f}); allow_floor: true would accept that",
+                        spec.object, object->min_z)};
+  }
+  return {check, true, "not on it: " + on.reason};
+}
+
+std::optional<Box> OnStageBox(const world::ComposedWorld& world, const mjData* data, const std::string& name,
+                              std::string* why) {
+  std::optional<Box> box = ObjectBox(world, data, name);
+  if (!box) {
+    *why = fmt::format("no object '{}' in the world", name);
+  } else if (world::IsOffStage(world, data, name)) {
+    *why = fmt::format("{} is off stage", name);
+    box.reset();
+  }
+  return box;
+}
+
+GoalCheckResult Upright(const world::ComposedWorld& world, const mjData* data, const std::string& name) {
+  const std::string check = fmt::format("upright {}", name);
+  std::string why;
+  const std::optional<Box> box = OnStageBox(world, data, name, &why);
+  if (!box) return Fail(check, why);
+  const double tilt = box->TiltDeg();
+  return {
+      check, tilt <= kUprightTiltDeg,
+      fmt::format("{} is tilted {:.1f} degrees from upright (at most {:.0f})", name, tilt, kUprightTiltDeg)};
+}
+
+GoalCheckResult OnFloorCheck(const world::ComposedWorld& world, const mjData* data, const std::string& name) {
+  const std::string check = fmt::format("on_floor {}", name);
+  std::string why;
+  const std::optional<Box> box = OnStageBox(world, data, name, &why);
+  if (!box) return Fail(check, why);
+  return {check, OnFloor(*box),
+          fmt::format("{}'s bottom is at z {:.3f}, the floor at {:.3f}", name, box->min_z, kFloorZ)};
+}
+
+// Held: touching both fingers of one gripper and nothing but the robot (no
+// furniture, floor or other object carries any of its weight).
+GoalCheckResult Held(const world::ComposedWorld& world, const mjData* data, const std::string& name) {
+  const std::string check = fmt::format("held {}", name);
+  std::string why;
+  if (!OnStageBox(world, data, name, &why)) return Fail(check, why);
+  const mjModel* m = world.model.get();
+  const int object_body = world.index.FindObject(name)->body_id;
+  struct Gripper {
+    std::string_view arm;
+    std::array<int, 2> fingers;
+    std::array<bool, 2> touched{false, false};
+  };
+  std::array<Gripper, 2> grippers{{{"right",
+                                    {mj_name2id(m, mjOBJ_BODY, "r_gripper_l_finger_link"),
+                                     mj_name2id(m, mjOBJ_BODY, "r_gripper_r_finger_link")}},
+                                   {"left",
+                                    {mj_name2id(m, mjOBJ_BODY, "l_gripper_l_finger_link"),
+                                     mj_name2id(m, mjOBJ_BODY, "l_gripper_r_finger_link")}}}};
+  if (grippers[0].fingers[0] < 0 || world.robot_body_count == 0)
+    return Fail(check, "the world has no robot grippers");
+  auto is_robot = [&](int body) { return body >= 1 && body <= world.robot_body_count; };
+  std::string touching;  // the first thing outside the robot it touches
+  for (int i = 0; i < data->ncon; ++i) {
+    const mjContact& contact = data->contact[i];
+    const int b1 = m->geom_bodyid[contact.geom1], b2 = m->geom_bodyid[contact.geom2];
+    if (b1 != object_body && b2 != object_body) continue;
+    const int other = b1 == object_body ? b2 : b1;
+    for (Gripper& gripper : grippers) {
+      for (size_t f = 0; f < 2; ++f) gripper.touched[f] = gripper.touched[f] || other == gripper.fingers[f];
+    }
+    if (!is_robot(other) && touching.empty()) {
+      const int geom = b1 == object_body ? contact.geom2 : contact.geom1;
+      const char* geom_name = mj_id2name(m, mjOBJ_GEOM, geom);
+      const char* body_name = mj_id2name(m, mjOBJ_BODY, other);
+      touching = geom_name != nullptr ? geom_name : (body_name != nullptr ? body_name : "the world");
+    }
+  }
+  for (const Gripper& gripper : grippers) {
+    if (!gripper.touched[0] || !gripper.touched[1]) continue;
+    if (!touching.empty())
+      return Fail(check, fmt::format("{} is between the {} gripper's fingers but also touches {}", name,
+                                     gripper.arm, touching));
+    return {
+        check, true,
+        fmt::format("{} is between the {} gripper's fingers and touches nothing else", name, gripper.arm)};
+  }
+  return Fail(check, fmt::format("{} is not between the fingers of either gripper{}", name,
+                                 touching.empty() ? "" : fmt::format(" (it touches {})", touching)));
+}
+
+// One upright stack, in any order: sorted by height, each object upright
+// and resting on (or nested in) the one below.
+GoalCheckResult Stack(const world::ComposedWorld& world, const mjData* data,
+                      const scenario::StackCheck& spec) {
+  std::string names;
+  for (const std::string& name : spec.objects) names += fmt::format("{}{}", names.empty() ? "" : ", ", name);
+  const std::string check = fmt::format("stack [{}]", names);
+  std::vector<std::pair<double, std::string>> by_height;
+  for (const std::string& name : spec.objects) {
+    std::string why;
+    const std::optional<Box> box = OnStageBox(world, data, name, &why);
+    if (!box) return Fail(check, why);
+    if (box->TiltDeg() > kUprightTiltDeg)
+      return Fail(check, fmt::format("{} is tilted {:.1f} degrees from upright (at most {:.0f})", name,
+                                     box->TiltDeg(), kUprightTiltDeg));
+    by_height.emplace_back(box->p_W.z(), name);
+  }
+  std::sort(by_height.begin(), by_height.end());
+  std::string order;
+  for (size_t i = 1; i < by_height.size(); ++i) {
+    const GoalCheckResult on = RestingOn(world, data, by_height[i].second, by_height[i - 1].second, "");
+    if (!on.pass)
+      return Fail(check, fmt::format("{} does not rest on {}: {}", by_height[i].second,
+                                     by_height[i - 1].second, on.reason));
+  }
+  std::reverse(by_height.begin(), by_height.end());
+  for (const auto& [z, name] : by_height) order += fmt::format("{}{}", order.empty() ? "" : " on ", name);
+  return {check, true, fmt::format("one upright stack: {}", order)};
 }
 
 GoalCheckResult Drawer(const world::ComposedWorld& world, const mjData* data,
@@ -213,10 +386,20 @@ GoalReport EvaluateGoal(const world::ComposedWorld& world, const mjData* data,
                              fmt::format("resting_on [{}, {}]", spec.object, spec.support));
           } else if constexpr (std::is_same_v<T, scenario::DrawerCheck>) {
             return Drawer(world, data, spec);
+          } else if constexpr (std::is_same_v<T, scenario::NotPresentCheck>) {
+            return NotPresent(world, data, spec);
+          } else if constexpr (std::is_same_v<T, scenario::StackCheck>) {
+            return Stack(world, data, spec);
           } else {
-            GoalCheckResult on = RestingOn(world, data, spec.object, spec.surface, "");
-            return {fmt::format("not_present [{}, {}]", spec.object, spec.surface), !on.pass,
-                    on.pass ? on.reason : "not on it: " + on.reason};
+            switch (spec.kind) {
+              case scenario::ObjectStateKind::kHeld:
+                return Held(world, data, spec.object);
+              case scenario::ObjectStateKind::kUpright:
+                return Upright(world, data, spec.object);
+              case scenario::ObjectStateKind::kOnFloor:
+                break;
+            }
+            return OnFloorCheck(world, data, spec.object);
           }
         },
         goal.spec);

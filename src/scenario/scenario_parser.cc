@@ -154,7 +154,7 @@ class ScenarioParser {
   // still go ahead (a check on an absent object simply does not hold).
   const NameEntry* LookUpObject(const std::string& name, const SourceLocation& where, std::string_view role,
                                 bool unknown_is_error);
-  void CheckGoalCheck(const GoalCheck& check, const std::array<SourceLocation, 2>& where);
+  void CheckGoalCheck(const GoalCheck& check, const std::vector<SourceLocation>& where);
   const Object* FindAnyObject(const std::string& name) const;
 
   fs::path file_;
@@ -163,8 +163,8 @@ class ScenarioParser {
   Scenario scenario_;
   std::map<std::string, NameEntry, std::less<>> names_;
   // Locations of the two names of each goal check.
-  std::vector<std::array<SourceLocation, 2>> goal_name_locations_;
-  std::map<int, SourceLocation> marker_ids_;  // id -> where it was first used
+  std::vector<std::vector<SourceLocation>> goal_name_locations_;  // per check, one per name
+  std::map<int, SourceLocation> marker_ids_;                      // id -> where it was first used
 };
 
 std::optional<Scenario> ScenarioParser::Parse(const YAML::Node& root) {
@@ -368,6 +368,11 @@ std::optional<std::array<double, 3>> ScenarioParser::ParseSize(const YAML::Node&
                    fmt::format("size must be positive in every dimension, not {}", FormatNumbers(*size)));
     return std::nullopt;
   }
+  if (std::any_of(size->begin(), size->end(), [](double v) { return v > detail::kMaxLength; })) {
+    context_.Error(node, fmt::format("size must be at most {} m in every dimension, not {}",
+                                     detail::kMaxLength, FormatNumbers(*size)));
+    return std::nullopt;
+  }
   return size;
 }
 
@@ -420,12 +425,12 @@ std::optional<Furniture> ScenarioParser::ParseFurniture(const YAML::Node& node, 
     }
     double height = 0.0;
     if (height_node) {
-      if (auto value = need(detail::ReadPositive(*height_node, context_, "height"))) height = *value;
+      if (auto value = need(detail::ReadLength(*height_node, context_, "height"))) height = *value;
     } else {
       ok = false;
     }
     if (thickness_node) {
-      if (auto value = need(detail::ReadPositive(*thickness_node, context_, "thickness")))
+      if (auto value = need(detail::ReadLength(*thickness_node, context_, "thickness")))
         wall.thickness = *value;
     }
     const double dx = wall.to[0] - wall.from[0];
@@ -502,13 +507,13 @@ std::optional<Object> ScenarioParser::ParseObject(const YAML::Node& node, MapRea
     if (!value) ok = false;
     return value;
   };
-  auto required_positive = [&](std::string_view key) -> double {
+  auto required_length = [&](std::string_view key) -> double {
     std::optional<YAML::Node> value = reader.Required(key);
     if (!value) {
       ok = false;
       return 0.0;
     }
-    return need(detail::ReadPositive(*value, context_, key)).value_or(0.0);
+    return need(detail::ReadLength(*value, context_, key)).value_or(0.0);
   };
   switch (type) {
     case ObjectType::kBlock:
@@ -528,8 +533,8 @@ std::optional<Object> ScenarioParser::ParseObject(const YAML::Node& node, MapRea
     }
     case ObjectType::kCup:
     case ObjectType::kBottle: {
-      const double radius = required_positive("radius");
-      const double height = required_positive("height");
+      const double radius = required_length("radius");
+      const double height = required_length("height");
       if (type == ObjectType::kCup) {
         object.spec = CupSpec{radius, height};
       } else {
@@ -583,7 +588,7 @@ std::optional<Object> ScenarioParser::ParseObject(const YAML::Node& node, MapRea
       } else {
         ok = false;
       }
-      marker.size = required_positive("size");
+      marker.size = required_length("size");
       object.spec = marker;
       object.color = {1.0, 1.0, 1.0};
       break;
@@ -866,8 +871,8 @@ void ScenarioParser::ParseGoal(const YAML::Node& node) {
 std::optional<GoalCheck> ScenarioParser::ParseGoalCheck(const YAML::Node& node) {
   MapReader reader(node, context_, "goal check");
   if (!reader.ok()) return std::nullopt;
-  constexpr std::array<std::string_view, 5> kKinds{"inside", "stacked", "resting_on", "drawer",
-                                                   "not_present"};
+  constexpr std::array<std::string_view, 9> kKinds{
+      "inside", "stacked", "resting_on", "drawer", "not_present", "stack", "held", "upright", "on_floor"};
   std::vector<std::string_view> given;
   for (std::string_view kind : kKinds) {
     if (reader.Has(kind)) given.push_back(kind);
@@ -884,14 +889,16 @@ std::optional<GoalCheck> ScenarioParser::ParseGoalCheck(const YAML::Node& node) 
     const int errors = sink_.error_count();
     reader.Finish();
     if (sink_.error_count() == errors) {
-      context_.Error(node, "a goal check needs one of: inside, stacked, resting_on, drawer, not_present");
+      context_.Error(node,
+                     "a goal check needs one of: inside, stacked, resting_on, drawer, not_present, stack, "
+                     "held, upright, on_floor");
     }
     return std::nullopt;
   }
   const std::string_view kind = given[0];
   GoalCheck check;
   check.location = context_.Where(node);
-  std::array<SourceLocation, 2> where{check.location, check.location};
+  std::vector<SourceLocation> where{check.location, check.location};
   const YAML::Node value = *reader.Optional(kind);
   bool ok = true;
   if (kind == "drawer") {
@@ -921,6 +928,39 @@ std::optional<GoalCheck> ScenarioParser::ParseGoalCheck(const YAML::Node& node) 
       ok = false;
     }
     check.spec = drawer;
+  } else if (kind == "stack") {
+    StackCheck stack;
+    if (!value.IsSequence() || value.size() < 2) {
+      context_.Error(value, "stack must be a list of two or more object names, bottom to top in any order");
+      ok = false;
+    } else {
+      where.clear();
+      for (const YAML::Node& item : value) {
+        std::optional<std::string> name = detail::ReadName(item, context_, "name");
+        where.push_back(context_.Where(item));
+        if (!name) {
+          ok = false;
+        } else if (std::find(stack.objects.begin(), stack.objects.end(), *name) != stack.objects.end()) {
+          context_.Error(item, fmt::format("stack names '{}' twice", *name));
+          ok = false;
+        } else {
+          stack.objects.push_back(*name);
+        }
+      }
+    }
+    check.spec = stack;
+  } else if (kind == "held" || kind == "upright" || kind == "on_floor") {
+    ObjectStateCheck state;
+    state.kind = kind == "held"      ? ObjectStateKind::kHeld
+                 : kind == "upright" ? ObjectStateKind::kUpright
+                                     : ObjectStateKind::kOnFloor;
+    if (std::optional<std::string> name = detail::ReadName(value, context_, std::string(kind))) {
+      state.object = *name;
+    } else {
+      ok = false;
+    }
+    where[0] = context_.Where(value);
+    check.spec = state;
   } else {
     std::array<std::string, 2> names;
     const bool pair_ok = value.IsSequence() && value.size() == 2;
@@ -945,7 +985,17 @@ std::optional<GoalCheck> ScenarioParser::ParseGoalCheck(const YAML::Node& node) 
     if (kind == "inside") check.spec = InsideCheck{names[0], names[1]};
     if (kind == "stacked") check.spec = StackedCheck{names[0], names[1]};
     if (kind == "resting_on") check.spec = RestingOnCheck{names[0], names[1]};
-    if (kind == "not_present") check.spec = NotPresentCheck{names[0], names[1]};
+    if (kind == "not_present") {
+      NotPresentCheck absent{names[0], names[1]};
+      if (auto allow = reader.Optional("allow_floor")) {
+        if (std::optional<bool> flag = yaml::ReadBool(*allow, context_, "allow_floor")) {
+          absent.allow_floor = *flag;
+        } else {
+          ok = false;
+        }
+      }
+      check.spec = absent;
+    }
   }
   reader.Finish();
   if (!ok) return std::nullopt;
@@ -1138,15 +1188,30 @@ const NameEntry* ScenarioParser::LookUpObject(const std::string& name, const Sou
   return &it->second;
 }
 
-void ScenarioParser::CheckGoalCheck(const GoalCheck& check, const std::array<SourceLocation, 2>& where) {
-  auto first_is_object = [&](const std::string& name, std::string_view kind) {
-    const NameEntry* entry = LookUpObject(name, where[0], fmt::format("goal check {}", kind), false);
+void ScenarioParser::CheckGoalCheck(const GoalCheck& check, const std::vector<SourceLocation>& where) {
+  auto is_object = [&](const std::string& name, std::string_view kind, const SourceLocation& at,
+                       std::string_view needs) {
+    const NameEntry* entry = LookUpObject(name, at, fmt::format("goal check {}", kind), false);
     if (entry != nullptr && entry->kind != NameEntry::Kind::kObject) {
       sink_.Error("scenario",
-                  fmt::format("{} needs an object first, but '{}' is {}", kind, name, Article(entry->type)),
-                  where[0]);
+                  fmt::format("{} needs {}, but '{}' is {}", kind, needs, name, Article(entry->type)), at);
     }
   };
+  auto first_is_object = [&](const std::string& name, std::string_view kind) {
+    is_object(name, kind, where[0], "an object first");
+  };
+  if (const auto* stack = std::get_if<StackCheck>(&check.spec)) {
+    for (size_t i = 0; i < stack->objects.size(); ++i)
+      is_object(stack->objects[i], "stack", where[i], "objects");
+    return;
+  }
+  if (const auto* state = std::get_if<ObjectStateCheck>(&check.spec)) {
+    const std::string_view kind = state->kind == ObjectStateKind::kHeld      ? "held"
+                                  : state->kind == ObjectStateKind::kUpright ? "upright"
+                                                                             : "on_floor";
+    is_object(state->object, kind, where[0], "an object");
+    return;
+  }
   auto second_entry = [&](const std::string& name, std::string_view kind) {
     return LookUpObject(name, where[1], fmt::format("goal check {}", kind), false);
   };

@@ -114,7 +114,16 @@ Json GoalJson(const GoalCheck& check) {
         } else if constexpr (std::is_same_v<T, RestingOnCheck>) {
           return Json{{"resting_on", {spec.object, spec.support}}};
         } else if constexpr (std::is_same_v<T, NotPresentCheck>) {
-          return Json{{"not_present", {spec.object, spec.surface}}};
+          Json json{{"not_present", {spec.object, spec.surface}}};
+          if (spec.allow_floor) json["allow_floor"] = true;
+          return json;
+        } else if constexpr (std::is_same_v<T, StackCheck>) {
+          return Json{{"stack", spec.objects}};
+        } else if constexpr (std::is_same_v<T, ObjectStateCheck>) {
+          const char* key = spec.kind == ObjectStateKind::kHeld      ? "held"
+                            : spec.kind == ObjectStateKind::kUpright ? "upright"
+                                                                     : "on_floor";
+          return Json{{key, spec.object}};
         } else {
           return Json{{"drawer", spec.furniture + "." + spec.part},
                       {"state", spec.state == DrawerState::kOpen ? "open" : "closed"}};

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+
 #include "roboflow/core/mujoco.h"
 #include "roboflow/procedures/goal.h"
 #include "roboflow/scenario/scenario.h"
@@ -122,6 +124,193 @@ TEST_F(GoalTest, NoGoalIsNoVerdict) {
   const GoalReport report = EvaluateGoal(*world_, data_.get(), scenario_);
   EXPECT_FALSE(report.has_goal);
   EXPECT_TRUE(report.checks.empty());
+}
+
+// Cups and blocks for the checks of issue "checks that pass for the wrong
+// world": tipped cups, stacks in any order, objects on the floor, holding.
+constexpr const char* kCupScenario = R"(roboflow_scenario: 1
+name: cup_goals
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
+  objects:
+    - {type: cup, name: c1, surface: table_1, at: [-0.1, -0.3], radius: 0.04, height: 0.10, color: white}
+    - {type: cup, name: c2, surface: table_1, at: [-0.1, 0.0], radius: 0.04, height: 0.10, color: orange}
+    - {type: cup, name: c3, surface: table_1, at: [-0.1, 0.3], radius: 0.04, height: 0.10, color: red}
+    - {type: block, name: b1, surface: table_1, at: [0.15, 0.4], size: [0.05, 0.05, 0.05], color: blue}
+    - {type: block, name: b2, surface: table_1, at: [0.15, -0.4], size: [0.05, 0.05, 0.05], color: green}
+goal:
+  - {stacked: [c2, c3]}
+  - {stacked: [c3, c2]}
+  - {stack: [c1, c2, c3]}
+  - {upright: c2}
+  - {not_present: [b1, table_1]}
+  - {not_present: [b1, table_1], allow_floor: true}
+  - {on_floor: b1}
+  - {held: b1}
+)";
+
+class CupGoalTest : public ::testing::Test {
+ protected:
+  void Compose(bool include_robot) {
+    scenario::ScenarioLoadResult loaded = scenario::ParseScenario(kCupScenario, "cup_goals.scenario.yaml");
+    ASSERT_TRUE(loaded.scenario) << loaded.diagnostics.FormatAll();
+    scenario_ = std::move(*loaded.scenario);
+    world::ComposeOptions options;
+    options.include_robot = include_robot;
+    world::ComposeResult composed = world::ComposeWorld(scenario_, options);
+    ASSERT_TRUE(composed.world) << composed.diagnostics.FormatAll();
+    world_ = std::move(composed.world);
+    data_ = core::MakeData(world_->model.get());
+    world::ResetToInitialState(*world_, data_.get());
+    mj_forward(world_->model.get(), data_.get());
+  }
+  void SetUp() override { Compose(false); }
+
+  // Puts an object's bounding-box centre at p_W, turned by `tilt_rad` about
+  // the world's x axis (a cup tipped over sideways at pi/2).
+  void Put(const std::string& name, const Eigen::Vector3d& p_W, double tilt_rad = 0.0) {
+    const world::ObjectEntry* entry = world_->index.FindObject(name);
+    ASSERT_NE(entry, nullptr);
+    double* q = data_->qpos + entry->qpos_adr;
+    q[0] = p_W.x(), q[1] = p_W.y(), q[2] = p_W.z();
+    q[3] = std::cos(tilt_rad / 2), q[4] = std::sin(tilt_rad / 2), q[5] = 0, q[6] = 0;
+    mj_forward(world_->model.get(), data_.get());
+  }
+  Eigen::Vector3d Start(const std::string& name) {
+    const world::ObjectEntry* entry = world_->index.FindObject(name);
+    return {entry->p_W[0], entry->p_W[1], entry->p_W[2]};
+  }
+  const GoalCheckResult& Check(size_t i) {
+    last_ = EvaluateGoal(*world_, data_.get(), scenario_);
+    return last_.checks.at(i);
+  }
+
+  scenario::Scenario scenario_;
+  std::optional<world::ComposedWorld> world_;
+  core::DataPtr data_;
+  GoalReport last_;
+};
+
+constexpr double kHalfPi = 1.5707963267948966;
+constexpr double kTableTop = 0.74;
+constexpr double kCupRadius = 0.04;
+
+TEST_F(CupGoalTest, TippedCupsSideBySideAreNotStackedEitherWay) {
+  // Both lying on the table, touching: before the fix both orders passed.
+  const Eigen::Vector3d lying(0.65, 0.0, kTableTop + kCupRadius);
+  Put("c3", lying, kHalfPi);
+  Put("c2", lying + Eigen::Vector3d(2 * kCupRadius, 0.0, 0.0), kHalfPi);
+  EXPECT_FALSE(Check(0).pass) << Check(0).reason;
+  EXPECT_FALSE(Check(1).pass) << Check(1).reason;
+  // Nested while lying (c2 pushed 2 cm into c3 along their axis): still not
+  // stacked, their centres are level.
+  Put("c2", lying + Eigen::Vector3d(0.0, -0.02, 0.0), kHalfPi);
+  EXPECT_FALSE(Check(0).pass) << Check(0).reason;
+  EXPECT_FALSE(Check(1).pass) << Check(1).reason;
+  EXPECT_THAT(Check(0).reason, HasSubstr("but not higher than z"));
+  EXPECT_FALSE(Check(3).pass);
+  EXPECT_EQ(Check(3).reason, "c2 is tilted 90.0 degrees from upright (at most 15)");
+}
+
+TEST_F(CupGoalTest, NestedUprightCupsAreOneStackInAnyOrder) {
+  const Eigen::Vector3d c3 = Start("c3");
+  // c2 nested in c3 (1.5 cm higher), c1 nested in c2.
+  Put("c2", c3 + Eigen::Vector3d(0.002, 0.0, 0.015));
+  Put("c1", c3 + Eigen::Vector3d(0.0, 0.002, 0.030));
+  EXPECT_TRUE(Check(0).pass) << Check(0).reason;   // stacked [c2, c3]
+  EXPECT_FALSE(Check(1).pass) << Check(1).reason;  // stacked [c3, c2]: c3 is below
+  EXPECT_TRUE(Check(2).pass) << Check(2).reason;
+  EXPECT_EQ(Check(2).reason, "one upright stack: c1 on c2 on c3");
+  EXPECT_TRUE(Check(3).pass);
+  // The top cup tipped by 20 degrees in its place: no longer an upright stack.
+  Put("c1", c3 + Eigen::Vector3d(0.0, 0.002, 0.030), 20.0 * kHalfPi / 90.0);
+  EXPECT_FALSE(Check(2).pass);
+  EXPECT_EQ(Check(2).reason, "c1 is tilted 20.0 degrees from upright (at most 15)");
+  // Upright again, but c1 taken off and set beside the other two.
+  Put("c1", c3 + Eigen::Vector3d(0.0, -0.1, 0.0));
+  EXPECT_FALSE(Check(2).pass);
+  EXPECT_THAT(Check(2).reason, HasSubstr("does not rest on c1"));
+}
+
+TEST_F(CupGoalTest, UprightHasASharpEdge) {
+  const Eigen::Vector3d c2 = Start("c2");
+  Put("c2", c2, 14.9 * kHalfPi / 90.0);
+  EXPECT_TRUE(Check(3).pass) << Check(3).reason;
+  Put("c2", c2, 15.1 * kHalfPi / 90.0);
+  EXPECT_FALSE(Check(3).pass) << Check(3).reason;
+}
+
+TEST_F(CupGoalTest, AnObjectOnTheFloorIsNotClearedAway) {
+  // On the table: present, not on the floor.
+  EXPECT_FALSE(Check(4).pass);
+  EXPECT_FALSE(Check(6).pass);
+  EXPECT_EQ(Check(6).reason, "b1's bottom is at z 0.740, the floor at 0.000");
+  // Knocked onto the floor beside the table.
+  Put("b1", Eigen::Vector3d(0.75, 0.9, 0.025));
+  EXPECT_FALSE(Check(4).pass);
+  EXPECT_EQ(Check(4).reason,
+            "b1 is on the floor (its bottom at z 0.000); allow_floor: true would accept that");
+  EXPECT_TRUE(Check(5).pass) << Check(5).reason;
+  EXPECT_TRUE(Check(6).pass) << Check(6).reason;
+  // Lifted 3 cm off the floor (in a hand, say): gone from the table and not on the floor.
+  Put("b1", Eigen::Vector3d(0.75, 0.9, 0.055));
+  EXPECT_TRUE(Check(4).pass) << Check(4).reason;
+  EXPECT_FALSE(Check(6).pass);
+}
+
+TEST_F(CupGoalTest, HeldNeedsARobot) {
+  EXPECT_FALSE(Check(7).pass);
+  EXPECT_EQ(Check(7).reason, "the world has no robot grippers");
+}
+
+TEST_F(CupGoalTest, HeldMeansBetweenOneGrippersFingersAndTouchingNothingElse) {
+  Compose(true);
+  const mjModel* m = world_->model.get();
+  // Close the right gripper to 4.8 cm and put the 5 cm block between its
+  // pads, turned with the gripper: both pads press 1 mm into it.
+  for (const char* joint : {"r_gripper_l_finger_joint", "r_gripper_r_finger_joint"}) {
+    const int id = mj_name2id(m, mjOBJ_JOINT, joint);
+    ASSERT_GE(id, 0);
+    data_->qpos[m->jnt_qposadr[id]] = 0.024;
+  }
+  mj_forward(m, data_.get());
+  const int left_pad = mj_name2id(m, mjOBJ_SITE, "r_gripper_l_pad");
+  const int right_pad = mj_name2id(m, mjOBJ_SITE, "r_gripper_r_pad");
+  ASSERT_GE(left_pad, 0);
+  ASSERT_GE(right_pad, 0);
+  const Eigen::Map<const Eigen::Vector3d> p_left(data_->site_xpos + 3 * left_pad);
+  const Eigen::Map<const Eigen::Vector3d> p_right(data_->site_xpos + 3 * right_pad);
+  const Eigen::Vector3d between = 0.5 * (p_left + p_right);
+  const world::ObjectEntry* b1 = world_->index.FindObject("b1");
+  double* q = data_->qpos + b1->qpos_adr;
+  q[0] = between.x(), q[1] = between.y(), q[2] = between.z();
+  mju_mat2Quat(q + 3, data_->site_xmat + 9 * left_pad);
+  mj_forward(m, data_.get());
+  EXPECT_TRUE(Check(7).pass) << Check(7).reason;
+  EXPECT_EQ(Check(7).reason, "b1 is between the right gripper's fingers and touches nothing else");
+  // Another block pressed against it from below: it carries some weight.
+  const world::ObjectEntry* b2 = world_->index.FindObject("b2");
+  double* q2 = data_->qpos + b2->qpos_adr;
+  const Eigen::Vector3d below = between - Eigen::Vector3d(0, 0, 0.08);
+  q2[0] = below.x(), q2[1] = below.y(), q2[2] = below.z();
+  q2[3] = 1, q2[4] = 0, q2[5] = 0, q2[6] = 0;
+  mj_forward(m, data_.get());
+  // Only a near miss if b2 touches b1; whatever the hand's turn, b2 is
+  // lifted until it does.
+  for (int lift = 0; lift < 60 && Check(7).pass; ++lift) {
+    q2[2] += 0.001;
+    mj_forward(m, data_.get());
+  }
+  EXPECT_FALSE(Check(7).pass);
+  EXPECT_EQ(Check(7).reason, "b1 is between the right gripper's fingers but also touches b2");
+  // Fingers opened wide: not held.
+  q2[0] += 1.0;
+  for (const char* joint : {"r_gripper_l_finger_joint", "r_gripper_r_finger_joint"})
+    data_->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, joint)]] = 0.045;
+  mj_forward(m, data_.get());
+  EXPECT_FALSE(Check(7).pass);
+  EXPECT_EQ(Check(7).reason, "b1 is not between the fingers of either gripper");
 }
 
 }  // namespace

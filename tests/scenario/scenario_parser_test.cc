@@ -273,7 +273,26 @@ TEST(InvalidScenarioTest, GoalReferences) {
   EXPECT_EQ(
       Diagnose(WithBase("goal:\n  - {insde: [b1, cab]}\n")),
       "bad.scenario.yaml:10:6: error[scenario]: unknown key 'insde' in goal check (expected one of: drawer, "
-      "inside, not_present, resting_on, stacked)\n");
+      "held, inside, not_present, on_floor, resting_on, stack, stacked, upright)\n");
+  // The checks of one object's state and of a whole stack.
+  EXPECT_EQ(Diagnose(WithBase("goal:\n  - {held: table_1}\n")),
+            "bad.scenario.yaml:10:12: error[scenario]: held needs an object, but 'table_1' is a table\n");
+  EXPECT_EQ(Diagnose(WithBase("goal:\n  - {upright: [b1]}\n")),
+            "bad.scenario.yaml:10:15: error[scenario]: upright must be a string, not a sequence\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("goal:\n  - {stack: [b1]}\n")),
+      "bad.scenario.yaml:10:13: error[scenario]: stack must be a list of two or more object names, bottom "
+      "to top in any order\n");
+  EXPECT_EQ(Diagnose(WithBase("goal:\n  - {stack: [b1, table_1]}\n")),
+            "bad.scenario.yaml:10:18: error[scenario]: stack needs objects, but 'table_1' is a table\n");
+  EXPECT_EQ(Diagnose(WithBase("goal:\n  - {stack: [b1, b1]}\n")),
+            "bad.scenario.yaml:10:18: error[scenario]: stack names 'b1' twice\n");
+  EXPECT_EQ(Diagnose(WithBase("goal:\n  - {not_present: [b1, table_1], allow_floor: maybe}\n")),
+            "bad.scenario.yaml:10:47: error[scenario]: allow_floor must be true or false, not 'maybe'\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("goal:\n  - {inside: [b1, cab], allow_floor: true}\n")),
+      "bad.scenario.yaml:10:25: error[scenario]: unknown key 'allow_floor' in goal check (expected one of: "
+      "inside)\n");
   EXPECT_EQ(
       Diagnose(WithBase("expect: {goal: pass}\n")),
       "bad.scenario.yaml:9:9: error[scenario]: expect.goal is set but the scenario has no goal checks\n");

@@ -41,6 +41,11 @@ constexpr std::string_view kExtras =
     "goal:\n"
     "  - {resting_on: [b1, yes_table]}\n"
     "  - {drawer: cab.drawer_2, state: open}\n"
+    "  - {not_present: [b1, yes_table], allow_floor: true}\n"
+    "  - {stack: [b1, sponge]}\n"
+    "  - {held: b1}\n"
+    "  - {upright: sponge}\n"
+    "  - {on_floor: b1}\n"
     "expect: {goal: fail}\n"
     "limits: {sim_time: 12.5}\n";
 

@@ -17,6 +17,11 @@ namespace roboflow::procedures {
 
 // How far an object may be from touching its support and still rest on it.
 inline constexpr double kRestingGap = 0.02;  // m
+// An object whose own +z axis is within this angle of the world's +z is upright.
+inline constexpr double kUprightTiltDeg = 15.0;
+// On top of its support: the top's centre is at least this much higher than
+// the support's (two tipped cups side by side have their centres level).
+inline constexpr double kAboveMargin = 0.005;  // m
 // A drawer open by more than this is open (scenarios.md: 2 cm).
 inline constexpr double kDrawerOpenThreshold = 0.02;  // m
 

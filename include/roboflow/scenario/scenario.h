@@ -228,12 +228,22 @@ struct DrawerCheck {  // open or closed, threshold 2 cm
   std::string part;
   DrawerState state = DrawerState::kClosed;
 };
-struct NotPresentCheck {  // no longer on that surface
+struct NotPresentCheck {  // no longer on that surface (and not on the floor unless allowed)
   std::string object;
   std::string surface;
+  bool allow_floor = false;
+};
+struct StackCheck {  // these objects form one upright stack, in any order
+  std::vector<std::string> objects;
+};
+enum class ObjectStateKind { kHeld, kUpright, kOnFloor };
+struct ObjectStateCheck {  // held: / upright: / on_floor: OBJECT
+  ObjectStateKind kind = ObjectStateKind::kUpright;
+  std::string object;
 };
 
-using GoalSpec = std::variant<InsideCheck, StackedCheck, RestingOnCheck, DrawerCheck, NotPresentCheck>;
+using GoalSpec = std::variant<InsideCheck, StackedCheck, RestingOnCheck, DrawerCheck, NotPresentCheck,
+                              StackCheck, ObjectStateCheck>;
 
 struct GoalCheck {
   GoalSpec spec;
