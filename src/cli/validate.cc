@@ -25,6 +25,8 @@
 #include "roboflow/lang/parser.h"
 #include "roboflow/scenario/demo.h"
 #include "roboflow/scenario/scenario.h"
+#include "roboflow/world/compose.h"
+#include "roboflow/world/layout_check.h"
 #include "roboflow/yaml/reader.h"
 
 namespace roboflow::cli {
@@ -42,8 +44,19 @@ void ValidateProgram(const fs::path& file, std::string_view text, core::Diagnost
   sink.Append(lang::ParseProgram(text, file, options).diagnostics);
 }
 
+// A scenario is also composed into its world, without stepping it, so that
+// everything `run` and `scene` refuse before the first step is refused here
+// (meshes that do not load, sizes MuJoCo cannot take, objects that overlap
+// or do not fit), plus what only some seeds would break: a randomized object
+// whose footprint can leave its surface.
 void ValidateScenario(const fs::path& file, std::string_view text, core::DiagnosticSink& sink) {
-  sink.Append(scenario::ParseScenario(text, file).diagnostics);
+  scenario::ScenarioLoadResult loaded = scenario::ParseScenario(text, file);
+  sink.Append(loaded.diagnostics);
+  if (!loaded.scenario) return;
+  world::ComposeResult composed = world::ComposeWorld(*loaded.scenario);
+  sink.Append(composed.diagnostics);
+  if (!composed.world) return;
+  sink.Append(world::CheckRandomizedExtents(*loaded.scenario, *composed.world));
 }
 
 // The demonstration and the scenario it names (names it uses are checked

@@ -83,6 +83,16 @@ std::optional<double> ReadPositive(const YAML::Node& node, const yaml::Context& 
   return value;
 }
 
+std::optional<double> ReadLength(const YAML::Node& node, const yaml::Context& context,
+                                 std::string_view what) {
+  std::optional<double> value = ReadPositive(node, context, what);
+  if (value && *value > kMaxLength) {
+    context.Error(node, fmt::format("{} must be at most {} m, not {}", what, kMaxLength, *value));
+    return std::nullopt;
+  }
+  return value;
+}
+
 std::optional<double> ReadInRange(const YAML::Node& node, const yaml::Context& context, std::string_view what,
                                   double low, double high, std::string_view unit) {
   std::optional<double> value = yaml::ReadDouble(node, context, what);

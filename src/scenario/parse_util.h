@@ -30,6 +30,14 @@ std::optional<std::string> ReadName(const YAML::Node& node, const yaml::Context&
 // A number > 0.
 std::optional<double> ReadPositive(const YAML::Node& node, const yaml::Context& context,
                                    std::string_view what);
+
+// The largest length a scenario may give (a size, radius, height or
+// thickness), m: far beyond any room, and small enough that everything
+// derived from it (positions, volumes, masses) stays finite.
+inline constexpr double kMaxLength = 50.0;
+
+// A length: positive and at most kMaxLength.
+std::optional<double> ReadLength(const YAML::Node& node, const yaml::Context& context, std::string_view what);
 // A number in [low, high]; `unit` is appended to the range in the message.
 std::optional<double> ReadInRange(const YAML::Node& node, const yaml::Context& context, std::string_view what,
                                   double low, double high, std::string_view unit);

@@ -149,6 +149,58 @@ TEST(ValidateCommandTest, ScenariosDemonstrationsAndSuites) {
                 "validate: 0 of 2 files valid (7 errors, 0 warnings)\n");
 }
 
+// A scenario is composed into its world as `run` would before its first
+// step: what the composer refuses, validate refuses, located in the file.
+TEST(ValidateCommandTest, ScenariosAreComposedIntoTheirWorld) {
+  const fs::path folder = Scratch();
+  const std::string head =
+      "roboflow_scenario: 1\nname: s\nworld:\n  furniture:\n"
+      "    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}\n  objects:\n";
+  std::ofstream(folder / "empty.ply").flush();
+  std::ofstream(folder / "missing_mesh.scenario.yaml")
+      << head << "    - {type: mesh, name: m1, file: gone.ply, surface: table_1, at: [0, 0]}\n";
+  std::ofstream(folder / "empty_mesh.scenario.yaml")
+      << head << "    - {type: mesh, name: m1, file: empty.ply, surface: table_1, at: [0, 0]}\n";
+  std::ofstream(folder / "huge.scenario.yaml")
+      << head << "    - {type: block, name: b1, surface: table_1, at: [0, 0], size: [0.05, 0.05, 1e308]}\n";
+  std::ofstream(folder / "overlap.scenario.yaml")
+      << head << "    - {type: block, name: b1, surface: table_1, at: [0, 0], size: [0.05, 0.05, 0.05]}\n"
+      << "    - {type: block, name: b2, surface: table_1, at: [0.02, 0], size: [0.05, 0.05, 0.05]}\n";
+  // The cup's centre stays on the table for every draw (0.25 + 0.02 < 0.3),
+  // its rim does not.
+  std::ofstream(folder / "edge.scenario.yaml")
+      << head << "    - {type: cup, name: c1, surface: table_1, at: [0.25, 0], radius: 0.04, height: 0.1}\n"
+      << "randomize:\n  c1: {at: [0.02, 0.0]}\n";
+  std::ofstream(folder / "inside.scenario.yaml")
+      << head << "    - {type: cup, name: c1, surface: table_1, at: [0.2, 0], radius: 0.04, height: 0.1}\n"
+      << "randomize:\n  c1: {at: [0.02, 0.0], yaw: 3.14}\n";
+  Outcome run = Roboflow(
+      "validate missing_mesh.scenario.yaml empty_mesh.scenario.yaml huge.scenario.yaml overlap.scenario.yaml "
+      "edge.scenario.yaml inside.scenario.yaml",
+      folder);
+  EXPECT_EQ(run.exit_code, 1);
+  const std::string at = folder.string() + "/";
+  EXPECT_EQ(
+      run.err,
+      "missing_mesh.scenario.yaml:7:36: error[scenario]: mesh file 'gone.ply' not found (looked for " + at +
+          "gone.ply)\n"
+          "empty_mesh.scenario.yaml:7:7: error[world]: mesh object 'm1': cannot read mesh " +
+          at +
+          "empty.ply: Invalid parameters passed to ReadFileFromMemory()\n"
+          "huge.scenario.yaml:7:67: error[scenario]: size must be at most 50 m in every dimension, not "
+          "[0.05, 0.05, 1e+308]\n"
+          "overlap.scenario.yaml:8:7: error[world]: 'b2' overlaps 'b1'\n"
+          "edge.scenario.yaml:9:3: error[world]: randomize can put 'c1' (0.08 x 0.08 m) 0.01 m past the "
+          "edge of 'table_1': at [0.27, 0], turned 0 rad; narrow the range or move it inwards\n"
+          "validate: 1 of 6 files valid (5 errors, 0 warnings)\n");
+  // What validate refused, run refuses before its first step (exit 3).
+  std::ofstream(folder / "p.flow.yaml")
+      << "roboflow: 1\nname: p\nmain: main\ngraphs:\n  main:\n    start: ok\n    nodes:\n      ok: success\n";
+  for (const char* scenario : {"empty_mesh.scenario.yaml", "overlap.scenario.yaml", "huge.scenario.yaml"}) {
+    EXPECT_EQ(Roboflow(std::string("run p.flow.yaml ") + scenario, folder).exit_code, 3) << scenario;
+  }
+}
+
 TEST(ValidateCommandTest, JsonOnStdout) {
   Outcome run = Roboflow("validate --json start_unknown.flow.yaml ../valid/drawer/drawer.flow.yaml");
   EXPECT_EQ(run.exit_code, 1);
