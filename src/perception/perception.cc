@@ -4,6 +4,7 @@
 #include <utility>
 
 #include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
 
 #include "roboflow/render/render_error.h"
 
@@ -33,9 +34,10 @@ Perception Perceiver::Perceive(const render::RgbdFrame& frame, const Eigen::Isom
                                               frame.rgb.width, frame.rgb.height, frame.depth.width,
                                               frame.depth.height));
     }
-    MakeCloud(frame.depth, frame.camera, X_WB, params.max_range, ignore_mask, cloud_);
+    SmoothDepth(frame.depth, params.smoothing, smoothed_);
+    MakeCloud(smoothed_, frame.camera, X_WB, params.max_range, ignore_mask, cloud_);
     const OrganizedCloud& cloud = cloud_;
-    result.markers = DetectMarkers(frame.rgb, &frame.depth, frame.camera, X_WB, params.markers);
+    result.markers = DetectMarkers(frame.rgb, &smoothed_, frame.camera, X_WB, params.markers);
     SurfaceSearch search = FindSupportSurface(cloud, params.surface);
     if (search.chosen < 0) {
       result.status = PerceptionStatus::kNoSupportSurface;
@@ -47,8 +49,21 @@ Perception Perceiver::Perceive(const render::RgbdFrame& frame, const Eigen::Isom
       return result;
     }
     result.surface = std::move(search.planes[static_cast<std::size_t>(search.chosen)]);
+    const render::RgbImage* colour = &frame.rgb;
+    if (params.colour_median != 1) {
+      if (params.colour_median < 1 || params.colour_median % 2 == 0) {
+        throw std::invalid_argument(
+            fmt::format("colour_median must be an odd aperture >= 1, not {}", params.colour_median));
+      }
+      median_.width = frame.rgb.width;
+      median_.height = frame.rgb.height;
+      median_.pixels.resize(frame.rgb.pixels.size());
+      cv::Mat out = median_.AsMat();
+      cv::medianBlur(frame.rgb.AsMat(), out, params.colour_median);
+      colour = &median_;
+    }
     ObjectSegmentation segmentation =
-        SegmentObjects(cloud, frame.rgb, *result.surface, params.objects, &workspace_);
+        SegmentObjects(cloud, *colour, *result.surface, params.objects, &workspace_);
     result.objects = std::move(segmentation.objects);
     result.object_labels = std::move(segmentation.labels);
   } catch (const std::exception& error) {

@@ -1,6 +1,9 @@
 #include "roboflow/perception/point_cloud.h"
 
+#include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -67,6 +70,53 @@ void MakeCloud(const render::DepthImage& depth, const render::CameraView& camera
       cloud.p_B[i] = R_BO * p_O + p_BO;
       cloud.depth[i] = z;
       cloud.valid[i] = (z <= max_range && (ignore == nullptr || ignore[u] == 0)) ? 1 : 0;
+    }
+  }
+}
+
+void SmoothDepth(const render::DepthImage& depth, const DepthSmoothing& params,
+                 render::DepthImage& smoothed) {
+  const int w = depth.width, h = depth.height;
+  if (w < 0 || h < 0 || depth.metres.size() != static_cast<std::size_t>(w) * static_cast<std::size_t>(h)) {
+    throw std::invalid_argument(fmt::format("depth image {}x{} has {} values", w, h, depth.metres.size()));
+  }
+  if (params.radius < 0 || !(params.gate_abs >= 0.0) || !(params.gate_quadratic >= 0.0)) {
+    throw std::invalid_argument(
+        fmt::format("depth smoothing needs radius >= 0 and gates >= 0, not {}, {}, {}", params.radius,
+                    params.gate_abs, params.gate_quadratic));
+  }
+  smoothed.width = w;
+  smoothed.height = h;
+  smoothed.metres.assign(depth.metres.begin(), depth.metres.end());
+  const int r = params.radius;
+  if (r == 0) return;
+  // Half the window's offsets: each stands for itself and its mirror image.
+  std::vector<std::pair<int, int>> half;
+  for (int dv = 0; dv <= r; ++dv) {
+    for (int du = -r; du <= r; ++du) {
+      if (dv > 0 || du > 0) half.emplace_back(du, dv);
+    }
+  }
+  const float gate_abs = static_cast<float>(params.gate_abs);
+  const float gate_quadratic = static_cast<float>(params.gate_quadratic);
+  const float* in = depth.metres.data();
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const float z = in[static_cast<std::size_t>(v) * w + u];
+      if (!(z > 0.0f)) continue;
+      const float gate = gate_abs + gate_quadratic * z * z;
+      float inverse_sum = 1.0f / z;
+      int count = 1;
+      for (const auto& [du, dv] : half) {
+        const int ua = u + du, va = v + dv, ub = u - du, vb = v - dv;
+        if (ua < 0 || ua >= w || ub < 0 || ub >= w || va >= h || vb < 0) continue;
+        const float a = in[static_cast<std::size_t>(va) * w + ua];
+        const float b = in[static_cast<std::size_t>(vb) * w + ub];
+        if (!(a > 0.0f) || !(b > 0.0f) || std::abs(a - z) > gate || std::abs(b - z) > gate) continue;
+        inverse_sum += 1.0f / a + 1.0f / b;
+        count += 2;
+      }
+      smoothed.metres[static_cast<std::size_t>(v) * w + u] = static_cast<float>(count) / inverse_sum;
     }
   }
 }

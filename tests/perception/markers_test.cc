@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "roboflow/perception/perception.h"
+#include "roboflow/perception/sensor_noise.h"
 #include "roboflow/render/offscreen_renderer.h"
 #include "scene.h"
 
@@ -59,12 +61,16 @@ struct MarkerFrame {
   render::RgbdFrame rgbd;
 };
 
-MarkerFrame Shoot(const Scene& scene, const Eigen::Vector3d& p_WTarget) {
+// The head camera frame as the Kinect model reports it (`noise_seed`), or
+// exact with nullopt.
+MarkerFrame Shoot(const Scene& scene, const Eigen::Vector3d& p_WTarget,
+                  std::optional<std::uint64_t> noise_seed = 1) {
   MarkerFrame frame{Load(scene), Eigen::Isometry3d::Identity(), {}};
   frame.X_WB = BasePose(*frame.loaded.model, *frame.loaded.data);
   AimHead(*frame.loaded.model, *frame.loaded.data, p_WTarget);
   render::OffscreenRenderer renderer(*frame.loaded.model);
   frame.rgbd = renderer.Render(*frame.loaded.data, render::NamedCamera{"head_camera"}, {640, 480});
+  if (noise_seed) KinectNoise(*noise_seed).Apply(frame.rgbd);
   return frame;
 }
 
@@ -133,62 +139,91 @@ std::vector<Placement> Placements() {
   return placements;
 }
 
-TEST(MarkerAccuracyTest, PosesFromDepthAreWithinACentimetreAndThreeDegrees) {
+// Mean and max of one error over the placements.
+struct ErrorStats {
   int count = 0;
-  double position_sum = 0, position_max = 0, angle_sum = 0, angle_max = 0;
-  double pnp_position_max = 0, pnp_angle_max = 0, pnp_position_sum = 0, pnp_angle_sum = 0;
+  double sum = 0.0, max = 0.0;
+  void Add(double value) {
+    ++count;
+    sum += value;
+    max = std::max(max, value);
+  }
+  double Mean() const { return count > 0 ? sum / count : 0.0; }
+};
+
+// Each frame as the Kinect model reports it (the bounds: 1 cm and 3 degrees,
+// what a tabletop pipeline with a Kinect v1 at 0.7-1.5 m meets) and exactly
+// as rendered (the method's own error, printed for the docs).
+TEST(MarkerAccuracyTest, PosesFromDepthAreWithinACentimetreAndThreeDegrees) {
+  ErrorStats position, angle, pnp_position, pnp_angle, ideal_position, ideal_angle;
   double nearest = 1e9, farthest = 0;
+  std::uint64_t noise_seed = 2000;
   for (const Placement& placement : Placements()) {
-    const MarkerFrame frame = Shoot(placement.scene, placement.target);
+    const MarkerFrame ideal = Shoot(placement.scene, placement.target, std::nullopt);
+    render::RgbdFrame noisy = ideal.rgbd;
+    KinectNoise(noise_seed++).Apply(noisy);
     const MarkerParams params = SidesOf(placement.scene);
     MarkerParams pnp_only = params;
     pnp_only.use_depth = false;
-    const auto markers =
-        DetectMarkers(frame.rgbd.rgb, &frame.rgbd.depth, frame.rgbd.camera, frame.X_WB, params);
-    const auto pnp = DetectMarkers(frame.rgbd.rgb, nullptr, frame.rgbd.camera, frame.X_WB, pnp_only);
+    // The depth as Perceive hands it to the marker stage: smoothed.
+    render::DepthImage smoothed, exact_smoothed;
+    SmoothDepth(noisy.depth, {}, smoothed);
+    SmoothDepth(ideal.rgbd.depth, {}, exact_smoothed);
+    const auto markers = DetectMarkers(noisy.rgb, &smoothed, noisy.camera, ideal.X_WB, params);
+    const auto pnp = DetectMarkers(noisy.rgb, nullptr, noisy.camera, ideal.X_WB, pnp_only);
+    const auto exact = DetectMarkers(ideal.rgbd.rgb, &exact_smoothed, ideal.rgbd.camera, ideal.X_WB, params);
     ASSERT_EQ(markers.size(), placement.scene.markers.size());
     ASSERT_EQ(pnp.size(), markers.size());
+    ASSERT_EQ(exact.size(), markers.size());
+    auto find = [](const std::vector<PerceivedMarker>& found, int id) {
+      return std::find_if(found.begin(), found.end(), [&](const PerceivedMarker& m) { return m.id == id; });
+    };
     for (const SceneMarker& truth : placement.scene.markers) {
       SCOPED_TRACE(fmt::format("marker {}", truth.id));
-      const auto it = std::find_if(markers.begin(), markers.end(),
-                                   [&](const PerceivedMarker& m) { return m.id == truth.id; });
+      const auto it = find(markers, truth.id);
+      const auto pnp_it = find(pnp, truth.id);
+      const auto exact_it = find(exact, truth.id);
       ASSERT_NE(it, markers.end());
-      const auto pnp_it =
-          std::find_if(pnp.begin(), pnp.end(), [&](const PerceivedMarker& m) { return m.id == truth.id; });
       ASSERT_NE(pnp_it, pnp.end());
+      ASSERT_NE(exact_it, exact.end());
       EXPECT_EQ(it->source, PoseSource::kDepthPlane);
       EXPECT_EQ(pnp_it->source, PoseSource::kPnp);
+      EXPECT_EQ(exact_it->source, PoseSource::kDepthPlane);
       EXPECT_DOUBLE_EQ(it->side, truth.side);
-      const Eigen::Isometry3d X_BM_true = frame.X_WB.inverse() * truth.X_WM;
-      const double position = (it->X_BM.translation() - X_BM_true.translation()).norm();
-      const double angle = AngleDeg(it->X_BM.linear(), X_BM_true.linear());
-      EXPECT_LT(position, kPositionTolerance);
-      EXPECT_LT(angle, kAngleToleranceDeg);
+      const Eigen::Isometry3d X_BM_true = ideal.X_WB.inverse() * truth.X_WM;
+      auto position_error = [&](const PerceivedMarker& m) {
+        return (m.X_BM.translation() - X_BM_true.translation()).norm();
+      };
+      auto angle_error = [&](const PerceivedMarker& m) {
+        return AngleDeg(m.X_BM.linear(), X_BM_true.linear());
+      };
+      EXPECT_LT(position_error(*it), kPositionTolerance);
+      EXPECT_LT(angle_error(*it), kAngleToleranceDeg);
       EXPECT_LT(it->reprojection_error_px, 1.5);
-      position_sum += position;
-      angle_sum += angle;
-      position_max = std::max(position_max, position);
-      angle_max = std::max(angle_max, angle);
-      const double pnp_position = (pnp_it->X_BM.translation() - X_BM_true.translation()).norm();
-      const double pnp_angle = AngleDeg(pnp_it->X_BM.linear(), X_BM_true.linear());
-      pnp_position_sum += pnp_position;
-      pnp_angle_sum += pnp_angle;
-      pnp_position_max = std::max(pnp_position_max, pnp_position);
-      pnp_angle_max = std::max(pnp_angle_max, pnp_angle);
+      position.Add(position_error(*it));
+      angle.Add(angle_error(*it));
+      pnp_position.Add(position_error(*pnp_it));
+      pnp_angle.Add(angle_error(*pnp_it));
+      ideal_position.Add(position_error(*exact_it));
+      ideal_angle.Add(angle_error(*exact_it));
       nearest = std::min(nearest, it->distance);
       farthest = std::max(farthest, it->distance);
-      ++count;
     }
   }
-  EXPECT_GE(count, 15);
+  EXPECT_GE(position.count, 15);
+  // The method on exact depth stays at the millimetre level it was built for.
+  EXPECT_LT(ideal_position.max, 0.003);
+  EXPECT_LT(ideal_angle.max, 2.0);
   std::printf(
-      "marker accuracy over %d placements, %.2f-%.2f m: depth-plane pose position mean %.1f mm max %.1f mm, "
-      "angle mean %.2f deg max %.2f deg; PnP only: position mean %.1f mm max %.1f mm, angle mean %.2f deg "
-      "max "
-      "%.2f deg\n",
-      count, nearest, farthest, 1000 * position_sum / count, 1000 * position_max, angle_sum / count,
-      angle_max, 1000 * pnp_position_sum / count, 1000 * pnp_position_max, pnp_angle_sum / count,
-      pnp_angle_max);
+      "Kinect model: marker accuracy over %d placements, %.2f-%.2f m: depth-plane pose position mean %.1f mm "
+      "max %.1f mm, angle mean %.2f deg max %.2f deg; PnP only: position mean %.1f mm max %.1f mm, angle "
+      "mean "
+      "%.2f deg max %.2f deg\nideal sensor: depth-plane pose position mean %.1f mm max %.1f mm, angle mean "
+      "%.2f "
+      "deg max %.2f deg\n",
+      position.count, nearest, farthest, 1000 * position.Mean(), 1000 * position.max, angle.Mean(), angle.max,
+      1000 * pnp_position.Mean(), 1000 * pnp_position.max, pnp_angle.Mean(), pnp_angle.max,
+      1000 * ideal_position.Mean(), 1000 * ideal_position.max, ideal_angle.Mean(), ideal_angle.max);
 }
 
 TEST(MarkerDetectionTest, IdsSidesAndOrderFollowTheParameters) {

@@ -14,6 +14,7 @@
 #include "roboflow/core/paths.h"
 #include "roboflow/perception/matching.h"
 #include "roboflow/perception/perception.h"
+#include "roboflow/perception/sensor_noise.h"
 #include "roboflow/render/offscreen_renderer.h"
 #include "roboflow/scenario/scenario.h"
 #include "roboflow/world/compose.h"
@@ -44,6 +45,8 @@ WorldShot ShootScenario(const std::string& relative, const Eigen::Vector3d& p_WT
   AimHead(*shot.world.model, *shot.data, p_WTarget);
   render::OffscreenRenderer renderer(*shot.world.model);
   shot.rgbd = renderer.Render(*shot.data, render::NamedCamera{"head_camera"}, {640, 480});
+  // As a run sees it: through the Kinect model, seeded from the scenario.
+  KinectNoise(loaded.scenario->seed).Apply(shot.rgbd);
   PerceptionParams params;
   for (const world::MarkerEntry& marker : shot.world.index.markers)
     params.markers.side_by_id[marker.id] = marker.size;

@@ -22,7 +22,14 @@
 namespace roboflow::perception {
 
 struct PerceptionParams {
-  double max_range = 3.5;  // m along the optical axis; farther pixels are ignored (Kinect range)
+  double max_range = 3.5;    // m along the optical axis; farther pixels are ignored (Kinect range)
+  DepthSmoothing smoothing;  // applied to the depth image before everything else
+  // Object segmentation compares neighbouring pixels' colours: a camera's
+  // per-pixel colour noise (a few levels) would break surfaces apart, so
+  // it sees the colour image through a median filter of this odd aperture
+  // (which keeps colour edges sharp); 1 leaves it as it is. Markers are
+  // detected on the image as it is.
+  int colour_median = 3;
   SurfaceParams surface;
   ObjectParams objects;
   MarkerParams markers;
@@ -71,6 +78,8 @@ class Perceiver {
 
  private:
   PerceptionParams params_;
+  render::DepthImage smoothed_;  // the frame's depth after params_.smoothing
+  render::RgbImage median_;      // the frame's colour after params_.colour_median
   OrganizedCloud cloud_;
   SegmentationWorkspace workspace_;
 };

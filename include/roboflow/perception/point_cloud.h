@@ -42,4 +42,24 @@ void MakeCloud(const render::DepthImage& depth, const render::CameraView& camera
                const Eigen::Isometry3d& X_WB, double max_range_m, const cv::Mat& ignore_mask,
                OrganizedCloud& cloud);
 
+// Depth smoothing before back-projection: a real depth camera's frames are
+// noisy (the Kinect's axial noise is ~2 mm at 1 m, ~6 mm at 2 m, in steps of
+// its disparity), and the object and marker fits work on local shape. Each
+// pixel's inverse depth (disparity, linear across a plane in the image, so
+// planes stay exact) is averaged with the pairs of pixels symmetric about
+// it in a (2 radius + 1)^2 window whose depths both lie within
+// gate_abs + gate_quadratic * z^2 of its own: across a depth edge a pair is
+// left out whole, so edges neither blur nor shift. Pixels without depth
+// stay without. radius 0 copies the image.
+struct DepthSmoothing {
+  int radius = 2;
+  double gate_abs = 0.015;       // m
+  double gate_quadratic = 0.01;  // 1/m: the gate grows with the noise, as z^2
+};
+
+// Writes the smoothed `depth` into `smoothed` (reusing its storage).
+// Throws std::invalid_argument for a negative radius or gate, or an image
+// whose size disagrees with its pixel count.
+void SmoothDepth(const render::DepthImage& depth, const DepthSmoothing& params, render::DepthImage& smoothed);
+
 }  // namespace roboflow::perception
