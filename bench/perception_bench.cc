@@ -5,9 +5,11 @@
 //
 //   LP_NUM_THREADS=1 build-perception/bench/perception_bench
 //
-// Counters: ms = milliseconds per measured call; baseline_ms = the same for
-// the bare render + read-back; x_render = ms / baseline_ms (how many renders
-// one perception frame costs). Scene: the PR2 in front of a table with six
+// Counters: ms = milliseconds per measured call (a frame through the Kinect
+// noise model); ideal_ms = the same frame with the ideal sensor; baseline_ms
+// = the bare render + read-back; x_render = ms / baseline_ms (how many
+// renders one perception frame costs); x_ideal = ms / ideal_ms (what the
+// noise model costs, its own time and the noisier processing). Scene: the PR2 in front of a table with six
 // objects (blocks, a cup, a bottle, an open box) and two ArUco markers.
 
 #include <benchmark/benchmark.h>
@@ -20,6 +22,7 @@
 
 #include "roboflow/core/mujoco.h"
 #include "roboflow/perception/perception.h"
+#include "roboflow/perception/sensor_noise.h"
 #include "roboflow/render/gl_context.h"
 #include "roboflow/render/offscreen_renderer.h"
 #include "scene.h"
@@ -64,40 +67,54 @@ struct Bench {
 
 const render::NamedCamera kHead{"head_camera"};
 
+// One perception frame through each sensor model, and the bare render +
+// read-back, one after the other in every iteration: the timed frame is
+// the Kinect's (render, noise, processing); `ideal_ms` the same frame
+// without the noise model.
 void PerceptionFrame(benchmark::State& state, render::ImageSize size) {
   Bench bench;
   // Warm-up: buffer growth, first-use allocations.
   benchmark::DoNotOptimize(bench.renderer.Render(*bench.loaded.data, kHead, size));
-  perception::Perceiver perceiver(bench.params);
-  const perception::Perception check =
-      perceiver.PerceiveFrom(bench.renderer, *bench.loaded.data, kHead, size, bench.X_WB);
+  perception::Perceiver ideal(bench.params), kinect(bench.params);
+  perception::KinectNoise noise(1);
+  auto noisy_frame = [&] {
+    render::RgbdFrame frame = bench.renderer.Render(*bench.loaded.data, kHead, size);
+    noise.Apply(frame);
+    return kinect.Perceive(frame, bench.X_WB);
+  };
+  const perception::Perception check = noisy_frame();
   if (check.status != perception::PerceptionStatus::kOk) {
     state.SkipWithError(("perception failed: " + check.message).c_str());
     return;
   }
-  double baseline_seconds = 0.0, frame_seconds = 0.0;
+  benchmark::DoNotOptimize(ideal.PerceiveFrom(bench.renderer, *bench.loaded.data, kHead, size, bench.X_WB));
+  double baseline_seconds = 0.0, ideal_seconds = 0.0, frame_seconds = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(bench.renderer.Render(*bench.loaded.data, kHead, size));
     const auto t1 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(
-        perceiver.PerceiveFrom(bench.renderer, *bench.loaded.data, kHead, size, bench.X_WB));
+    benchmark::DoNotOptimize(ideal.PerceiveFrom(bench.renderer, *bench.loaded.data, kHead, size, bench.X_WB));
     const auto t2 = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(t2 - t1).count();
+    benchmark::DoNotOptimize(noisy_frame());
+    const auto t3 = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(t3 - t2).count();
     state.SetIterationTime(seconds);
     frame_seconds += seconds;
+    ideal_seconds += std::chrono::duration<double>(t2 - t1).count();
     baseline_seconds += std::chrono::duration<double>(t1 - t0).count();
   }
   const auto frames = static_cast<double>(state.iterations());
   state.counters["ms"] = 1000 * frame_seconds / frames;
+  state.counters["ideal_ms"] = 1000 * ideal_seconds / frames;
   state.counters["baseline_ms"] = 1000 * baseline_seconds / frames;
   state.counters["x_render"] = frame_seconds / baseline_seconds;
+  state.counters["x_ideal"] = frame_seconds / ideal_seconds;
   state.counters["objects"] = static_cast<double>(check.objects.size());
   state.counters["markers"] = static_cast<double>(check.markers.size());
 }
 
 // The processing stages alone, on one rendered frame.
-enum class Stage { kAll, kCloud, kSurface, kObjects, kMarkers };
+enum class Stage { kAll, kNoise, kCloud, kSurface, kObjects, kMarkers };
 
 void Processing(benchmark::State& state, Stage stage, render::ImageSize size) {
   Bench bench;
@@ -113,8 +130,18 @@ void Processing(benchmark::State& state, Stage stage, render::ImageSize size) {
   perception::Perceiver perceiver(bench.params);
   perception::OrganizedCloud reused;
   perception::SegmentationWorkspace workspace;
+  perception::KinectNoise noise(1);
+  render::RgbdFrame noisy = frame;
   for (auto _ : state) {
     switch (stage) {
+      case Stage::kNoise:
+        // Copying the ideal frame back in is part of the measured time
+        // (~0.3 ms at 640x480); Apply overwrites both images.
+        noisy.depth.metres = frame.depth.metres;
+        noisy.rgb.pixels = frame.rgb.pixels;
+        noise.Apply(noisy);
+        benchmark::DoNotOptimize(noisy.depth.metres.data());
+        break;
       case Stage::kAll:
         benchmark::DoNotOptimize(perceiver.Perceive(frame, bench.X_WB));
         break;
@@ -155,9 +182,9 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->UseManualTime();
     for (auto [label, stage] :
-         {std::pair{"ProcessAll", Stage::kAll}, std::pair{"ProcessCloud", Stage::kCloud},
-          std::pair{"ProcessSurface", Stage::kSurface}, std::pair{"ProcessObjects", Stage::kObjects},
-          std::pair{"ProcessMarkers", Stage::kMarkers}}) {
+         {std::pair{"ProcessAll", Stage::kAll}, std::pair{"SensorNoise", Stage::kNoise},
+          std::pair{"ProcessCloud", Stage::kCloud}, std::pair{"ProcessSurface", Stage::kSurface},
+          std::pair{"ProcessObjects", Stage::kObjects}, std::pair{"ProcessMarkers", Stage::kMarkers}}) {
       benchmark::RegisterBenchmark((label + suffix).c_str(), [stage, size](benchmark::State& state) {
         Processing(state, stage, size);
       })->Unit(benchmark::kMillisecond);

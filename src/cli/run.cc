@@ -1,8 +1,7 @@
 // `roboflow run PROGRAM SCENARIO [--seed N] [--out DIR] [--images] [--video]
-// [--video-interval S] [--similarity M]`: one job (procedures/job.h). Diagnostics and messages go
-// to stderr, the one-line verdict to stdout. Exit 0 when the job's status is
-// ok (whatever the program's result), 1 for timeout / sim_error, 3 for bad
-// input, 4 for an internal error (cli.md).
+// [--video-interval S] [--similarity M] [--sensor kinect|ideal]`: one job (procedures/job.h). Diagnostics and
+// messages go to stderr, the one-line verdict to stdout. Exit 0 when the job's status is ok (whatever the
+// program's result), 1 for timeout / sim_error, 3 for bad input, 4 for an internal error (cli.md).
 #include <unistd.h>
 
 #include <cmath>
@@ -30,6 +29,7 @@ struct Options {
   bool video = false;
   double video_interval = 0.5;
   std::optional<double> similarity;
+  std::string sensor = "kinect";
 };
 
 // The fault contract shared with the batch runner's tests (docs/batch.md):
@@ -65,6 +65,7 @@ int Run(const Options& options) {
   request.scenario = options.scenario;
   request.seed = options.seed;
   request.similarity = options.similarity;
+  request.sensor = *perception::ParseSensorModel(options.sensor);  // checked by the option's validator
   if (!options.out.empty()) request.out = options.out;
   request.images = options.images;
   request.video = options.video;
@@ -105,6 +106,16 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
           "S > 0"));
   command->add_option("--similarity", options->similarity,
                       "override every manipulate node's landmark-match threshold, m (a sweep value)");
+  command
+      ->add_option("--sensor", options->sensor,
+                   "what the head camera's frames go through before perception: kinect (the Kinect v1 "
+                   "noise model, default) or ideal (the renderer's exact depth and colour)")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            if (perception::ParseSensorModel(text)) return std::string();
+            return "must be kinect or ideal, not " + text;
+          },
+          "kinect|ideal"));
   command->callback([options, &context] { context.exit_code = Run(*options); });
 }
 

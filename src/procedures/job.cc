@@ -49,6 +49,9 @@ std::string JobId(const RunRequest& request) {
   mix(ReadFile(request.scenario).value_or(""));
   mix(std::to_string(request.seed));
   mix(request.similarity ? fmt::format("{}", *request.similarity) : "");
+  // Only a non-default sensor enters the id, so that the ids of Kinect runs
+  // stay what they were before there was a choice.
+  if (request.sensor != perception::SensorModel::kKinect) mix(perception::ToString(request.sensor));
   return fmt::format("{:08x}", static_cast<std::uint32_t>(hash ^ (hash >> 32)));
 }
 
@@ -222,6 +225,7 @@ RunReport RunJob(const RunRequest& request) {
 
   scenario = scenario::ApplyRandomization(*scenario_loaded.scenario, request.seed);
   r["scenario_seed"] = scenario->seed + request.seed;
+  r["sensor"] = perception::ToString(request.sensor);
   world::ComposeResult composed = world::ComposeWorld(*scenario);
   report.diagnostics.Append(composed.diagnostics);
   if (!composed.world) return bad_input("the scenario's world cannot be built");
@@ -246,6 +250,7 @@ RunReport RunJob(const RunRequest& request) {
     options.similarity_override = request.similarity;
     options.sim_time_limit = scenario->limits.sim_time;
     options.seed = scenario->seed + request.seed;
+    options.sensor = request.sensor;
     options.main_graph = program.main_graph;
     SimWorld sim(world, *scenario, std::move(library), options);
     std::optional<TraceMedia> media;

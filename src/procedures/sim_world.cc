@@ -195,6 +195,7 @@ class SimWorld::Impl {
         actions_(std::move(actions)),
         options_(std::move(options)),
         rng_(options_.seed) {
+    if (options_.sensor == perception::SensorModel::kKinect) sensor_noise_.emplace(options_.seed);
     const mjModel* m = world_.model.get();
     data_ = core::MakeData(m);
     world::ResetToInitialState(world_, data_.get());
@@ -342,6 +343,9 @@ class SimWorld::Impl {
     render::OffscreenRenderer& renderer = Renderer();
     const render::NamedCamera camera{kHeadCamera};
     result.frame = renderer.Render(*data_, camera, options_.perception_size);
+    // Perception, the trace's head image and the occlusion check all get the
+    // frame as the sensor reports it.
+    if (sensor_noise_) sensor_noise_->Apply(result.frame);
     cv::Mat mask;
     if (options_.self_filter) {
       // The robot's own body from its kinematic model at the current joint
@@ -877,6 +881,7 @@ class SimWorld::Impl {
   ActionLibrary actions_;
   SimOptions options_;
   std::mt19937_64 rng_;
+  std::optional<perception::KinectNoise> sensor_noise_;  // none with the ideal sensor
   core::DataPtr data_;
   control::RobotLayout robot_;
   std::unique_ptr<control::Stepper> stepper_;

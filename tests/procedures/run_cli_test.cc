@@ -76,6 +76,12 @@ TEST(RunCommand, NonPositiveVideoIntervalIsABadCommandLine) {
   EXPECT_THAT(run.err, HasSubstr("--video-interval: must be a positive time in s, not 0\n"));
 }
 
+TEST(RunCommand, UnknownSensorIsABadCommandLine) {
+  const Outcome run = Roboflow("run p.flow.yaml s.scenario.yaml --sensor perfect");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("--sensor: must be kinect or ideal, not perfect\n"));
+}
+
 TEST(RunCommand, TestFaultsFollowTheBatchContract) {
   // exit: code 4, no result written.
   Outcome run = Roboflow("run p.flow.yaml s.scenario.yaml --out out", "ROBOFLOW_TEST_FAULT=exit");

@@ -79,6 +79,25 @@ TEST(RunEndToEnd, OneBlockIntoTheBoxAndTheSameRunTwiceIsIdentical) {
   b.erase("wall_time");
   EXPECT_EQ(a, b);
 
+  // The head camera goes through the Kinect model by default; `--sensor
+  // ideal` runs the same job on the renderer's exact frames: a different job
+  // id, the same outcome, other perceived numbers.
+  EXPECT_EQ(result["sensor"], "kinect");
+  request.out = folder / "ideal";
+  request.images = request.video = false;
+  request.sensor = perception::SensorModel::kIdeal;
+  const RunReport ideal = RunJob(request);
+  ASSERT_EQ(ideal.exit_code, core::kExitOk) << ideal.result.dump(2);
+  EXPECT_EQ(ideal.result["sensor"], "ideal");
+  EXPECT_NE(ideal.result["job"], result["job"]);
+  EXPECT_EQ(ideal.result["result"], "success");
+  EXPECT_EQ(ideal.result["goal"], "pass");
+  const std::vector<json> ideal_trace = TraceLines(folder / "ideal" / "trace.jsonl");
+  const std::vector<json> kinect_trace = TraceLines(folder / "a" / "trace.jsonl");
+  ASSERT_GE(ideal_trace.size(), 2u);
+  EXPECT_NE(ideal_trace[1]["details"]["perception"]["objects"],
+            kinect_trace[1]["details"]["perception"]["objects"]);
+
   // Trace images: observer and head frames of the start and of every
   // transition, listed in the trace, a contact sheet and a video; the same
   // job draws the same pictures.

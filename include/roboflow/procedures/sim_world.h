@@ -21,6 +21,7 @@
 #include "roboflow/interpreter/trace.h"
 #include "roboflow/interpreter/world.h"
 #include "roboflow/perception/perception.h"
+#include "roboflow/perception/sensor_noise.h"
 #include "roboflow/render/offscreen_renderer.h"
 #include "roboflow/scenario/scenario.h"
 #include "roboflow/world/compose.h"
@@ -51,6 +52,9 @@ struct SimOptions {
   // The head camera frame perception works on (Kinect resolution).
   render::ImageSize perception_size{640, 480};
   perception::PerceptionParams perception;
+  // What the head camera frame goes through before perception: the Kinect
+  // noise model (its own stream of `seed`) or the renderer's exact images.
+  perception::SensorModel sensor = perception::SensorModel::kKinect;
   // Leave the robot's own body out of the perceived cloud (see
   // docs/procedures.md: the robot knows its geometry and joint angles).
   bool self_filter = true;
