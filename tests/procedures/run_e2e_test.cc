@@ -267,9 +267,11 @@ TEST(RunEndToEnd, ARecordedDemonstrationValidatesAndRuns) {
   ASSERT_EQ(action.action->landmarks.size(), 2u);
   EXPECT_EQ(action.action->landmarks[0].name, "b1");
   EXPECT_EQ(action.action->landmarks[1].name, "bin");
+  // The recorder perceives through the Kinect model: its landmark dims are
+  // a few mm off (3.6 mm measured; docs/perception.md gives the accuracy).
   for (int k = 0; k < 3; ++k) {
-    EXPECT_NEAR((*action.action->landmarks[0].dims)[k], 0.05, 0.003);
-    EXPECT_NEAR((*action.action->landmarks[1].dims)[k], (std::array<double, 3>{0.22, 0.30, 0.12})[k], 0.003);
+    EXPECT_NEAR((*action.action->landmarks[0].dims)[k], 0.05, 0.006);
+    EXPECT_NEAR((*action.action->landmarks[1].dims)[k], (std::array<double, 3>{0.22, 0.30, 0.12})[k], 0.006);
   }
   std::vector<std::string> frames;
   for (const actions::Step& step : action.action->steps) {
