@@ -130,7 +130,8 @@ TEST(RunEndToEnd, OneBlockIntoTheBoxAndTheSameRunTwiceIsIdentical) {
   ASSERT_EQ(details["assignment"].size(), 2u);
   for (const json& match : details["assignment"]) {
     EXPECT_TRUE(match["matched"].get<bool>()) << match;
-    EXPECT_LT(match["dissimilarity"].get<double>(), 0.01) << match;
+    // Through the Kinect model (11 mm measured for the bin; the threshold is 75 mm).
+    EXPECT_LT(match["dissimilarity"].get<double>(), 0.02) << match;
   }
   ASSERT_EQ(details["ik"].size(), 6u);
   for (const json& ik : details["ik"]) EXPECT_TRUE(ik["reachable"].get<bool>()) << ik;
