@@ -26,7 +26,7 @@ std::string ShardText(const Shard& shard) { return fmt::format("{}/{}", shard.in
 // What JobId writes. Ids name folders under jobs/ and anchors in
 // report.html, so a hand-edited one must not be a path or markup.
 bool IsJobId(std::string_view id) {
-  if (id.size() != static_cast<size_t>(kJobIdDigits)) return false;
+  if (id.size() != static_cast<size_t>(record::kJobIdDigits)) return false;
   for (char c : id) {
     if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
   }
@@ -126,7 +126,7 @@ std::optional<Manifest> ReadManifest(const fs::path& dir, std::string& error) {
       if (!IsJobId(job.id))
         throw std::runtime_error(
             fmt::format("job {}: the id '{}' is not {} lower-case hex digits (as roboflow batch writes it)",
-                        plan.jobs.size() + 1, job.id, kJobIdDigits));
+                        plan.jobs.size() + 1, job.id, record::kJobIdDigits));
       job.index = item["index"].as<int>();
       job.entry = item["entry"].as<int>();
       if (job.entry < 0 || static_cast<size_t>(job.entry) >= plan.entries.size())

@@ -25,6 +25,7 @@ int ArmIndex(actions::Arm arm) { return arm == actions::Arm::kRight ? 0 : 1; }
 
 SimRobot::SimRobot(const world::ComposedWorld& world, RobotOptions options)
     : world_(world), options_(std::move(options)), rng_(options_.seed) {
+  if (options_.sensor == perception::SensorModel::kKinect) sensor_noise_.emplace(options_.seed);
   const mjModel* m = world_.model.get();
   data_ = core::MakeData(m);
   world::ResetToInitialState(world_, data_.get());
@@ -111,6 +112,9 @@ PerceptionResult SimRobot::Perceive() {
   render::OffscreenRenderer& renderer = perception_renderer();
   const render::NamedCamera camera{kHeadCamera};
   result.frame = renderer.Render(*data_, camera, options_.perception_size);
+  // Perception, the trace's head image and the occlusion check all get the
+  // frame as the sensor reports it.
+  if (sensor_noise_) sensor_noise_->Apply(result.frame);
   cv::Mat mask;
   if (options_.self_filter) {
     // The robot's own body from its kinematic model at the current joint

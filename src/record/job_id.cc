@@ -104,6 +104,7 @@ std::string JobId(const JobIdInput& input) {
     state = HashField(state, file.name);
     state = HashField(state, file.contents);
   }
+  if (input.sensor) state = HashField(state, "sensor=" + *input.sensor);
   return fmt::format("{:016x}", state).substr(0, kJobIdDigits);
 }
 

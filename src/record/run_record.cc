@@ -156,6 +156,7 @@ ordered_json ToJson(const RunRecord& r) {
     json["worker"] = worker;
   }
   if (r.scenario_seed) json["scenario_seed"] = *r.scenario_seed;
+  if (r.sensor) json["sensor"] = *r.sensor;
   if (r.goal_checks) json["goal_checks"] = *r.goal_checks;
   if (r.events) json["events"] = *r.events;
   if (r.images) json["images"] = *r.images;
@@ -274,6 +275,8 @@ ParsedRecord FromJson(const ordered_json& json) {
       r.worker = std::move(worker);
     } else if (key == "scenario_seed") {
       read.Unsigned(key, value, r.scenario_seed);
+    } else if (key == "sensor") {
+      read.String(key, value, r.sensor);
     } else if (key == "goal_checks") {
       if (!value.is_null()) r.goal_checks = value;
     } else if (key == "events") {

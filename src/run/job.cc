@@ -149,6 +149,7 @@ class Job {
                   scenario::ApplyRandomization(*scenario.scenario, request_.seed), std::move(actions),
                   std::nullopt};
     report_.record.scenario_seed = job.scenario.seed + request_.seed;
+    report_.record.sensor = perception::ToString(request_.sensor);
     world::ComposeResult composed = world::ComposeWorld(job.scenario);
     sink.Append(composed.diagnostics);
     if (!composed.world) {
@@ -180,6 +181,7 @@ class Job {
       options.similarity_override = request_.similarity;
       options.robot.sim_time_limit = job.scenario.limits.sim_time;
       options.robot.seed = job.scenario.seed + request_.seed;
+      options.robot.sensor = request_.sensor;
       options.main_graph = job.program.main_graph;
       procedures::SimWorld sim(*job.world, job.scenario, std::move(job.actions), options);
       std::optional<TraceMedia> media;
@@ -314,6 +316,7 @@ std::string StandaloneJobId(const RunRequest& request, const record::JobInputs& 
   input.scenario = record::JobFileName(request.scenario, base);
   input.seed = request.seed;
   input.similarity = request.similarity;
+  if (request.sensor != perception::SensorModel::kKinect) input.sensor = perception::ToString(request.sensor);
   for (const std::vector<fs::path>* files : {&inputs.program_files, &inputs.scenario_files}) {
     for (const fs::path& file : *files) {
       // A file that cannot be read (bad input) counts as empty.

@@ -18,6 +18,8 @@
 
 #include <cctype>
 #include <fstream>
+#include <optional>
+#include <string>
 
 #include "fuzz_input.h"
 #include "roboflow/batch/compare.h"
@@ -30,6 +32,13 @@
 
 namespace roboflow::fuzz {
 namespace {
+
+// A record's field when it is a string (records are read as JSON objects).
+std::optional<std::string> StringOf(const batch::Record& record, const char* key) {
+  const auto it = record.find(key);
+  if (it == record.end() || !it->is_string()) return std::nullopt;
+  return it->get<std::string>();
+}
 
 namespace fs = std::filesystem;
 
@@ -49,7 +58,7 @@ void CheckResultsFile(const fs::path& file, const std::string* text) {
   if (text != nullptr && text->rfind('\n') != std::string::npos && results.torn_bytes != torn)
     Fail("torn bytes are not the bytes after the last newline", std::to_string(results.torn_bytes));
   for (const batch::Record& record : results.records) {
-    if (!record.is_object() || !batch::StringField(record, "job"))
+    if (!record.is_object() || !StringOf(record, "job"))
       Fail("a record without a job id", record.dump());
   }
 }
@@ -71,8 +80,8 @@ void CheckWorkerResults(const batch::Manifest& manifest, const fs::path& dir) {
     const std::string line = batch::RecordLine(batch::MakeRecord(job, manifest.plan.suite, outcome));
     if (line.find('\n') != std::string::npos) Fail("a record of more than one line", line);
     const batch::Record back = batch::Record::parse(line, nullptr, false);
-    if (back.is_discarded() || batch::StringField(back, "job") != job.id ||
-        !batch::IsStatus(batch::StringField(back, "status").value_or("")))
+    if (back.is_discarded() || StringOf(back, "job") != job.id ||
+        !batch::IsStatus(StringOf(back, "status").value_or("")))
       Fail("a record that does not read back as its job's", line);
   }
 }

@@ -80,6 +80,25 @@ TEST(RunEndToEnd, OneBlockIntoTheBoxAndTheSameRunTwiceIsIdentical) {
   b.erase("wall_time");
   EXPECT_EQ(a, b);
 
+  // The head camera goes through the Kinect model by default; `--sensor
+  // ideal` runs the same job on the renderer's exact frames: a different job
+  // id, the same outcome, other perceived numbers.
+  EXPECT_EQ(result["sensor"], "kinect");
+  request.out = folder / "ideal";
+  request.images = request.video = false;
+  request.sensor = perception::SensorModel::kIdeal;
+  const RunReport ideal = RunJob(request);
+  ASSERT_EQ(ideal.exit_code, core::kExitOk) << ideal.result.dump(2);
+  EXPECT_EQ(ideal.result["sensor"], "ideal");
+  EXPECT_NE(ideal.result["job"], result["job"]);
+  EXPECT_EQ(ideal.result["result"], "success");
+  EXPECT_EQ(ideal.result["goal"], "pass");
+  const std::vector<json> ideal_trace = TraceLines(folder / "ideal" / "trace.jsonl");
+  const std::vector<json> kinect_trace = TraceLines(folder / "a" / "trace.jsonl");
+  ASSERT_GE(ideal_trace.size(), 2u);
+  EXPECT_NE(ideal_trace[1]["details"]["perception"]["objects"],
+            kinect_trace[1]["details"]["perception"]["objects"]);
+
   // Trace images: observer and head frames of the start and of every
   // transition, listed in the trace, a contact sheet and a video; the same
   // job draws the same pictures.
@@ -112,7 +131,8 @@ TEST(RunEndToEnd, OneBlockIntoTheBoxAndTheSameRunTwiceIsIdentical) {
   ASSERT_EQ(details["assignment"].size(), 2u);
   for (const json& match : details["assignment"]) {
     EXPECT_TRUE(match["matched"].get<bool>()) << match;
-    EXPECT_LT(match["dissimilarity"].get<double>(), 0.01) << match;
+    // Through the Kinect model (11 mm measured for the bin; the threshold is 75 mm).
+    EXPECT_LT(match["dissimilarity"].get<double>(), 0.02) << match;
   }
   ASSERT_EQ(details["ik"].size(), 6u);
   for (const json& ik : details["ik"]) EXPECT_TRUE(ik["reachable"].get<bool>()) << ik;
@@ -249,9 +269,11 @@ TEST(RunEndToEnd, ARecordedDemonstrationValidatesAndRuns) {
   ASSERT_EQ(action.action->landmarks.size(), 2u);
   EXPECT_EQ(action.action->landmarks[0].name, "b1");
   EXPECT_EQ(action.action->landmarks[1].name, "bin");
+  // The recorder perceives through the Kinect model: its landmark dims are
+  // a few mm off (3.6 mm measured; docs/perception.md gives the accuracy).
   for (int k = 0; k < 3; ++k) {
-    EXPECT_NEAR((*action.action->landmarks[0].dims)[k], 0.05, 0.003);
-    EXPECT_NEAR((*action.action->landmarks[1].dims)[k], (std::array<double, 3>{0.22, 0.30, 0.12})[k], 0.003);
+    EXPECT_NEAR((*action.action->landmarks[0].dims)[k], 0.05, 0.006);
+    EXPECT_NEAR((*action.action->landmarks[1].dims)[k], (std::array<double, 3>{0.22, 0.30, 0.12})[k], 0.006);
   }
   std::vector<std::string> frames;
   for (const actions::Step& step : action.action->steps) {

@@ -26,6 +26,7 @@
 #include "roboflow/core/mujoco.h"
 #include "roboflow/interpreter/world.h"
 #include "roboflow/perception/perception.h"
+#include "roboflow/perception/sensor_noise.h"
 #include "roboflow/render/offscreen_renderer.h"
 #include "roboflow/world/compose.h"
 
@@ -48,6 +49,9 @@ struct RobotOptions {
   // The head camera frame perception works on (Kinect resolution).
   render::ImageSize perception_size{640, 480};
   perception::PerceptionParams perception;
+  // What the head camera frame goes through before perception: the Kinect
+  // noise model (its own stream of `seed`) or the renderer's exact images.
+  perception::SensorModel sensor = perception::SensorModel::kKinect;
   // Leave the robot's own body out of the perceived cloud (see
   // docs/procedures.md: the robot knows its geometry and joint angles).
   bool self_filter = true;
@@ -177,6 +181,7 @@ class SimRobot {
   const world::ComposedWorld& world_;
   RobotOptions options_;
   std::mt19937_64 rng_;
+  std::optional<perception::KinectNoise> sensor_noise_;  // none with the ideal sensor
   core::DataPtr data_;
   control::RobotLayout robot_;
   std::unique_ptr<control::Stepper> stepper_;

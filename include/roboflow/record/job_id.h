@@ -55,6 +55,9 @@ struct JobIdInput {
   std::string scenario;
   std::uint64_t seed = 0;
   std::optional<double> similarity;
+  // Set only for a sensor model other than the default one, so that the ids
+  // of jobs on the default sensor are what they were before there was a choice.
+  std::optional<std::string> sensor;
   struct File {
     std::string name;
     std::string contents;

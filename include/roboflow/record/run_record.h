@@ -76,6 +76,7 @@ struct RunRecord {
 
   // A run's fields after those (docs/procedures.md "A job").
   std::optional<std::uint64_t> scenario_seed;         // the scenario's seed + the job's
+  std::optional<std::string> sensor;                  // "kinect" or "ideal" (`roboflow run --sensor`)
   std::optional<nlohmann::ordered_json> goal_checks;  // [{check, pass, reason}]
   std::optional<nlohmann::ordered_json> events;       // the scenario events that fired
   std::optional<std::string> images;                  // "images/" when trace images were written

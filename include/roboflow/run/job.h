@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "roboflow/core/diagnostics.h"
+#include "roboflow/perception/sensor_noise.h"
 #include "roboflow/record/job_id.h"
 #include "roboflow/record/run_record.h"
 
@@ -22,6 +23,7 @@ struct RunRequest {
   std::filesystem::path scenario;
   std::uint64_t seed = 0;                    // added to the scenario's seed
   std::optional<double> similarity;          // overrides every manipulate node's threshold
+  perception::SensorModel sensor = perception::SensorModel::kKinect;  // `--sensor`
   std::optional<std::filesystem::path> out;  // result.json, trace.jsonl, images/ go here
   bool images = false;                       // observer and head camera PNGs per transition (needs out)
   bool video = false;                        // an observer video, video.mp4 (needs out)
