@@ -78,8 +78,8 @@ struct FileKind {
   Validator validate;  // nullptr: this build has no loader for the kind yet
 };
 
-// The kinds of input file, by the key each starts with (shared/spec). A new
-// loader is one line here.
+// The kinds of input file, by the key each starts with (docs/language.md,
+// docs/actions.md, docs/scenarios.md). A new loader is one line here.
 constexpr std::array<FileKind, 5> kFileKinds = {{
     {"roboflow", "program", ValidateProgram},
     {"roboflow_action", "action", actions::ValidateActionFile},
