@@ -111,11 +111,25 @@ TEST(TraceMedia, PicturesAndVideoWriteNothingIntoTheWorldTheyShow) {
   EXPECT_TRUE(media.video_file().has_value());
 
   // The same state perceived again, after a frame, a self-filter mask and
-  // pictures of it: the same frame and result.
+  // pictures of it: the same frame and result as the twin's second look,
+  // which had no pictures in between (the sensor model draws new noise for
+  // every frame, from the same stream in both).
   const PerceptionResult again = pictured.robot().Perceive();
-  EXPECT_EQ(again.details, seen_pictured.details);
-  EXPECT_EQ(again.frame.rgb.pixels, seen_pictured.frame.rgb.pixels);
-  EXPECT_EQ(again.frame.depth.metres, seen_pictured.frame.depth.metres);
+  const PerceptionResult again_quiet = quiet.robot().Perceive();
+  EXPECT_EQ(again.details, again_quiet.details);
+  EXPECT_EQ(again.frame.rgb.pixels, again_quiet.frame.rgb.pixels);
+  EXPECT_EQ(again.frame.depth.metres, again_quiet.frame.depth.metres);
+  EXPECT_EQ(again.details["objects"].size(), seen_pictured.details["objects"].size());
+  // With the exact sensor, the second look is the first one, bit for bit.
+  SimOptions exact_options;
+  exact_options.robot.sensor = perception::SensorModel::kIdeal;
+  SimWorld exact(composed.world(), composed.scenario, ActionLibrary{}, exact_options);
+  exact.LookAt(0.0, 0.9);
+  const PerceptionResult exact_first = exact.robot().Perceive();
+  const PerceptionResult exact_again = exact.robot().Perceive();
+  EXPECT_EQ(exact_again.details, exact_first.details);
+  EXPECT_EQ(exact_again.frame.rgb.pixels, exact_first.frame.rgb.pixels);
+  EXPECT_EQ(exact_again.frame.depth.metres, exact_first.frame.depth.metres);
 }
 
 }  // namespace
