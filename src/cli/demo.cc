@@ -40,7 +40,9 @@ void AddDemoCommand(CLI::App& app, CommandContext& context) {
   CLI::App* command =
       app.add_subcommand("demo", "Record a demonstration: writes action files and the default program");
   command->add_option("DEMO", options->demo, "the *.demo.yaml demonstration")->required();
-  command->add_option("-o,--output", options->out,
+  // -o/--out like every command that writes files; --output, its first
+  // spelling, stays so that existing command lines keep working.
+  command->add_option("-o,--out,--output", options->out,
                       "folder for the program and its actions/ (default: the demonstration's folder)");
   command->callback([options, &context] { context.exit_code = Run(*options); });
 }

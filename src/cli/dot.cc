@@ -111,7 +111,9 @@ void AddDotCommand(CLI::App& app, CommandContext& context) {
   CLI::App* command =
       app.add_subcommand("dot", "Draw a program's graphs in Graphviz DOT (or render SVG/PNG)");
   command->add_option("PROGRAM", options->program, "the *.flow.yaml program")->required();
-  command->add_option("-o,--output", options->out,
+  // -o/--out like every command that writes files; --output, its first
+  // spelling, stays so that existing command lines keep working.
+  command->add_option("-o,--out,--output", options->out,
                       "write to OUT instead of stdout: .dot/.gv text, .svg or .png rendered by Graphviz");
   command->add_option("--edges", options->edges,
                       "colour edges by coverage: a result.json (its \"edges\") or a JSON object of "

@@ -95,6 +95,22 @@ TEST(DotCommandTest, WritesDotSvgAndPngFiles) {
   EXPECT_THAT(ReadAll(dir / "out.png"), StartsWith("\x89PNG"));
 }
 
+TEST(DotCommandTest, OutAndItsOlderSpellingsWriteTheSameFile) {
+  test_support::TempDir dir;
+  WriteProgram(dir);
+  for (const char* spelling : {"-o", "--out", "--output"}) {
+    const Ran ran =
+        RunRoboflow(dir, std::string("dot blocks.flow.yaml ") + spelling + " out" + spelling + ".dot");
+    ASSERT_EQ(ran.exit_code, 0) << spelling << ": " << ran.err;
+    EXPECT_EQ(ran.out, "") << spelling;
+  }
+  const std::string dot = RunRoboflow(dir, "dot blocks.flow.yaml").out;
+  ASSERT_THAT(dot, StartsWith("digraph"));
+  EXPECT_EQ(ReadAll(dir / "out-o.dot"), dot);
+  EXPECT_EQ(ReadAll(dir / "out--out.dot"), dot);
+  EXPECT_EQ(ReadAll(dir / "out--output.dot"), dot);
+}
+
 TEST(DotCommandTest, EdgeCoverageFromAResultRecord) {
   test_support::TempDir dir;
   WriteProgram(dir);
