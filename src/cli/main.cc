@@ -1,6 +1,10 @@
+#include <algorithm>
 #include <array>
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +31,27 @@ constexpr roboflow::cli::AddCommand kCommands[] = {
 };
 // clang-format on
 
+// The subcommand names, sorted, for the message about an unknown one.
+std::string CommandNames(CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* command : app.get_subcommands({})) names.push_back(command->get_name());
+  std::sort(names.begin(), names.end());
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+// The word the user meant as a command, when it names none: the first
+// argument left over from a parse that found no subcommand. CLI11 alone
+// reports "A subcommand is required" without naming it.
+std::optional<std::string> UnknownCommand(CLI::App& app) {
+  if (!app.get_subcommands().empty()) return std::nullopt;
+  for (const std::string& word : app.remaining()) {
+    if (!word.starts_with('-')) return word;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -43,6 +68,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
+    if (const std::optional<std::string> word = UnknownCommand(app)) {
+      std::cerr << "roboflow: unknown command '" << *word << "' (commands: " << CommandNames(app) << ")\n";
+      return core::kExitBadCommandLine;
+    }
     // --help and --version arrive here with exit code 0.
     const int code = app.exit(error);
     return code == 0 ? core::kExitOk : core::kExitBadCommandLine;

@@ -1,6 +1,7 @@
-// `roboflow run PROGRAM SCENARIO [--seed N] [--out DIR] [--images] [--video]
+// `roboflow run PROGRAM SCENARIO [--seed N] [-o|--out DIR] [--images] [--video]
 // [--video-interval S] [--similarity M] [--sensor kinect|ideal]`: one job (run/job.h). Diagnostics and
-// messages go to stderr, the one-line verdict to stdout. Exit 0 when the job's status is ok (whatever the
+// messages go to stderr (so does the verdict of a run that did not simulate: an error), the one-line
+// verdict of a simulated run to stdout. Exit 0 when the job's status is ok (whatever the
 // program's result), 1 for timeout / sim_error, 3 for bad input, 4 for an internal error (cli.md).
 #include <unistd.h>
 
@@ -77,7 +78,10 @@ int Run(const Options& options) {
       report.diagnostics.diagnostics().empty()) {
     std::cerr << "roboflow run: " << report.result["error"].get<std::string>() << '\n';
   }
-  std::cout << report.verdict << '\n';
+  // A run that never simulated ends with an error message ("error: ..."),
+  // which belongs on stderr like every command's errors; stdout carries only
+  // the verdict of a simulated run, whatever its status.
+  (report.verdict.starts_with("error:") ? std::cerr : std::cout) << report.verdict << '\n';
   return report.exit_code;
 }
 
@@ -89,7 +93,7 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
   command->add_option("PROGRAM", options->program, "the *.flow.yaml program")->required();
   command->add_option("SCENARIO", options->scenario, "the *.scenario.yaml scenario")->required();
   command->add_option("--seed", options->seed, "job seed, added to the scenario's seed (default 0)");
-  command->add_option("--out", options->out, "folder for result.json, trace.jsonl, images/ and video.mp4");
+  command->add_option("-o,--out", options->out, "folder for result.json, trace.jsonl, images/ and video.mp4");
   command->add_flag("--images", options->images,
                     "write observer and head camera PNGs per transition (needs --out)");
   command->add_flag("--video", options->video, "write an observer video, video.mp4 (needs --out)");

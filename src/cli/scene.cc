@@ -1,5 +1,5 @@
 // `roboflow scene SCENARIO [--seed N] [--render OUT.png] [--camera NAME]
-// [--mjcf OUT.xml] [--json]`: composes the scenario's world and reports what
+// [--size WxH] [--mjcf OUT.xml] [--json]`: composes the scenario's world and reports what
 // it contains; optionally renders a picture or writes the composed MJCF (with
 // the files it needs beside it). A bad scenario prints its diagnostics and
 // exits 3.
@@ -312,19 +312,21 @@ void AddSceneCommand(CLI::App& app, CommandContext& context) {
   command->add_option("--camera", options->camera,
                       "camera for --render: an observer camera of the scenario or head_camera (default: the "
                       "scenario's first camera, else an overview)");
-  command->add_option(
-      "--size",
-      [options](const CLI::results_t& values) {
-        int width = 0, height = 0;
-        if (values.size() != 1 || std::sscanf(values[0].c_str(), "%dx%d", &width, &height) != 2 ||
-            width <= 0 || height <= 0) {
-          return false;
-        }
-        options->width = width;
-        options->height = height;
-        return true;
-      },
-      "image size for --render as WIDTHxHEIGHT (default 960x720)");
+  command
+      ->add_option(
+          "--size",
+          [options](const CLI::results_t& values) {
+            int width = 0, height = 0;
+            if (values.size() != 1 || std::sscanf(values[0].c_str(), "%dx%d", &width, &height) != 2 ||
+                width <= 0 || height <= 0) {
+              return false;
+            }
+            options->width = width;
+            options->height = height;
+            return true;
+          },
+          "image size for --render as WIDTHxHEIGHT (default 960x720)")
+      ->type_name("WxH");
   command->add_option("--mjcf", options->mjcf, "write the composed model here, with its files beside it");
   command->add_flag("--json", options->json, "machine-readable output on stdout");
   command->callback([options, &context] { context.exit_code = RunScene(*options); });

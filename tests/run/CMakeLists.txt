@@ -15,10 +15,11 @@ roboflow_add_test(run_e2e_test
   DEPS roboflow::run
   TIMEOUT 900)
 
-# The `roboflow run` / `roboflow demo` commands: exit codes and messages.
+# The `roboflow run` / `roboflow demo` commands: exit codes and messages; and
+# what all commands share (-o/--out, an unknown command, errors on stderr).
 roboflow_add_test(run_cli_test
   SOURCES run_cli_test.cc
-  DEPS roboflow::core
+  DEPS roboflow::core nlohmann_json::nlohmann_json
   TIMEOUT 300)
 add_dependencies(run_cli_test roboflow)
 target_compile_definitions(run_cli_test PRIVATE ROBOFLOW_BINARY="$<TARGET_FILE:roboflow>")

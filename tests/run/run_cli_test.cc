@@ -1,5 +1,7 @@
 // Runs the built `roboflow run` / `roboflow demo` on bad input and with the
-// batch's test faults: exit codes, stderr and the stdout verdict.
+// batch's test faults: exit codes, stderr and the stdout verdict. Also what
+// every command shares (docs/cli.md): the -o/--out spellings, an unknown
+// command, errors on stderr only.
 #include <sys/wait.h>
 
 #include <csignal>
@@ -11,6 +13,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -60,8 +63,28 @@ TEST(RunCommand, MissingProgramIsBadInputWithResultJson) {
   const Outcome run = Roboflow("run missing.flow.yaml missing.scenario.yaml --out out");
   EXPECT_EQ(run.exit_code, 3);
   EXPECT_THAT(run.err, HasSubstr("missing.flow.yaml: error[io]: cannot read file: no such file\n"));
-  EXPECT_EQ(run.out, "error: the program is not valid (see the diagnostics above)\n");
+  // The run never simulated: its verdict is an error, on stderr, last.
+  EXPECT_THAT(run.err, ::testing::EndsWith("error: the program is not valid (see the diagnostics above)\n"));
+  EXPECT_EQ(run.out, "");
   EXPECT_THAT(ReadAll(Scratch() / "out" / "result.json"), HasSubstr("\"status\": \"error\""));
+}
+
+// The record without its wall-clock time, the one field two runs differ in.
+nlohmann::json RecordWithoutWallTime(const fs::path& file) {
+  nlohmann::json record = nlohmann::json::parse(ReadAll(file));
+  record.erase("wall_time");
+  return record;
+}
+
+TEST(RunCommand, OutHasTheShortSpellingO) {
+  const Outcome long_form = Roboflow("run missing.flow.yaml missing.scenario.yaml --out long");
+  const Outcome short_form = Roboflow("run missing.flow.yaml missing.scenario.yaml -o short");
+  EXPECT_EQ(long_form.exit_code, 3);
+  EXPECT_EQ(short_form.exit_code, 3);
+  EXPECT_EQ(short_form.err, long_form.err);
+  const nlohmann::json record = RecordWithoutWallTime(Scratch() / "long" / "result.json");
+  EXPECT_EQ(record["status"], "error");
+  EXPECT_EQ(RecordWithoutWallTime(Scratch() / "short" / "result.json"), record);
 }
 
 TEST(RunCommand, MissingArgumentsAreABadCommandLine) {
@@ -100,6 +123,70 @@ TEST(DemoCommand, MissingDemonstrationIsBadInput) {
   EXPECT_EQ(run.exit_code, 3);
   EXPECT_THAT(run.err, HasSubstr("missing.demo.yaml"));
   EXPECT_EQ(run.out, "");
+}
+
+TEST(DemoCommand, OutputFolderTakesEverySpelling) {
+  // Each spelling is accepted (a bad command line would exit 2) and leads
+  // to the same handling of the demonstration.
+  const Outcome reference = Roboflow("demo missing.demo.yaml");
+  for (const char* spelling : {"-o", "--out", "--output"}) {
+    const Outcome run = Roboflow(std::string("demo missing.demo.yaml ") + spelling + " recorded");
+    EXPECT_EQ(run.exit_code, 3) << spelling;
+    EXPECT_EQ(run.err, reference.err) << spelling;
+    EXPECT_EQ(run.out, "") << spelling;
+  }
+}
+
+TEST(RoboflowCommand, UnknownCommandIsNamedWithTheKnownOnes) {
+  const Outcome run = Roboflow("bogus missing.flow.yaml");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "roboflow: unknown command 'bogus' (commands: batch, compare, demo, dot, merge, run, scene, "
+            "validate)\n");
+  EXPECT_EQ(run.out, "");
+}
+
+TEST(RoboflowCommand, NoCommandAtAllIsABadCommandLine) {
+  const Outcome run = Roboflow("");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("A subcommand is required"));
+  EXPECT_EQ(run.out, "");
+}
+
+// Every command, failing on a missing input or a bad option: the error is
+// on stderr and stdout stays empty (a script piping stdout gets no error
+// text mixed into its data).
+TEST(RoboflowCommand, FailingCommandsPrintTheirErrorsOnStderrOnly) {
+  struct Case {
+    const char* args;
+    int exit_code;
+    const char* error;
+  };
+  const Case cases[] = {
+      {"validate missing.flow.yaml", 1, "missing.flow.yaml: error[io]: cannot read file"},
+      {"validate missing.flow.yaml --json --bogus", 2, "--bogus"},
+      {"dot missing.flow.yaml", 3, "missing.flow.yaml: error[io]: cannot read file"},
+      {"scene missing.scenario.yaml", 3, "missing.scenario.yaml: error[scenario]: cannot read file"},
+      {"scene missing.scenario.yaml --size 0x10", 2, "--size"},
+      {"demo missing.demo.yaml -o out", 3, "missing.demo.yaml"},
+      {"run missing.flow.yaml missing.scenario.yaml", 3, "error: the program is not valid"},
+      {"batch missing.suite.yaml -o out", 3, "missing.suite.yaml"},
+      {"batch missing.suite.yaml --shard 4/3", 2, "roboflow batch: "},
+      {"merge missing_a missing_b -o merged", 3, "roboflow merge: "},
+      {"compare missing_a missing_b", 3, "roboflow compare: "},
+  };
+  for (const Case& c : cases) {
+    const Outcome run = Roboflow(c.args);
+    EXPECT_EQ(run.exit_code, c.exit_code) << c.args << "\n" << run.err;
+    EXPECT_THAT(run.err, HasSubstr(c.error)) << c.args;
+    EXPECT_EQ(run.out, "") << c.args;
+  }
+}
+
+TEST(RoboflowCommand, SceneHelpShowsTheSizeFormat) {
+  const Outcome run = Roboflow("scene --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_THAT(run.out, ::testing::ContainsRegex("--size WxH +image size for --render"));
 }
 
 }  // namespace
