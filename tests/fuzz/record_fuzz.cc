@@ -58,8 +58,7 @@ void CheckResultsFile(const fs::path& file, const std::string* text) {
   if (text != nullptr && text->rfind('\n') != std::string::npos && results.torn_bytes != torn)
     Fail("torn bytes are not the bytes after the last newline", std::to_string(results.torn_bytes));
   for (const batch::Record& record : results.records) {
-    if (!record.is_object() || !StringOf(record, "job"))
-      Fail("a record without a job id", record.dump());
+    if (!record.is_object() || !StringOf(record, "job")) Fail("a record without a job id", record.dump());
   }
 }
 

@@ -21,8 +21,8 @@ namespace roboflow::run {
 struct RunRequest {
   std::filesystem::path program;
   std::filesystem::path scenario;
-  std::uint64_t seed = 0;                    // added to the scenario's seed
-  std::optional<double> similarity;          // overrides every manipulate node's threshold
+  std::uint64_t seed = 0;            // added to the scenario's seed
+  std::optional<double> similarity;  // overrides every manipulate node's threshold
   perception::SensorModel sensor = perception::SensorModel::kKinect;  // `--sensor`
   std::optional<std::filesystem::path> out;  // result.json, trace.jsonl, images/ go here
   bool images = false;                       // observer and head camera PNGs per transition (needs out)
