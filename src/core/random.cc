@@ -42,4 +42,16 @@ std::size_t UniformIndex(std::mt19937_64& generator, std::size_t count) {
   return static_cast<std::size_t>(product.high);
 }
 
+std::uint64_t StreamSeed(std::uint64_t seed, std::string_view name) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a: fixed on every platform (std::hash is not)
+  for (const char c : name) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3ULL;
+  }
+  std::uint64_t x = (seed ^ hash) + 0x9e3779b97f4a7c15ULL;  // SplitMix64 finaliser
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
 }  // namespace roboflow::core

@@ -9,28 +9,10 @@
 #include <fmt/format.h>
 #include <Eigen/Core>
 
+#include "roboflow/core/random.h"
+
 namespace roboflow::perception {
 namespace {
-
-// SplitMix64 finaliser and FNV-1a, as the scenario randomiser uses them: the
-// sensor's generator is its own stream of the job's seed, so that turning
-// the noise on or off does not shift the draws anything else makes (IK
-// restarts draw from the run's generator).
-std::uint64_t Mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-std::uint64_t HashName(std::string_view name) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (const char c : name) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
 
 // Round half away from zero (std::lround's rule) without the library call.
 int RoundToInt(float x) { return static_cast<int>(x + std::copysign(0.5f, x)); }
@@ -88,7 +70,7 @@ std::optional<SensorModel> ParseSensorModel(std::string_view text) {
 }
 
 KinectNoise::KinectNoise(std::uint64_t seed, KinectNoiseParams params)
-    : params_(params), generator_(Mix(seed ^ HashName("sensor:kinect"))), normal_table_(NormalTable()) {
+    : params_(params), generator_(core::StreamSeed(seed, "sensor:kinect")), normal_table_(NormalTable()) {
   colour_offsets_.resize(kTableSize);
   for (int i = 0; i < kTableSize; ++i) {
     colour_offsets_[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(

@@ -10,25 +10,6 @@
 namespace roboflow::scenario {
 namespace {
 
-// SplitMix64 finaliser: spreads nearby seeds (0, 1, 2, ...) over the whole
-// 64-bit state space before they seed a generator.
-std::uint64_t Mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-// FNV-1a: a fixed, platform-independent string hash (std::hash is neither).
-std::uint64_t HashName(std::string_view name) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (unsigned char c : name) {
-    hash ^= c;
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
 // Uniform in [-range, range), from the project's own draw (the standard
 // distributions' algorithms differ between library implementations).
 double Symmetric(std::mt19937_64& generator, double range) {
@@ -36,7 +17,7 @@ double Symmetric(std::mt19937_64& generator, double range) {
 }
 
 void Perturb(Object& object, const Randomization& entry, std::uint64_t base_seed) {
-  std::mt19937_64 generator(Mix(base_seed ^ HashName(entry.object)));
+  std::mt19937_64 generator(core::StreamSeed(base_seed, entry.object));
   // Always three draws in this order, whatever the ranges, so that a range of
   // zero does not shift the other draws.
   const double dx = Symmetric(generator, entry.at[0]);

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <random>
+#include <string_view>
 
 // Draws from a std::mt19937_64 that are the same with every standard library.
 // The standard fixes the generator's output sequence but not the algorithms
@@ -19,5 +21,12 @@ double UniformUnit(std::mt19937_64& generator);
 // later) does for std::uniform_int_distribution over a 64-bit generator, so
 // switching to it kept the draws this project made on Debian's GCC 12.
 std::size_t UniformIndex(std::mt19937_64& generator, std::size_t count);
+
+// The seed of a named stream of draws: SplitMix64's finaliser of
+// `seed ^ FNV-1a(name)`. Nearby seeds (0, 1, 2, ...) land far apart, and each
+// name (a randomized object, the sensor model) draws from a stream of its own,
+// so one stream's draws never shift another's. Part of what a seed means:
+// changing it changes every recorded layout and noisy frame.
+std::uint64_t StreamSeed(std::uint64_t seed, std::string_view name);
 
 }  // namespace roboflow::core
