@@ -142,6 +142,66 @@ nlohmann::ordered_json Brief(const std::optional<Record>& json) {
   return brief;
 }
 
+bool Succeeded(const RunRecord& record) {
+  return record.status == record::RunStatus::kOk && record.result == scenario::ProgramResult::kSuccess &&
+         record.goal != scenario::GoalResult::kFail;
+}
+
+struct Tally {
+  std::string program;
+  std::string scenario;
+  Record sweep = nullptr;
+  int successes[2] = {0, 0};  // baseline, current
+  int trials[2] = {0, 0};
+};
+
+// Success rates by (program, scenario) and, with a sweep, by (program,
+// scenario, sweep value), in both folders.
+std::vector<RateComparison> RateComparisons(const std::vector<std::pair<std::string, const Record*>>& before,
+                                            const std::vector<std::pair<std::string, const Record*>>& after) {
+  std::map<std::string, Tally> tallies;
+  auto add = [&](const Record& json, int side) {
+    const RunRecord record = record::FromJson(json).record;
+    const Record sweep = record::SweepJson(record.similarity);
+    std::vector<std::pair<std::string, Record>> groups = {
+        {record.program + '\x1f' + record.scenario, Record(nullptr)}};
+    if (!sweep.empty())
+      groups.emplace_back(record.program + '\x1f' + record.scenario + '\x1f' + RecordLine(sweep), sweep);
+    for (const auto& [key, group_sweep] : groups) {
+      Tally& tally = tallies[key];
+      tally.program = record.program;
+      tally.scenario = record.scenario;
+      tally.sweep = group_sweep;
+      ++tally.trials[side];
+      tally.successes[side] += Succeeded(record);
+    }
+  };
+  for (const auto& [key, json] : before) add(*json, 0);
+  for (const auto& [key, json] : after) add(*json, 1);
+  std::vector<RateComparison> rates;
+  for (const auto& [key, tally] : tallies) {
+    RateComparison rate;
+    rate.program = tally.program;
+    rate.scenario = tally.scenario;
+    rate.sweep = tally.sweep;
+    rate.baseline = WilsonInterval(tally.successes[0], tally.trials[0]);
+    rate.current = WilsonInterval(tally.successes[1], tally.trials[1]);
+    rate.verdict = batch::CompareRates(rate.baseline, rate.current);
+    rates.push_back(std::move(rate));
+  }
+  return rates;
+}
+
+std::string RateGroupText(const RateComparison& rate) {
+  std::string text = rate.program + "  " + rate.scenario;
+  if (rate.sweep.is_object()) text += SweepText(rate.sweep);
+  return text;
+}
+
+nlohmann::ordered_json RateJson(const RateInterval& rate) {
+  return {{"successes", rate.successes}, {"jobs", rate.trials}, {"low", rate.low}, {"high", rate.high}};
+}
+
 }  // namespace
 
 std::string_view ChangeName(Change change) {
@@ -194,6 +254,11 @@ std::optional<Comparison> CompareBatches(const fs::path& baseline, const fs::pat
     job.current = *record;
     job.change = Change::kAdded;
     comparison.jobs.push_back(std::move(job));
+  }
+  comparison.rates = RateComparisons(keyed_before, keyed_after);
+  for (const RateComparison& rate : comparison.rates) {
+    comparison.rates_regressed += rate.verdict < 0;
+    comparison.rates_improved += rate.verdict > 0;
   }
   for (const JobComparison& job : comparison.jobs) {
     switch (job.change) {
@@ -249,6 +314,19 @@ std::string ComparisonTable(const Comparison& comparison, bool all) {
     if (job.change == Change::kAdded) details.push_back("only in the new folder");
     for (const std::string& detail : details) table += "           " + detail + "\n";
   }
+  int overlapping = 0;
+  for (const RateComparison& rate : comparison.rates) {
+    if (rate.verdict == 0) ++overlapping;
+    if (!all && rate.verdict == 0) continue;
+    const std::string_view name = rate.verdict < 0   ? "RATE REGRESSED"
+                                  : rate.verdict > 0 ? "RATE IMPROVED"
+                                                     : "RATE SAME";
+    table += fmt::format("{:<15} {}\n                success {} -> {}\n", name, RateGroupText(rate),
+                         RateText(rate.baseline), RateText(rate.current));
+  }
+  table += fmt::format(
+      "{} success rates: {} regressed, {} improved, {} overlap the baseline's (95 % Wilson intervals)\n",
+      comparison.rates.size(), comparison.rates_regressed, comparison.rates_improved, overlapping);
   table += fmt::format("{} jobs: {} regressed, {} improved, {} changed, {} unchanged, {} added, {} removed\n",
                        comparison.jobs.size(), comparison.regressed, comparison.improved, comparison.changed,
                        comparison.unchanged, comparison.added, comparison.removed);
@@ -257,10 +335,15 @@ std::string ComparisonTable(const Comparison& comparison, bool all) {
 
 nlohmann::ordered_json ComparisonJson(const Comparison& comparison) {
   nlohmann::ordered_json json;
-  json["summary"] = {{"jobs", comparison.jobs.size()},    {"regressed", comparison.regressed},
-                     {"improved", comparison.improved},   {"changed", comparison.changed},
-                     {"unchanged", comparison.unchanged}, {"added", comparison.added},
-                     {"removed", comparison.removed}};
+  json["summary"] = {{"jobs", comparison.jobs.size()},
+                     {"regressed", comparison.regressed},
+                     {"improved", comparison.improved},
+                     {"changed", comparison.changed},
+                     {"unchanged", comparison.unchanged},
+                     {"added", comparison.added},
+                     {"removed", comparison.removed},
+                     {"rates_regressed", comparison.rates_regressed},
+                     {"rates_improved", comparison.rates_improved}};
   json["jobs"] = nlohmann::ordered_json::array();
   for (const JobComparison& job : comparison.jobs) {
     nlohmann::ordered_json item;
@@ -280,6 +363,17 @@ nlohmann::ordered_json ComparisonJson(const Comparison& comparison) {
     item["edges_lost"] = job.edges_lost;
     item["edges_gained"] = job.edges_gained;
     json["jobs"].push_back(std::move(item));
+  }
+  json["rates"] = nlohmann::ordered_json::array();
+  for (const RateComparison& rate : comparison.rates) {
+    json["rates"].push_back({{"program", rate.program},
+                             {"scenario", rate.scenario},
+                             {"sweep", rate.sweep},
+                             {"baseline", RateJson(rate.baseline)},
+                             {"new", RateJson(rate.current)},
+                             {"verdict", rate.verdict < 0   ? "regressed"
+                                         : rate.verdict > 0 ? "improved"
+                                                            : "overlap"}});
   }
   return json;
 }

@@ -45,7 +45,13 @@ int Run(const Options& options) {
       "compare: {} regressed, {} improved, {} changed, {} unchanged, {} added, {} removed\n",
       comparison->regressed, comparison->improved, comparison->changed, comparison->unchanged,
       comparison->added, comparison->removed);
-  return comparison->regressed > 0 ? core::kExitCheckFailed : core::kExitOk;
+  if (comparison->rates_regressed > 0 || comparison->rates_improved > 0) {
+    std::cerr << fmt::format(
+        "compare: {} success rates regressed, {} improved (95 % Wilson intervals apart)\n",
+        comparison->rates_regressed, comparison->rates_improved);
+  }
+  return comparison->regressed > 0 || comparison->rates_regressed > 0 ? core::kExitCheckFailed
+                                                                      : core::kExitOk;
 }
 
 }  // namespace

@@ -153,5 +153,93 @@ TEST(CompareErrorTest, NamesTheFolderThatIsNotABatchOutput) {
   EXPECT_EQ(error, (dir / "nope").string() + ": not a folder");
 }
 
+TEST(WilsonIntervalTest, MatchesTheClosedFormAndStaysInsideZeroToOne) {
+  const RateInterval none = WilsonInterval(0, 10);
+  EXPECT_EQ(none.low, 0.0);
+  EXPECT_NEAR(none.high, 0.2775, 1e-4);
+  const RateInterval all = WilsonInterval(10, 10);
+  EXPECT_NEAR(all.low, 0.7225, 1e-4);
+  EXPECT_EQ(all.high, 1.0);
+  const RateInterval half = WilsonInterval(5, 10);
+  EXPECT_NEAR(half.low, 0.2366, 1e-4);
+  EXPECT_NEAR(half.high, 0.7634, 1e-4);
+  const RateInterval empty = WilsonInterval(0, 0);
+  EXPECT_EQ(empty.low, 0.0);
+  EXPECT_EQ(empty.high, 1.0);
+  EXPECT_EQ(RateText(WilsonInterval(18, 20)), "18/20 (90 %, 95 % CI 70\u201397 %)");
+  EXPECT_EQ(RateText(empty), "\u2013");
+}
+
+// 20 seeds of one scenario without an expectation or goal: a result that
+// changes is only `changed` job by job, but the rate as a whole can fall
+// beyond chance.
+class CompareRatesTest : public ::testing::Test {
+ protected:
+  void Run(int successes_before, int successes_after) {
+    testing::WriteSuite(dir_);
+    const auto suite = dir_.Write("many.suite.yaml",
+                                  "roboflow_suite: 1\nname: many\nentries:\n"
+                                  "  - program: programs/pick_block.flow.yaml\n"
+                                  "    scenarios: [scenarios/c.scenario.yaml]\n    seeds: 20\n");
+    const PlanResult planned = PlanSuite(suite);
+    ASSERT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
+    const Manifest manifest{*planned.plan, {}, {}};
+    ASSERT_EQ(manifest.plan.jobs.size(), 20u);
+    std::vector<Record> before, after;
+    for (const Job& job : manifest.plan.jobs) {
+      Record record = testing::OkRecord(job);
+      record["goal"] = nullptr;
+      record["result"] = job.seed < static_cast<std::uint64_t>(successes_before) ? "success" : "failure";
+      before.push_back(record);
+      record["result"] = job.seed < static_cast<std::uint64_t>(successes_after) ? "success" : "failure";
+      after.push_back(record);
+    }
+    testing::WriteBatchDir(dir_ / "baseline", manifest, before);
+    testing::WriteBatchDir(dir_ / "new", manifest, after);
+    std::string error;
+    comparison_ = CompareBatches(dir_ / "baseline", dir_ / "new", error);
+    ASSERT_TRUE(comparison_) << error;
+  }
+  Scratch dir_;
+  std::optional<Comparison> comparison_;
+};
+
+TEST_F(CompareRatesTest, ARateWhoseIntervalNoLongerOverlapsIsARegression) {
+  Run(18, 4);
+  EXPECT_EQ(comparison_->regressed, 0);
+  EXPECT_EQ(comparison_->changed, 14);
+  ASSERT_EQ(comparison_->rates.size(), 1u);
+  const RateComparison& rate = comparison_->rates[0];
+  EXPECT_EQ(rate.scenario, "scenarios/c.scenario.yaml");
+  EXPECT_EQ(rate.baseline.successes, 18);
+  EXPECT_EQ(rate.current.successes, 4);
+  EXPECT_EQ(rate.verdict, -1);
+  EXPECT_EQ(comparison_->rates_regressed, 1);
+  EXPECT_THAT(ComparisonTable(*comparison_, false),
+              HasSubstr("RATE REGRESSED  programs/pick_block.flow.yaml  scenarios/c.scenario.yaml\n"
+                        "                success 18/20 (90 %, 95 % CI 70\u201397 %) -> 4/20 (20 %, 95 % CI "
+                        "8\u201342 %)\n"
+                        "1 success rates: 1 regressed, 0 improved, 0 overlap the baseline's"));
+  const nlohmann::ordered_json json = ComparisonJson(*comparison_);
+  EXPECT_EQ(json["summary"]["rates_regressed"], 1);
+  EXPECT_EQ(json["rates"][0]["verdict"], "regressed");
+  EXPECT_EQ(json["rates"][0]["new"]["successes"], 4);
+}
+
+// A near miss: 11/20 -> 9/20 is within chance, not a regression.
+TEST_F(CompareRatesTest, OverlappingIntervalsAreNoVerdict) {
+  Run(11, 9);
+  ASSERT_EQ(comparison_->rates.size(), 1u);
+  EXPECT_EQ(comparison_->rates[0].verdict, 0);
+  EXPECT_EQ(comparison_->rates_regressed, 0);
+  EXPECT_EQ(comparison_->rates_improved, 0);
+}
+
+TEST_F(CompareRatesTest, ARateWhoseIntervalRoseAboveIsAnImprovement) {
+  Run(4, 18);
+  EXPECT_EQ(comparison_->rates_improved, 1);
+  EXPECT_EQ(comparison_->rates_regressed, 0);
+}
+
 }  // namespace
 }  // namespace roboflow::batch
