@@ -186,6 +186,8 @@ std::optional<BatchDir> LoadBatchDir(const fs::path& dir, std::string& error) {
 void WriteOutputs(const fs::path& dir, const Manifest& manifest, const std::vector<Job>& jobs,
                   const std::map<std::string, Record>& records) {
   durable::WriteFile(dir / "summary.csv", SummaryCsv(jobs, records));
+  // Replay pages first: the report links only to pages that exist.
+  WriteReplayPages(dir, jobs, records);
   durable::WriteFile(dir / "report.html", ReportHtml({&manifest, jobs, &records, dir}));
 }
 

@@ -1,4 +1,4 @@
-// summary.csv and the self-contained report.html.
+// report.html: the batch at a glance (docs/batch.md "Reading the report").
 
 #include "roboflow/batch/report.h"
 
@@ -12,7 +12,8 @@
 #include <fmt/format.h>
 
 #include "durable.h"
-#include "roboflow/authoring/dot.h"
+#include "report_parts.h"
+#include "roboflow/batch/rates.h"
 #include "roboflow/interpreter/trace.h"
 #include "roboflow/lang/parser.h"
 #include "roboflow/record/run_record.h"
@@ -22,89 +23,29 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Bounds that keep the one-file report loadable in a browser.
-constexpr int kMaxImagesPerJob = 24;
-constexpr std::uintmax_t kMaxImageBytes = 8u << 20;
+// Bounds that keep the report small however large the suite: images are
+// linked, never embedded, but for one thumbnail per unexpected failure up
+// to a total.
 constexpr int kMaxFailedJobsShown = 200;
-constexpr int kLogTailLines = 30;
+constexpr int kMaxThumbnails = 40;
+constexpr std::size_t kMaxThumbnailBytes = 512u << 10;
+constexpr int kThumbnailSize = 200;
+constexpr int kLogTailLines = 12;
+constexpr std::size_t kLogTailBytes = 4096;
 
 using record::RunRecord;
+using report::Outcome;
+using report::OutcomeOf;
 
-// A record field as the summary and the report show it: numbers in their
-// shortest exact form, booleans true/false; nullopt for null.
-using FieldText = std::optional<std::string> (*)(const RunRecord&);
-
-template <typename T>
-std::optional<std::string> Decimal(const std::optional<T>& value) {
-  return value ? std::optional<std::string>(std::to_string(*value)) : std::nullopt;
-}
-std::optional<std::string> Number(const std::optional<double>& value) {
-  return value ? std::optional<std::string>(record::FormatNumber(*value)) : std::nullopt;
-}
-
-struct Column {
-  std::string_view name;
-  FieldText text;
-};
-
-// The columns of summary.csv (kSummaryColumns), which the report's tables
-// show too.
-constexpr std::array<Column, kSummaryColumns.size()> kColumns = {{
-    {"job", [](const RunRecord& r) -> std::optional<std::string> { return r.job; }},
-    {"program", [](const RunRecord& r) -> std::optional<std::string> { return r.program; }},
-    {"scenario", [](const RunRecord& r) -> std::optional<std::string> { return r.scenario; }},
-    {"seed", [](const RunRecord& r) -> std::optional<std::string> { return std::to_string(r.seed); }},
-    {"sweep_similarity", [](const RunRecord& r) { return Number(r.similarity); }},
-    {"status",
-     [](const RunRecord& r) -> std::optional<std::string> {
-       return std::string(record::RunStatusName(r.status));
-     }},
-    {"result",
-     [](const RunRecord& r) -> std::optional<std::string> {
-       if (!r.result) return std::nullopt;
-       return std::string(record::ResultName(*r.result));
-     }},
-    {"goal",
-     [](const RunRecord& r) -> std::optional<std::string> {
-       if (!r.goal) return std::nullopt;
-       return std::string(record::GoalName(*r.goal));
-     }},
-    {"expected",
-     [](const RunRecord& r) -> std::optional<std::string> {
-       if (!r.expected) return std::nullopt;
-       return *r.expected ? "true" : "false";
-     }},
-    {"transitions", [](const RunRecord& r) { return Decimal(r.transitions); }},
-    {"sim_time", [](const RunRecord& r) { return Number(r.sim_time); }},
-    {"wall_time", [](const RunRecord& r) { return Number(r.wall_time); }},
-    {"steps", [](const RunRecord& r) { return Decimal(r.steps); }},
-    {"error", [](const RunRecord& r) { return r.error; }},
-}};
-
-constexpr bool ColumnsAreTheSummarys() {
-  for (size_t i = 0; i < kColumns.size(); ++i) {
-    if (kColumns[i].name != kSummaryColumns[i]) return false;
-  }
-  return true;
-}
-static_assert(ColumnsAreTheSummarys(), "kColumns must list kSummaryColumns in order");
-
-// The record's `column` as text, `absent` for null.
 std::string Text(const RunRecord& record, std::string_view column, std::string_view absent = "null") {
-  for (const Column& known : kColumns) {
-    if (known.name == column) return known.text(record).value_or(std::string(absent));
-  }
-  return std::string(absent);
+  return report::FieldText(record, column, absent);
 }
 
 std::string SweepText(const std::optional<double>& similarity) {
   return similarity ? "similarity " + record::FormatNumber(*similarity) : "";
 }
 
-std::string Percent(int part, int whole) {
-  if (whole == 0) return "&ndash;";
-  return fmt::format("{}/{} ({:.0f}%)", part, whole, 100.0 * part / whole);
-}
+std::string Rate(int part, int whole) { return HtmlEscape(RateText(WilsonInterval(part, whole))); }
 
 // Tallies over a set of jobs.
 struct Rates {
@@ -115,9 +56,11 @@ struct Rates {
   int goal_pass = 0;
   int with_expectation = 0;
   int as_expected = 0;
+  std::map<Outcome, int> outcomes;
 
   void Add(const Job& job, const RunRecord* record) {
     ++jobs;
+    ++outcomes[OutcomeOf(record)];
     if (job.has_expectation) ++with_expectation;
     if (record == nullptr) return;
     ++recorded;
@@ -126,74 +69,63 @@ struct Rates {
     goal_pass += record->goal == scenario::GoalResult::kPass;
     as_expected += record->expected == true;
   }
+  int Count(Outcome outcome) const {
+    auto found = outcomes.find(outcome);
+    return found == outcomes.end() ? 0 : found->second;
+  }
 };
 
 const char* kStyle = R"(
-body { font-family: system-ui, sans-serif; margin: 1.5em; color: #222; }
+body { font-family: system-ui, sans-serif; margin: 1.5em; color: #222; max-width: 90em; }
 h1 { font-size: 1.5em; } h2 { margin-top: 2em; border-bottom: 1px solid #ccc; } h3 { font-size: 1.05em; }
 table { border-collapse: collapse; margin: 0.5em 0 1em 0; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 0.25em 0.5em; text-align: left; vertical-align: top; }
 th { background: #f2f2f2; }
 td.cell { text-align: center; white-space: nowrap; }
 td.cell a { color: inherit; text-decoration: none; display: block; }
-.pass { background: #d9f2d9; } .fail { background: #f9d6d5; } .other { background: #fff2cc; } .missing { background: #eee; color: #888; }
 tr.total td { font-weight: bold; background: #fafafa; }
 .meta { color: #555; }
+p.verdict { font-size: 1.2em; padding: 0.4em 0.6em; border-left: 6px solid #888; }
+p.verdict.good { border-color: #2e7d32; background: #eef7ee; } p.verdict.bad { border-color: #c62828; background: #fbeaea; }
+ul.legend { list-style: none; padding: 0; display: flex; flex-wrap: wrap; gap: 0.4em 1.5em; font-size: 0.9em; }
+span.swatch { display: inline-block; width: 1.2em; height: 1em; border: 1px solid #999; vertical-align: middle; }
 pre { background: #f6f6f6; padding: 0.5em; overflow-x: auto; white-space: pre-wrap; font-size: 0.85em; }
 .graph { overflow-x: auto; border: 1px solid #ddd; padding: 0.5em; }
 .graph svg { max-width: 100%; height: auto; }
-.images { display: flex; flex-wrap: wrap; gap: 0.5em; }
-.unexpected { color: #b00020; font-weight: bold; }
-.expected { color: #555; font-weight: normal; }
-figure { margin: 0; } figure img { max-width: 320px; border: 1px solid #ccc; } figcaption { font-size: 0.8em; color: #555; }
-section.job { border-left: 4px solid #d9534f; padding-left: 0.8em; margin-bottom: 1.5em; }
+.charts { display: flex; flex-wrap: wrap; gap: 1em; align-items: flex-start; }
+svg.chart { border: 1px solid #ddd; background: #fff; max-width: 100%; height: auto; }
+.unexpected-tag { color: #b00020; font-weight: bold; }
+figure { margin: 0; } figure img { border: 1px solid #ccc; } figcaption { font-size: 0.8em; color: #555; }
+section.job { border-left: 4px solid #c62828; padding-left: 0.8em; margin-bottom: 1.5em; }
+section.job.broken { border-left-color: #e0a800; }
 )";
 
-// The CSS class of a job's cell: green when it did what was asked.
-bool ShowAsFailed(const RunRecord& record) {
-  return record::Failed(record) || record.goal == scenario::GoalResult::kFail;
-}
+// Trace images of a job's folder (sorted file names, contact sheet apart).
+struct JobImages {
+  std::vector<std::string> frames;  // images/NNNN_..., sorted
+  bool contact_sheet = false;
+  std::string last_head;   // the last head frame: where a perceiving step failed
+  std::string last_other;  // the last frame of another camera
+};
 
-std::string CellClass(const RunRecord* record) {
-  if (record == nullptr) return "missing";
-  if (ShowAsFailed(*record)) return "fail";
-  if (record->goal == scenario::GoalResult::kPass || record->expected == true) return "pass";
-  return "other";
-}
-
-// Graphviz writes SVG only to files; the report wants the element itself,
-// without the XML prolog and DOCTYPE (which would name an external DTD).
-std::string ProgramSvg(const lang::Program& program, const std::map<std::string, int>& counts,
-                       const fs::path& scratch, std::string& error) {
-  authoring::DotOptions options;
-  options.edge_counts = counts;
-  const std::string dot = authoring::ProgramToDot(program, options);
-  const authoring::RenderStatus status = authoring::RenderDot(dot, scratch, authoring::DotFormat::kSvg);
-  if (!status.ok()) {
-    error = status.error;
-    return "";
+JobImages ListImages(const fs::path& folder) {
+  JobImages images;
+  std::error_code error;
+  if (!fs::is_directory(folder, error)) return images;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, error)) {
+    if (!entry.is_regular_file(error) || entry.path().extension() != ".png") continue;
+    const std::string name = entry.path().filename().string();
+    if (name == "contact_sheet.png") {
+      images.contact_sheet = true;
+    } else {
+      images.frames.push_back(name);
+    }
   }
-  std::string svg;
-  try {
-    svg = durable::ReadFile(scratch);
-  } catch (const std::exception& exception) {
-    error = exception.what();
+  std::sort(images.frames.begin(), images.frames.end());
+  for (const std::string& name : images.frames) {
+    (name.ends_with("_head.png") ? images.last_head : images.last_other) = name;
   }
-  std::error_code ignored;
-  fs::remove(scratch, ignored);
-  const size_t start = svg.find("<svg");
-  if (start == std::string::npos) {
-    if (error.empty()) error = "Graphviz wrote no <svg> element";
-    return "";
-  }
-  svg = svg.substr(start);
-  // Comments carry Graphviz's version and the graph's title only.
-  for (size_t open = svg.find("<!--"); open != std::string::npos; open = svg.find("<!--", open)) {
-    const size_t close = svg.find("-->", open);
-    if (close == std::string::npos) break;
-    svg.erase(open, close + 3 - open);
-  }
-  return svg;
+  return images;
 }
 
 class ReportWriter {
@@ -207,15 +139,20 @@ class ReportWriter {
         const RunRecord& read = parsed_.emplace(job.id, record::FromJson(found->second).record).first->second;
         records_[job.id] = &read;
       }
+      program_numbers_.emplace(job.program, 0);
     }
+    int number = 0;
+    for (auto& [name, value] : program_numbers_) value = number++;
   }
 
   std::string Write() {
     const Plan& plan = input_.manifest->plan;
-    out_ << "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>RoboFlow batch: "
-         << HtmlEscape(plan.suite) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
+    out_ << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>RoboFlow batch: "
+         << HtmlEscape(plan.suite) << "</title>\n<style>" << kStyle << report::OutcomeCss()
+         << "</style>\n</head>\n<body>\n";
     out_ << "<h1>RoboFlow batch: suite " << HtmlEscape(plan.suite) << "</h1>\n";
     Overview();
+    Charts();
     for (size_t e = 0; e < plan.entries.size(); ++e) Entry(static_cast<int>(e));
     Programs();
     Failures();
@@ -228,17 +165,46 @@ class ReportWriter {
  private:
   const RunRecord* RecordOf(const Job& job) const { return records_.at(job.id); }
 
-  // Where a job's cell links: its failure section when it failed, its row
-  // in the table of all jobs otherwise.
+  static bool Shown(Outcome outcome) {
+    return outcome == Outcome::kUnexpected || outcome == Outcome::kBroken ||
+           outcome == Outcome::kFailedAsExpected;
+  }
+
+  // Where a job's cell links: its section among the failures when it has
+  // one, its row in the table of all jobs otherwise.
   std::string Anchor(const Job& job) const {
-    const RunRecord* record = RecordOf(job);
-    return (record != nullptr && ShowAsFailed(*record) ? "#fail-" : "#job-") + job.id;
+    return (Shown(OutcomeOf(RecordOf(job))) ? "#fail-" : "#job-") + job.id;
+  }
+
+  std::string JobFolder(const Job& job) const { return "jobs/" + job.id; }
+  bool HasReplay(const Job& job) const {
+    std::error_code error;
+    return fs::is_regular_file(input_.dir / "jobs" / job.id / "replay.html", error);
+  }
+  std::string ReplayLink(const Job& job, std::string_view text = "replay") const {
+    if (!HasReplay(job)) return "";
+    return "<a href=\"" + report::Href(JobFolder(job) + "/replay.html") + "\">" + std::string(text) + "</a>";
   }
 
   void Overview() {
     const Manifest& manifest = *input_.manifest;
     Rates rates;
     for (const Job& job : input_.jobs) rates.Add(job, RecordOf(job));
+    const int unexpected = rates.Count(Outcome::kUnexpected);
+    const int broken = rates.Count(Outcome::kBroken);
+    const int missing = rates.Count(Outcome::kMissing);
+    const bool good = unexpected == 0 && broken == 0 && missing == 0;
+    out_ << "<p class=\"verdict " << (good ? "good" : "bad") << "\" id=\"verdict\">";
+    if (good) {
+      out_ << "All " << rates.jobs << " jobs ended as expected";
+    } else {
+      out_ << rates.jobs - unexpected - broken - missing << " of " << rates.jobs
+           << " jobs ended as expected; " << unexpected << " unexpected, " << broken
+           << " crash/timeout/error, " << missing << " without a record";
+    }
+    out_ << " (" << rates.Count(Outcome::kFailedAsExpected)
+         << " of them failed, as their scenario expects).</p>\n";
+    out_ << report::LegendHtml();
     out_ << "<p class=\"meta\">Suite file " << HtmlEscape(manifest.plan.suite_file.string());
     if (manifest.shard.count > 1) out_ << ", shard " << manifest.shard.index << "/" << manifest.shard.count;
     if (!manifest.merged_from.empty()) {
@@ -253,14 +219,41 @@ class ReportWriter {
       }
     }
     for (const std::string& version : versions) out_ << ", versions " << HtmlEscape(version);
-    out_ << ".</p>\n<table>\n<tr><th>jobs</th><th>recorded</th><th>status ok</th><th>program success</th>"
-            "<th>goal pass</th><th>as expected</th></tr>\n";
+    out_ << ".</p>\n<table id=\"rates\">\n<tr><th>jobs</th><th>recorded</th><th>status ok</th>"
+            "<th>program success</th><th>goal pass</th><th>as expected</th></tr>\n";
     out_ << "<tr><td>" << rates.jobs << "</td><td>" << rates.recorded << "</td><td>"
-         << Percent(rates.ok, rates.recorded) << "</td><td>" << Percent(rates.success, rates.recorded)
-         << "</td><td>" << Percent(rates.goal_pass, rates.recorded) << "</td><td>"
-         << Percent(rates.as_expected, rates.with_expectation) << "</td></tr>\n</table>\n";
-    out_ << "<p>Sections: <a href=\"#programs\">program graphs</a>, <a href=\"#failures\">failed jobs</a>, "
+         << Rate(rates.ok, rates.recorded) << "</td><td>" << Rate(rates.success, rates.recorded)
+         << "</td><td>" << Rate(rates.goal_pass, rates.recorded) << "</td><td>"
+         << Rate(rates.as_expected, rates.with_expectation) << "</td></tr>\n</table>\n";
+    out_ << "<p>Rates are k/n with a 95 % Wilson interval. Sections: <a href=\"#charts\">charts</a>, "
+            "<a href=\"#programs\">program graphs</a>, <a href=\"#failures\">failed jobs</a>, "
             "<a href=\"#missing\">missing jobs</a>, <a href=\"#jobs\">all jobs</a>.</p>\n";
+  }
+
+  // Success rate per scenario, and the wall-time and sim-time histograms.
+  void Charts() {
+    std::map<std::string, Rates> by_scenario;
+    std::vector<double> wall, sim;
+    for (const Job& job : input_.jobs) {
+      const RunRecord* record = RecordOf(job);
+      by_scenario[job.scenario].Add(job, record);
+      if (record != nullptr && record->wall_time) wall.push_back(*record->wall_time);
+      if (record != nullptr && record->sim_time) sim.push_back(*record->sim_time);
+    }
+    std::vector<report::RateBar> bars;
+    out_ << "<h2 id=\"charts\">Charts</h2>\n<table>\n<tr><th>scenario</th><th>jobs</th><th>program "
+            "success</th>"
+            "<th>goal pass</th><th>as expected</th></tr>\n";
+    for (const auto& [scenario, rates] : by_scenario) {
+      bars.push_back({scenario, WilsonInterval(rates.success, rates.recorded)});
+      out_ << "<tr><td>" << HtmlEscape(scenario) << "</td><td>" << rates.jobs << "</td><td>"
+           << Rate(rates.success, rates.recorded) << "</td><td>" << Rate(rates.goal_pass, rates.recorded)
+           << "</td><td>" << Rate(rates.as_expected, rates.with_expectation) << "</td></tr>\n";
+    }
+    out_ << "</table>\n<div class=\"charts\">\n"
+         << report::RateBarsSvg(bars, "Program success rate per scenario") << "\n"
+         << report::HistogramSvg(wall, "Wall time per job", "s") << "\n"
+         << report::HistogramSvg(sim, "Simulated time per job", "s") << "\n</div>\n";
   }
 
   void Entry(int entry_index) {
@@ -272,6 +265,9 @@ class ReportWriter {
     if (jobs.empty()) return;
     out_ << "<h2 id=\"entry-" << entry_index << "\">Entry " << entry_index + 1 << ": "
          << HtmlEscape(entry.program) << "</h2>\n";
+    if (auto number = program_numbers_.find(entry.program); number != program_numbers_.end())
+      out_ << "<p><a href=\"#program-" << number->second
+           << "\">The program's graph, coloured by edge coverage</a>.</p>\n";
     std::vector<std::optional<double>> sweep;
     if (entry.similarity.empty()) sweep.push_back(std::nullopt);
     for (double value : entry.similarity) sweep.push_back(value);
@@ -308,8 +304,8 @@ class ReportWriter {
           rates.Add(job, record);
           total.Add(job, record);
           by_sweep[s].Add(job, record);
-          out_ << "<td class=\"cell " << CellClass(record) << "\" title=\"job " << job.id << "\"><a href=\""
-               << Anchor(job) << "\">";
+          out_ << "<td class=\"cell " << report::OutcomeClass(OutcomeOf(record)) << "\" title=\"job "
+               << job.id << "\"><a href=\"" << Anchor(job) << "\">";
           if (record == nullptr) {
             out_ << "missing";
           } else if (record->status != record::RunStatus::kOk) {
@@ -320,25 +316,29 @@ class ReportWriter {
           }
           out_ << "</a></td>";
         }
-        out_ << "<td>" << Percent(rates.success, rates.recorded) << "</td><td>"
-             << Percent(rates.goal_pass, rates.recorded) << "</td><td>"
-             << Percent(rates.as_expected, rates.with_expectation) << "</td></tr>\n";
+        out_ << "<td>" << Rate(rates.success, rates.recorded) << "</td><td>"
+             << Rate(rates.goal_pass, rates.recorded) << "</td><td>"
+             << Rate(rates.as_expected, rates.with_expectation) << "</td></tr>\n";
       }
     }
     out_ << "<tr class=\"total\"><td colspan=\"" << seeds.size() + 1 + (entry.similarity.empty() ? 0 : 1)
-         << "\">all " << total.jobs << " jobs</td><td>" << Percent(total.success, total.recorded)
-         << "</td><td>" << Percent(total.goal_pass, total.recorded) << "</td><td>"
-         << Percent(total.as_expected, total.with_expectation) << "</td></tr>\n</table>\n";
+         << "\">all " << total.jobs << " jobs</td><td>" << Rate(total.success, total.recorded) << "</td><td>"
+         << Rate(total.goal_pass, total.recorded) << "</td><td>"
+         << Rate(total.as_expected, total.with_expectation) << "</td></tr>\n</table>\n";
     if (!entry.similarity.empty()) {
       out_ << "<table>\n<tr><th>sweep</th><th>jobs</th><th>program success</th><th>goal pass</th>"
               "<th>as expected</th></tr>\n";
+      std::vector<report::SweepPoint> points;
       for (const auto& [s, rates] : by_sweep) {
         out_ << "<tr><td>" << HtmlEscape(SweepText(sweep[s])) << "</td><td>" << rates.jobs << "</td><td>"
-             << Percent(rates.success, rates.recorded) << "</td><td>"
-             << Percent(rates.goal_pass, rates.recorded) << "</td><td>"
-             << Percent(rates.as_expected, rates.with_expectation) << "</td></tr>\n";
+             << Rate(rates.success, rates.recorded) << "</td><td>" << Rate(rates.goal_pass, rates.recorded)
+             << "</td><td>" << Rate(rates.as_expected, rates.with_expectation) << "</td></tr>\n";
+        points.push_back({*sweep[s], WilsonInterval(rates.success, rates.recorded)});
       }
-      out_ << "</table>\n";
+      out_ << "</table>\n<div class=\"charts\">\n"
+           << report::SweepChartSvg(points, "Program success rate against the similarity threshold",
+                                    "similarity threshold")
+           << "\n</div>\n";
     }
   }
 
@@ -347,8 +347,8 @@ class ReportWriter {
             "summed over this report's jobs; edges never taken are dashed grey.</p>\n";
     std::map<std::string, fs::path> programs;
     for (const Job& job : input_.jobs) programs.emplace(job.program, job.program_path);
-    int number = 0;
     for (const auto& [name, path] : programs) {
+      const int number = program_numbers_.at(name);
       std::map<std::string, long long> sums;
       int jobs = 0;
       for (const Job& job : input_.jobs) {
@@ -365,7 +365,6 @@ class ReportWriter {
       if (!loaded.program) {
         out_ << "<p>The program cannot be drawn: it no longer loads.</p>\n<pre>"
              << HtmlEscape(loaded.diagnostics.FormatAll()) << "</pre>\n</section>\n";
-        ++number;
         continue;
       }
       std::vector<std::string> never;
@@ -390,105 +389,122 @@ class ReportWriter {
       out_ << "</p>\n";
       std::string error;
       const fs::path scratch = input_.dir / fmt::format(".report-graph-{}-{}.svg", ::getpid(), number);
-      const std::string svg = ProgramSvg(*loaded.program, counts, scratch, error);
+      const std::string svg = report::ProgramSvg(*loaded.program, counts, scratch, error);
       if (svg.empty()) {
         out_ << "<p>The graph could not be drawn:</p><pre>" << HtmlEscape(error) << "</pre>\n";
       } else {
         out_ << "<div class=\"graph\">\n" << svg << "\n</div>\n";
       }
       out_ << "</section>\n";
-      ++number;
     }
   }
 
   void Failures() {
     out_ << "<h2 id=\"failures\">Failed jobs</h2>\n";
-    int shown = 0;
-    int failed = 0;
     // What a regression run is after comes first: jobs that did not end as
-    // their scenario's `expect` says (or have no expectation), then those
-    // that failed as expected (a scenario built to fail).
-    std::vector<std::pair<const Job*, const RunRecord*>> unexpected, as_expected;
+    // their scenario's `expect` says (or failed without one) and jobs that
+    // could not be checked; those that failed as expected (a scenario built
+    // to fail) come last, one line each.
+    std::vector<const Job*> attention, as_expected;
     for (const Job& job : input_.jobs) {
-      const RunRecord* record = RecordOf(job);
-      if (record == nullptr || !ShowAsFailed(*record)) continue;
-      (record->expected == true ? as_expected : unexpected).emplace_back(&job, record);
+      const Outcome outcome = OutcomeOf(RecordOf(job));
+      if (outcome == Outcome::kUnexpected || outcome == Outcome::kBroken) attention.push_back(&job);
+      if (outcome == Outcome::kFailedAsExpected) as_expected.push_back(&job);
     }
-    std::vector<std::pair<const Job*, const RunRecord*>> ordered = unexpected;
-    ordered.insert(ordered.end(), as_expected.begin(), as_expected.end());
-    if (!ordered.empty()) {
-      out_ << "<p>" << unexpected.size() << " not as expected (or without an expectation), "
-           << as_expected.size() << " as their scenario expects.</p>\n";
-    }
-    for (const auto& [job_pointer, record_pointer] : ordered) {
-      const Job& job = *job_pointer;
-      const RunRecord* record = record_pointer;
-      ++failed;
-      if (shown >= kMaxFailedJobsShown) continue;
+    out_ << "<p>" << attention.size()
+         << " not as expected (or failed without an expectation, or could not be "
+         << "checked), " << as_expected.size() << " as their scenario expects.</p>\n";
+    int shown = 0;
+    for (const Job* job : attention) {
+      if (shown >= kMaxFailedJobsShown) break;
       ++shown;
-      const bool expected = record->expected == true;
-      out_ << "<section class=\"job\" id=\"fail-" << job.id << "\">\n<h3>Job " << job.id << ": "
-           << HtmlEscape(job.program) << " on " << HtmlEscape(job.scenario) << ", seed " << job.seed;
-      if (job.similarity) out_ << ", " << HtmlEscape(SweepText(job.similarity));
-      out_ << (expected ? " <span class=\"expected\">(as expected)</span>"
-                        : " <span class=\"unexpected\">(not as expected)</span>");
-      out_ << "</h3>\n<table><tr>";
-      for (std::string_view key :
-           {"status", "result", "goal", "expected", "transitions", "sim_time", "wall_time", "steps"}) {
-        out_ << "<th>" << key << "</th>";
-      }
-      out_ << "</tr><tr>";
-      for (std::string_view key :
-           {"status", "result", "goal", "expected", "transitions", "sim_time", "wall_time", "steps"}) {
-        out_ << "<td>" << HtmlEscape(Text(*record, key)) << "</td>";
-      }
-      out_ << "</tr></table>\n";
-      if (record->error) out_ << "<p>Error:</p><pre>" << HtmlEscape(*record->error) << "</pre>\n";
-      const fs::path folder = input_.dir / "jobs" / job.id;
-      const std::string log = durable::ReadTail(folder / "worker.log", kLogTailLines, 16384);
-      if (!log.empty()) {
-        out_ << "<details><summary>worker.log (last lines)</summary><pre>" << HtmlEscape(log)
-             << "</pre></details>\n";
-      }
-      Images(folder / "images");
-      out_ << "</section>\n";
+      Failure(*job);
     }
-    if (failed == 0) out_ << "<p>None.</p>\n";
-    if (failed > shown) {
-      out_ << "<p>" << failed - shown
-           << " more failed jobs are not shown here; see the table of all jobs.</p>\n";
+    if (static_cast<int>(attention.size()) > shown) {
+      out_ << "<p>" << attention.size() - static_cast<size_t>(shown)
+           << " more such jobs are not shown here; see the table of all jobs.</p>\n";
     }
+    if (as_expected.empty()) return;
+    out_ << "<h3>Failed as their scenario "
+            "expects</h3>\n<table>\n<tr><th>job</th><th>scenario</th><th>seed</th>"
+            "<th>sweep</th><th>result</th><th>goal</th><th>images</th></tr>\n";
+    for (const Job* job : as_expected) {
+      const RunRecord& record = *RecordOf(*job);
+      out_ << "<tr id=\"fail-" << job->id << "\" class=\"xfail\"><td>" << job->id << "</td><td>"
+           << HtmlEscape(job->scenario) << "</td><td>" << job->seed << "</td><td>"
+           << HtmlEscape(SweepText(job->similarity)) << "</td><td>" << HtmlEscape(Text(record, "result"))
+           << "</td><td>" << HtmlEscape(Text(record, "goal", "no goal")) << "</td><td>" << ImageLinks(*job)
+           << "</td></tr>\n";
+    }
+    out_ << "</table>\n";
   }
 
-  void Images(const fs::path& folder) {
-    std::error_code error;
-    if (!fs::is_directory(folder, error)) return;
-    std::vector<fs::path> images;
-    for (const fs::directory_entry& entry : fs::directory_iterator(folder, error)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".png") images.push_back(entry.path());
-    }
-    std::sort(images.begin(), images.end());
-    if (images.empty()) return;
-    out_ << "<div class=\"images\">\n";
-    int shown = 0;
-    for (const fs::path& image : images) {
-      if (shown >= kMaxImagesPerJob) break;
-      if (fs::file_size(image, error) > kMaxImageBytes) continue;
-      std::string bytes;
-      try {
-        bytes = durable::ReadFile(image);
-      } catch (const std::exception&) {
-        continue;
+  // Links to a job's replay page, its last frames and its contact sheet.
+  std::string ImageLinks(const Job& job) const {
+    const JobImages images = ListImages(input_.dir / "jobs" / job.id / "images");
+    std::vector<std::string> links;
+    if (std::string replay = ReplayLink(job); !replay.empty()) links.push_back(replay);
+    const std::string base = JobFolder(job) + "/images/";
+    if (!images.last_head.empty())
+      links.push_back("<a href=\"" + report::Href(base + images.last_head) + "\">last head frame</a>");
+    if (!images.last_other.empty())
+      links.push_back("<a href=\"" + report::Href(base + images.last_other) + "\">last " +
+                      (images.last_head.empty() ? "frame" : "overview frame") + "</a>");
+    if (images.contact_sheet)
+      links.push_back("<a href=\"" + report::Href(base + "contact_sheet.png") + "\">contact sheet</a>");
+    if (!images.frames.empty()) links.push_back(fmt::format("{} frames", images.frames.size()));
+    std::string html;
+    for (size_t i = 0; i < links.size(); ++i) html += (i == 0 ? "" : ", ") + links[i];
+    return html;
+  }
+
+  void Failure(const Job& job) {
+    const RunRecord* record = RecordOf(job);
+    const Outcome outcome = OutcomeOf(record);
+    out_ << "<section class=\"job " << report::OutcomeClass(outcome) << "-job\" id=\"fail-" << job.id
+         << "\">\n<h3>Job " << job.id << ": " << HtmlEscape(job.program) << " on " << HtmlEscape(job.scenario)
+         << ", seed " << job.seed;
+    if (job.similarity) out_ << ", " << HtmlEscape(SweepText(job.similarity));
+    out_ << (outcome == Outcome::kBroken
+                 ? " <span class=\"unexpected-tag\">(" + Text(*record, "status") + ")</span>"
+                 : std::string(" <span class=\"unexpected-tag\">(not as expected)</span>"));
+    out_ << "</h3>\n<table><tr>";
+    static constexpr std::string_view kKeys[] = {"status",      "result",   "goal",      "expected",
+                                                 "transitions", "sim_time", "wall_time", "steps"};
+    for (std::string_view key : kKeys) out_ << "<th>" << key << "</th>";
+    out_ << "</tr><tr>";
+    for (std::string_view key : kKeys) out_ << "<td>" << HtmlEscape(Text(*record, key)) << "</td>";
+    out_ << "</tr></table>\n";
+    if (record->error) out_ << "<p>Error:</p><pre>" << HtmlEscape(*record->error) << "</pre>\n";
+    const fs::path folder = input_.dir / "jobs" / job.id;
+    const JobImages images = ListImages(folder / "images");
+    const std::string& frame = images.last_head.empty() ? images.last_other : images.last_head;
+    if (!frame.empty()) {
+      const std::string href = report::Href(JobFolder(job) + "/images/" + frame);
+      std::optional<std::string> thumbnail;
+      if (thumbnails_ < kMaxThumbnails && thumbnail_bytes_ < kMaxThumbnailBytes)
+        thumbnail = report::ThumbnailDataUri(folder / "images" / frame, kThumbnailSize);
+      if (thumbnail) {
+        ++thumbnails_;
+        thumbnail_bytes_ += thumbnail->size();
+        out_ << "<figure><a href=\"" << href << "\"><img alt=\"" << HtmlEscape(frame) << "\" src=\""
+             << *thumbnail << "\"></a><figcaption>" << HtmlEscape(frame)
+             << " (click for full size)</figcaption></figure>\n";
       }
-      ++shown;
-      out_ << "<figure><img alt=\"" << HtmlEscape(image.filename().string())
-           << "\" src=\"data:image/png;base64," << Base64(bytes) << "\"><figcaption>"
-           << HtmlEscape(image.filename().string()) << "</figcaption></figure>\n";
     }
-    out_ << "</div>\n";
-    if (static_cast<int>(images.size()) > shown)
-      out_ << "<p>" << images.size() - static_cast<size_t>(shown)
-           << " more images in the job's folder.</p>\n";
+    std::string links = ImageLinks(job);
+    std::error_code error;
+    if (fs::is_regular_file(folder / "worker.log", error)) {
+      links += (links.empty() ? "" : ", ") + std::string("<a href=\"") +
+               report::Href(JobFolder(job) + "/worker.log") + "\">worker.log</a>";
+    }
+    if (!links.empty()) out_ << "<p>" << links << ".</p>\n";
+    const std::string log = durable::ReadTail(folder / "worker.log", kLogTailLines, kLogTailBytes);
+    if (!log.empty()) {
+      out_ << "<details><summary>worker.log (last lines)</summary><pre>" << HtmlEscape(log)
+           << "</pre></details>\n";
+    }
+    out_ << "</section>\n";
   }
 
   void Missing() {
@@ -514,11 +530,12 @@ class ReportWriter {
   void AllJobs() {
     out_ << "<h2 id=\"jobs\">All jobs</h2>\n<table>\n<tr><th>job</th><th>program</th><th>scenario</th>"
             "<th>seed</th><th>sweep</th><th>status</th><th>result</th><th>goal</th><th>expected</th>"
-            "<th>transitions</th><th>sim_time</th><th>wall_time</th></tr>\n";
+            "<th>transitions</th><th>sim_time</th><th>wall_time</th><th>replay</th></tr>\n";
     for (const Job& job : input_.jobs) {
       const RunRecord* record = RecordOf(job);
-      out_ << "<tr id=\"job-" << job.id << "\" class=\"" << CellClass(record) << "\"><td>";
-      if (record != nullptr && ShowAsFailed(*record)) {
+      const Outcome outcome = OutcomeOf(record);
+      out_ << "<tr id=\"job-" << job.id << "\" class=\"" << report::OutcomeClass(outcome) << "\"><td>";
+      if (Shown(outcome)) {
         out_ << "<a href=\"#fail-" << job.id << "\">" << job.id << "</a>";
       } else {
         out_ << job.id;
@@ -529,7 +546,7 @@ class ReportWriter {
            {"status", "result", "goal", "expected", "transitions", "sim_time", "wall_time"}) {
         out_ << "<td>" << (record == nullptr ? "" : HtmlEscape(Text(*record, key, ""))) << "</td>";
       }
-      out_ << "</tr>\n";
+      out_ << "<td>" << ReplayLink(job) << "</td></tr>\n";
     }
     out_ << "</table>\n";
   }
@@ -537,95 +554,14 @@ class ReportWriter {
   const ReportInput& input_;
   std::map<std::string, RunRecord> parsed_;          // the records of the report's jobs, read
   std::map<std::string, const RunRecord*> records_;  // by job id; nullptr: no record
+  std::map<std::string, int> program_numbers_;       // program -> its section's number
+  int thumbnails_ = 0;
+  std::size_t thumbnail_bytes_ = 0;
   std::ostringstream out_;
 };
 
 }  // namespace
 
-std::string CsvField(std::string_view text) {
-  const bool quote = text.find_first_of(",\"\r\n") != std::string_view::npos ||
-                     (!text.empty() && (text.front() == ' ' || text.back() == ' ' || text.front() == '\t' ||
-                                        text.back() == '\t'));
-  if (!quote) return std::string(text);
-  std::string field = "\"";
-  for (char c : text) {
-    if (c == '"') field += '"';
-    field += c;
-  }
-  field += '"';
-  return field;
-}
-
-std::string SummaryCsv(const std::vector<Job>& jobs, const std::map<std::string, Record>& records) {
-  std::string csv;
-  for (size_t i = 0; i < kSummaryColumns.size(); ++i) {
-    csv += (i == 0 ? "" : ",") + std::string(kSummaryColumns[i]);
-  }
-  csv += "\r\n";
-  for (const Job& job : jobs) {
-    auto found = records.find(job.id);
-    if (found == records.end()) continue;
-    const RunRecord record = record::FromJson(found->second).record;
-    for (size_t i = 0; i < kColumns.size(); ++i) {
-      csv += (i == 0 ? "" : ",") + CsvField(kColumns[i].text(record).value_or(""));
-    }
-    csv += "\r\n";
-  }
-  return csv;
-}
-
 std::string ReportHtml(const ReportInput& input) { return ReportWriter(input).Write(); }
-
-std::string HtmlEscape(std::string_view text) {
-  std::string escaped;
-  escaped.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        escaped += "&amp;";
-        break;
-      case '<':
-        escaped += "&lt;";
-        break;
-      case '>':
-        escaped += "&gt;";
-        break;
-      case '"':
-        escaped += "&quot;";
-        break;
-      case '\'':
-        escaped += "&#39;";
-        break;
-      default:
-        escaped += c;
-    }
-  }
-  return escaped;
-}
-
-std::string Base64(std::string_view bytes) {
-  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string encoded;
-  encoded.reserve((bytes.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned value = static_cast<unsigned char>(bytes[i]) << 16 |
-                           static_cast<unsigned char>(bytes[i + 1]) << 8 |
-                           static_cast<unsigned char>(bytes[i + 2]);
-    encoded += kAlphabet[value >> 18 & 63];
-    encoded += kAlphabet[value >> 12 & 63];
-    encoded += kAlphabet[value >> 6 & 63];
-    encoded += kAlphabet[value & 63];
-  }
-  if (i < bytes.size()) {
-    unsigned value = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) value |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    encoded += kAlphabet[value >> 18 & 63];
-    encoded += kAlphabet[value >> 12 & 63];
-    encoded += i + 1 < bytes.size() ? kAlphabet[value >> 6 & 63] : '=';
-    encoded += '=';
-  }
-  return encoded;
-}
 
 }  // namespace roboflow::batch

@@ -90,7 +90,7 @@ TEST(ExternalReferencesTest, FindsWhatABrowserWouldFetch) {
               ::testing::IsEmpty());
 }
 
-TEST(ReportHtmlTest, IsSelfContainedWithGraphsImagesAndRates) {
+TEST(ReportHtmlTest, LinksImagesAndShowsGraphsRatesChartsAndLegend) {
   Scratch dir;
   const auto suite = testing::WriteSuite(dir);
   const PlanResult planned = PlanSuite(suite);
@@ -98,6 +98,7 @@ TEST(ReportHtmlTest, IsSelfContainedWithGraphsImagesAndRates) {
   Manifest manifest{*planned.plan, {}, {}};
   const std::vector<Job>& jobs = manifest.plan.jobs;
   std::map<std::string, Record> records;
+  std::string failed_id;
   for (const Job& job : jobs) {
     const bool failed = job.scenario == "scenarios/b.scenario.yaml" && job.seed == 1;
     Record record;
@@ -106,38 +107,66 @@ TEST(ReportHtmlTest, IsSelfContainedWithGraphsImagesAndRates) {
     record["result"] = failed ? "failure" : "success";
     record["goal"] = failed ? "fail" : "pass";
     record["expected"] = !failed;
+    record["sim_time"] = 10.0 + job.index;
+    record["wall_time"] = 1.0 + 0.5 * job.index;
     record["edges"] = failed ? Record{{"main/look.done", 1}, {"main/pick.failure", 1}}
                              : Record{{"main/look.done", 1}, {"main/pick.success", 1}};
     record["error"] = failed ? Record("pick <failed> & gave up") : Record(nullptr);
     if (job.index != 7) records[job.id] = record;  // the last job stays missing
     if (failed) {
-      const std::string png = "\x89PNG\r\n\x1a\nnot really, but bytes";
-      dir.Write("out/jobs/" + job.id + "/images/step_001.png", png);
+      failed_id = job.id;
+      dir.Write("out/jobs/" + job.id + "/images/0002_main_pick_head.png", testing::SmallPng());
+      dir.Write("out/jobs/" + job.id + "/images/0002_main_pick_overview.png", testing::SmallPng());
+      dir.Write("out/jobs/" + job.id + "/images/contact_sheet.png", testing::SmallPng());
       dir.Write("out/jobs/" + job.id + "/worker.log", "picked nothing\n");
+      dir.Write("out/jobs/" + job.id + "/replay.html", "<!DOCTYPE html>");
     }
   }
-  std::filesystem::create_directories(dir / "out");
   const std::string html = ReportHtml({&manifest, jobs, &records, dir / "out"});
 
-  EXPECT_THAT(testing::ExternalReferences(html), ::testing::IsEmpty());
+  // Every link resolves inside the folder; nothing is fetched from outside.
+  EXPECT_THAT(testing::UnresolvedReferences(html, dir / "out"), ::testing::IsEmpty());
+  EXPECT_THAT(html, Not(HasSubstr("data:image/png")));
   EXPECT_THAT(html, HasSubstr("<style>"));
   EXPECT_THAT(html, HasSubstr("<svg"));
   EXPECT_THAT(html, Not(HasSubstr("<?xml")));
-  // The failed job, escaped, with its embedded image and log.
-  EXPECT_THAT(html, HasSubstr("pick &lt;failed&gt; &amp; gave up"));
+  // The verdict: one unexpected failure, one job without a record.
   EXPECT_THAT(html,
-              HasSubstr("src=\"data:image/png;base64," + Base64("\x89PNG\r\n\x1a\nnot really, but bytes")));
+              HasSubstr("6 of 8 jobs ended as expected; 1 unexpected, 0 crash/timeout/error, 1 without a "
+                        "record"));
+  EXPECT_THAT(html, HasSubstr("id=\"legend\""));
+  // The failed job, escaped, with one embedded thumbnail of its last head
+  // frame linked to the full image, its other frames and replay linked.
+  EXPECT_THAT(html, HasSubstr("pick &lt;failed&gt; &amp; gave up"));
+  const std::string images = "jobs/" + failed_id + "/images/";
+  EXPECT_THAT(html, HasSubstr("<a href=\"" + images +
+                              "0002_main_pick_head.png\"><img alt=\"0002_main_pick_head.png\" "
+                              "src=\"data:image/jpeg;base64,"));
+  EXPECT_THAT(html, HasSubstr("href=\"" + images + "0002_main_pick_overview.png\">last overview frame</a>"));
+  EXPECT_THAT(html, HasSubstr("href=\"" + images + "contact_sheet.png\">contact sheet</a>"));
+  EXPECT_THAT(html, HasSubstr("href=\"jobs/" + failed_id + "/replay.html\">replay</a>"));
   EXPECT_THAT(html, HasSubstr("picked nothing"));
+  // Cells coloured by outcome.
+  EXPECT_THAT(html, HasSubstr("<td class=\"cell unexpected\" title=\"job " + failed_id + "\">"));
+  EXPECT_THAT(html, HasSubstr("<td class=\"cell ok\""));
   // Edge coverage: unlike pick.success and pick.failure, not_found and
   // unreachable were never taken, nor the import's edge.
   EXPECT_THAT(html,
               HasSubstr("Never taken: <code>main/pick.not_found</code>, <code>main/pick.unreachable</code>, "
                         "<code>helpers.glance/look.done</code>."));
-  // Row rates: scenario b passed on seed 0 only; entry 2's sweep table.
+  EXPECT_THAT(html, HasSubstr("<a href=\"#program-0\">The program's graph, coloured by edge coverage</a>"));
+  // Row rates with their Wilson interval: scenario b passed on seed 0 only.
   EXPECT_THAT(html, HasSubstr("<td>scenarios/b.scenario.yaml</td>"));
-  EXPECT_THAT(html, HasSubstr("<td>1/2 (50%)</td>"));
+  EXPECT_THAT(html, HasSubstr("<td>1/2 (50 %, 95 % CI 9\u201391 %)</td>"));
   EXPECT_THAT(html, HasSubstr("<th>sweep</th>"));
   EXPECT_THAT(html, HasSubstr("similarity 0.05"));
+  // The charts: rate per scenario, rate against the sweep, two histograms.
+  EXPECT_THAT(html, HasSubstr("<title>Program success rate per scenario</title>"));
+  EXPECT_THAT(html, HasSubstr("<title>scenarios/b.scenario.yaml: 1/2 (50 %, 95 % CI 9\u201391 %)</title>"));
+  EXPECT_THAT(html, HasSubstr("<title>Program success rate against the similarity threshold</title>"));
+  EXPECT_THAT(html, HasSubstr("<title>Wall time per job</title>"));
+  EXPECT_THAT(html, HasSubstr("<title>Simulated time per job</title>"));
+  EXPECT_THAT(html, HasSubstr("7 jobs; tallest bar"));
   // The missing job is listed.
   EXPECT_THAT(html, HasSubstr("1 jobs have no record"));
   EXPECT_THAT(html, HasSubstr("<li>" + jobs[7].id + ":"));
@@ -146,8 +175,8 @@ TEST(ReportHtmlTest, IsSelfContainedWithGraphsImagesAndRates) {
     EXPECT_THAT(entry.path().filename().string(), Not(HasSubstr(".report-graph"))) << entry.path();
 }
 
-// Failed jobs that did not end as expected come before those that failed as
-// their scenario expects, each tagged.
+// Unexpected failures come first, in full; failures their scenario expects
+// follow, one muted line each, never painted as failures.
 TEST(ReportHtmlTest, UnexpectedFailuresComeFirst) {
   Scratch dir;
   const auto suite = testing::WriteSuite(dir);
@@ -155,29 +184,66 @@ TEST(ReportHtmlTest, UnexpectedFailuresComeFirst) {
   ASSERT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
   Manifest manifest{*planned.plan, {}, {}};
   const std::vector<Job>& jobs = manifest.plan.jobs;
-  ASSERT_GE(jobs.size(), 3u);
+  ASSERT_GE(jobs.size(), 4u);
   std::map<std::string, Record> records;
   for (const Job& job : jobs) {
     Record record;
     record["job"] = job.id;
-    record["status"] = "ok";
+    record["status"] = job.index == 3 ? "timeout" : "ok";
     record["result"] = job.index < 2 ? "failure" : "success";
     record["goal"] = job.index < 2 ? "fail" : "pass";
-    record["expected"] = job.index != 1;  // job 0 fails as expected, job 1 does not
+    record["expected"] = job.index != 1 && job.index != 3;  // job 0 fails as expected, job 1 does not
     records[job.id] = record;
   }
   std::filesystem::create_directories(dir / "out");
   const std::string html = ReportHtml({&manifest, jobs, &records, dir / "out"});
-  const size_t as_expected = html.find("id=\"fail-" + jobs[0].id + "\"");
-  const size_t unexpected = html.find("id=\"fail-" + jobs[1].id + "\"");
-  ASSERT_NE(as_expected, std::string::npos);
+  const size_t as_expected = html.find("<tr id=\"fail-" + jobs[0].id + "\" class=\"xfail\">");
+  const size_t unexpected = html.find("<section class=\"job unexpected-job\" id=\"fail-" + jobs[1].id + "\"");
+  const size_t broken = html.find("<section class=\"job broken-job\" id=\"fail-" + jobs[3].id + "\"");
+  ASSERT_NE(as_expected, std::string::npos) << html;
   ASSERT_NE(unexpected, std::string::npos);
+  ASSERT_NE(broken, std::string::npos);
   EXPECT_LT(unexpected, as_expected);
-  EXPECT_THAT(
-      html, HasSubstr("<p>1 not as expected (or without an expectation), 1 as their scenario expects.</p>"));
+  EXPECT_LT(broken, as_expected);
+  EXPECT_THAT(html,
+              HasSubstr("<p>2 not as expected (or failed without an expectation, or could not be checked), "
+                        "1 as their scenario expects.</p>"));
   EXPECT_THAT(html.substr(unexpected, 400), HasSubstr("(not as expected)"));
-  EXPECT_THAT(html.substr(as_expected, 400), HasSubstr("(as expected)"));
+  EXPECT_THAT(html.substr(broken, 400), HasSubstr("(timeout)"));
   EXPECT_THAT(html, Not(HasSubstr("id=\"fail-" + jobs[2].id + "\"")));
+  EXPECT_THAT(html, HasSubstr("<td class=\"cell xfail\" title=\"job " + jobs[0].id + "\">"));
+  EXPECT_THAT(html, HasSubstr("<td class=\"cell broken\" title=\"job " + jobs[3].id + "\">"));
+  EXPECT_THAT(html, HasSubstr("<tr id=\"job-" + jobs[0].id + "\" class=\"xfail\">"));
+}
+
+// However many jobs fail, at most kMaxThumbnails images are embedded, and
+// only for unexpected failures.
+TEST(ReportHtmlTest, EmbedsAtMostFortyThumbnails) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  const auto suite = dir.Write("many.suite.yaml",
+                               "roboflow_suite: 1\nname: many\nentries:\n"
+                               "  - program: programs/pick_block.flow.yaml\n"
+                               "    scenarios: [scenarios/a.scenario.yaml, scenarios/b.scenario.yaml]\n"
+                               "    seeds: 50\n");
+  const PlanResult planned = PlanSuite(suite);
+  ASSERT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
+  Manifest manifest{*planned.plan, {}, {}};
+  std::map<std::string, Record> records;
+  for (const Job& job : manifest.plan.jobs) {
+    const bool expected = job.scenario == "scenarios/a.scenario.yaml";  // a: 50 failures as expected
+    Record record = {
+        {"job", job.id}, {"status", "ok"}, {"result", "failure"}, {"goal", "fail"}, {"expected", expected}};
+    records[job.id] = record;
+    dir.Write("out/jobs/" + job.id + "/images/0001_main_look_head.png", testing::SmallPng());
+  }
+  const std::string html = ReportHtml({&manifest, manifest.plan.jobs, &records, dir / "out"});
+  size_t thumbnails = 0;
+  for (size_t at = html.find("data:image/jpeg"); at != std::string::npos;
+       at = html.find("data:image/jpeg", at + 1))
+    ++thumbnails;
+  EXPECT_EQ(thumbnails, 40u);  // 40 of b's 50 unexpected failures, none of a's expected ones
+  EXPECT_THAT(testing::UnresolvedReferences(html, dir / "out"), ::testing::IsEmpty());
 }
 
 TEST(ReportHtmlTest, AProgramThatNoLongerLoadsIsNamedNotDrawn) {
@@ -211,6 +277,123 @@ TEST(ReportHtmlTest, DrawsTheGraphOfEveryReportOfAProcess) {
     EXPECT_THAT(html, HasSubstr("<svg")) << "report " << report;
     EXPECT_THAT(html, Not(HasSubstr("could not be drawn"))) << "report " << report;
   }
+}
+
+// Issue 14's growth case in process: 1002 jobs, one in three failing
+// unexpectedly, each with three frames. The report links its images
+// instead of embedding them: under 5 MB (it was 228 MB for 1001 jobs), 40
+// thumbnails, every link resolving. (The same with `roboflow batch` and the
+// test worker, its time and the coordinator's memory: docs/batch.md.)
+TEST(ReportHtmlTest, AThousandJobReportStaysSmallAndItsLinksResolve) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  const auto suite =
+      dir.Write("big.suite.yaml",
+                "roboflow_suite: 1\nname: big\nentries:\n  - program: programs/pick_block.flow.yaml\n"
+                "    scenarios: [scenarios/*.scenario.yaml]\n    seeds: 334\n");
+  const PlanResult planned = PlanSuite(suite);
+  ASSERT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
+  Manifest manifest{*planned.plan, {}, {}};
+  ASSERT_EQ(manifest.plan.jobs.size(), 1002u);
+  std::map<std::string, Record> records;
+  const std::string png = testing::SmallPng();
+  for (const Job& job : manifest.plan.jobs) {
+    const bool failed = job.scenario == "scenarios/b.scenario.yaml";
+    records[job.id] = {{"job", job.id},
+                       {"status", "ok"},
+                       {"result", failed ? "failure" : "success"},
+                       {"goal", failed ? "fail" : "pass"},
+                       {"expected", job.has_expectation ? Record(!failed) : Record(nullptr)},
+                       {"sim_time", 3.0},
+                       {"wall_time", 0.01 * (job.index % 17)},
+                       {"error", failed ? Record("the goal failed: b1 is not inside bin") : Record(nullptr)}};
+    for (const char* frame :
+         {"0001_main_look_head.png", "0002_main_pick_head.png", "0002_main_pick_overview.png"})
+      dir.Write("out/jobs/" + job.id + "/images/" + frame, png);
+    dir.Write("out/jobs/" + job.id + "/worker.log", "test worker: picked nothing\n");
+  }
+  const std::string html = ReportHtml({&manifest, manifest.plan.jobs, &records, dir / "out"});
+  EXPECT_LT(html.size(), 5u << 20);
+  EXPECT_THAT(html, HasSubstr("668 of 1002 jobs ended as expected; 334 unexpected"));
+  size_t thumbnails = 0;
+  for (size_t at = html.find("data:image/jpeg"); at != std::string::npos;
+       at = html.find("data:image/jpeg", at + 1))
+    ++thumbnails;
+  EXPECT_EQ(thumbnails, 40u);
+  EXPECT_THAT(html, HasSubstr("134 more such jobs are not shown here"));  // 200 of 334 in full
+  EXPECT_THAT(testing::UnresolvedReferences(html, dir / "out"), ::testing::IsEmpty());
+}
+
+// The replay page: the program drawn once with its nodes tagged, each step
+// with its node highlighted when it is the address's target, the output,
+// sim time, frames, perceived boxes and matches, the failed check.
+TEST(ReplayHtmlTest, ShowsEveryStepWithItsNodeFramesMatchesAndFailedCheck) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const PlanResult planned = PlanSuite(suite);
+  ASSERT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
+  const Job& job = planned.plan->jobs[0];
+  const std::string folder = "out/jobs/" + job.id + "/";
+  dir.Write(folder + "images/0000_run_start_head.png", testing::SmallPng());
+  dir.Write(folder + "images/0001_main_look_head.png", testing::SmallPng());
+  dir.Write(folder + "images/0002_main_pick_head.png", testing::SmallPng());
+  dir.Write(
+      folder + "trace.jsonl",
+      R"({"step":1,"graph":"main","node":"look","kind":"look_at","output":"done","edge":"main/look.done","next_graph":"main","next":"pick","sim_start":0.0,"sim_end":1.25,"details":{},"images":["images/0001_main_look_head.png"]})"
+      "\n"
+      R"({"step":2,"graph":"main","node":"pick","kind":"manipulate","output":"not_found","edge":"main/pick.not_found","next_graph":"main","next":"stuck","sim_start":1.25,"sim_end":2.5,"details":{"perception":{"status":"ok","objects":[{"index":0,"dims":[0.3,0.22,0.12],"position":[0.8,-0.3,0.8],"yaw":0.1,"complete":true}],"markers":[]},"assignment":[{"landmark":"bin","matched":true,"object":0,"dissimilarity":0.0421},{"landmark":"b1","matched":false,"reason":"no object within the threshold"}],"total_dissimilarity":0.0421,"failed_check":"landmarks_present"},"images":["images/0002_main_pick_head.png"]})"
+      "\n"
+      R"({"step":3,"graph":"main","node":"stuck","kind":"failure","output":"failure","edge":null,"next_graph":null,"next":null,"sim_start":2.5,"sim_end":2.5,"details":{}})"
+      "\n");
+  const Record record = {
+      {"job", job.id},
+      {"status", "ok"},
+      {"result", "failure"},
+      {"goal", "fail"},
+      {"expected", false},
+      {"transitions", 3},
+      {"sim_time", 2.5},
+      {"goal_checks",
+       Record::array({{{"check", "inside b1 bin"}, {"pass", false}, {"reason", "b1 is 0.41 m from bin"}}})}};
+  const std::map<std::string, Record> records = {{job.id, record}};
+  ASSERT_EQ(WriteReplayPages(dir / "out", {job}, records), 1);
+  EXPECT_EQ(WriteReplayPages(dir / "out", {job}, records), 0);  // written once
+  const std::string html = testing::ReadText(dir / folder / "replay.html");
+  dir.Write("out/report.html", "");  // what the page links back to
+  // Links and frames resolve from the job's folder; the only script is inline.
+  EXPECT_THAT(testing::UnresolvedReferences(html, dir / folder, true), ::testing::IsEmpty());
+  EXPECT_THAT(html, HasSubstr("<script>"));
+  EXPECT_THAT(html, Not(HasSubstr("<script src")));
+  EXPECT_THAT(html, HasSubstr("href=\"../../report.html#job-" + job.id + "\""));
+  // The program once, its nodes tagged; each step's node highlighted by CSS.
+  size_t graphs = 0;
+  for (size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1)) ++graphs;
+  EXPECT_EQ(graphs, 1u);
+  EXPECT_THAT(html, HasSubstr("data-node=\"main/pick\""));
+  EXPECT_THAT(html, HasSubstr("body:has(#step-2:target) g[data-node=\"main/pick\"]"));
+  // Each step: node, output, sim time, frames, prev/next links.
+  EXPECT_THAT(
+      html,
+      HasSubstr(
+          "<section class=\"step\" id=\"step-2\">\n<h2>Step 2: main/pick <small>manipulate</small></h2>"));
+  EXPECT_THAT(
+      html,
+      HasSubstr(
+          "<td>not_found</td><td>main/pick.not_found</td><td>main/stuck</td><td>1.25 s &rarr; 2.50 s</td>"));
+  EXPECT_THAT(html, HasSubstr("<a class=\"prev\" href=\"#step-1\">"));
+  EXPECT_THAT(html, HasSubstr("<a class=\"next\" href=\"#step-3\">"));
+  EXPECT_THAT(html, HasSubstr("src=\"images/0002_main_pick_head.png\""));
+  EXPECT_THAT(html, HasSubstr("<section class=\"step\" id=\"start\">"));
+  EXPECT_THAT(html, HasSubstr("src=\"images/0000_run_start_head.png\""));
+  // The perceived boxes, their matches with dissimilarities, the failed check.
+  EXPECT_THAT(html, HasSubstr("<tr><td>bin</td><td>yes</td><td>object 0</td><td>0.0421</td></tr>"));
+  EXPECT_THAT(
+      html,
+      HasSubstr("<tr><td>b1</td><td><b>no</b></td><td></td><td>no object within the threshold</td></tr>"));
+  EXPECT_THAT(html, HasSubstr("<td>bin (0.0421)</td>"));
+  EXPECT_THAT(html, HasSubstr("Failed check landmarks_present"));
+  EXPECT_THAT(html, HasSubstr("<td>inside b1 bin</td><td><span class=\"failed-check\">no</span></td><td>b1 "
+                              "is 0.41 m from bin</td>"));
 }
 
 }  // namespace

@@ -34,14 +34,38 @@ struct ReportInput {
   std::filesystem::path dir;  // the batch folder: jobs/<job>/images, worker.log
 };
 
-// One self-contained HTML page: inline CSS, program graphs as inline SVG,
-// trace images as base64 data URIs; no scripts, no external references.
-// Per suite entry a table of scenarios (x sweep values) by seeds with the
-// result and goal of each job and pass rates per row and per sweep value;
-// per program its graph with edge counts summed over the jobs (never-taken
-// edges dashed and listed); each failed job with its error, log tail and
-// images; missing jobs; every job in one table.
+// report.html, written into the batch folder: inline CSS, charts and
+// program graphs as inline SVG, no scripts, no external references; trace
+// images are linked by relative path (jobs/<job>/images/...), so the page
+// works from the folder, a copy of it or an unpacked zip. At most one small
+// JPEG thumbnail per unexpected failure is embedded, at most kMaxThumbnails
+// in all. Sections: a verdict line and legend; rates (k/n with a 95 %
+// Wilson interval); per-scenario rate chart and wall/sim time histograms;
+// per suite entry a table of scenarios (x sweep values) by seeds, coloured
+// by outcome (report_parts.h Outcome), with rates per row, per entry and per
+// sweep value and a rate-against-threshold chart; per program its graph
+// with edge counts summed over the jobs (never-taken edges dashed and
+// listed); failed jobs (unexpected and broken ones in full, expected
+// failures one line each) with links to their replay page, last frames and
+// contact sheet; missing jobs; every job in one table.
 std::string ReportHtml(const ReportInput& input);
+
+// jobs/<job>/replay.html: the run step by step (docs/batch.md "Reading the
+// report"). `program_svg`: the program drawn once (report_parts.h
+// ProgramSvg), or empty when it cannot be drawn.
+struct ReplayInput {
+  const Job* job = nullptr;
+  const Record* record = nullptr;
+  std::filesystem::path folder;  // the job's folder: trace.jsonl, images/
+  const std::string* program_svg = nullptr;
+};
+std::string ReplayHtml(const ReplayInput& input);
+
+// Writes replay.html into each recorded job's folder that has a trace.jsonl
+// and no replay.html yet (a job's folder never changes once recorded);
+// each program is drawn once. Returns how many pages it wrote.
+int WriteReplayPages(const std::filesystem::path& dir, const std::vector<Job>& jobs,
+                     const std::map<std::string, Record>& records);
 
 // Helpers of the report, public for tests.
 std::string HtmlEscape(std::string_view text);
