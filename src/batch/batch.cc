@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <ctime>
 #include <map>
 #include <set>
 #include <system_error>
@@ -90,6 +91,24 @@ WorkerOutcome ReadOutcome(const fs::path& folder, const ProcessExit& exit, std::
   return outcome;
 }
 
+// Now, UTC, ISO 8601 to the millisecond: "2026-12-21T14:52:07.123Z".
+std::string UtcNow() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
+  const auto millis =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm utc{};
+  ::gmtime_r(&seconds, &utc);
+  return fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}.{:03}Z", utc.tm_year + 1900, utc.tm_mon + 1,
+                     utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, millis);
+}
+
+std::string HostName() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof(name) - 1) != 0) return "";
+  return name;
+}
+
 std::string Clock2(double seconds) {
   const long long total = static_cast<long long>(seconds + 0.5);
   if (total >= 3600) return fmt::format("{}:{:02}:{:02}", total / 3600, total / 60 % 60, total % 60);
@@ -163,6 +182,7 @@ class Coordinator {
     for (const Job& job : manifest_.plan.jobs) ids.insert(job.id);
     std::set<std::string> in_scope;
     for (const Job& job : jobs_) in_scope.insert(job.id);
+    std::set<std::string> retry;
     for (Record& record : results.records) {
       const std::string id = *JobIdOf(record);
       if (!ids.contains(id)) {
@@ -170,10 +190,45 @@ class Coordinator {
         continue;
       }
       if (in_scope.contains(id) && !records_.contains(id)) {
+        if (options_.retry_failed && Broken(record)) {
+          retry.insert(id);
+          continue;
+        }
         Keep(id, std::move(record));
         ++summary_.already_done;
       }
     }
+    if (!retry.empty()) Forget(retry);
+    summary_.retried = static_cast<int>(retry.size());
+  }
+
+  static bool Broken(const Record& record) {
+    const record::RunStatus status = record::FromJson(record).record.status;
+    return status == record::RunStatus::kCrash || status == record::RunStatus::kTimeout ||
+           status == record::RunStatus::kError;
+  }
+
+  // --retry-failed: the lines of `ids` leave results.jsonl, every other
+  // line stays byte for byte; then their folders go, so that they are not
+  // adopted back. A kill in between leaves a folder to adopt: the old
+  // record, as before the retry.
+  void Forget(const std::set<std::string>& ids) {
+    const std::string text = durable::ReadFile(ResultsPath());
+    std::string kept;
+    size_t start = 0;
+    while (start < text.size()) {
+      const size_t end = std::min(text.find('\n', start), text.size());
+      const std::string line = text.substr(start, end - start);
+      start = end + 1;
+      const Record record = Record::parse(line, nullptr, false);
+      const std::optional<std::string> id =
+          record.is_discarded() || !record.is_object() ? std::nullopt : JobIdOf(record);
+      if (id && ids.contains(*id) && Broken(record)) continue;
+      kept += line + '\n';
+    }
+    durable::WriteFile(ResultsPath(), kept);
+    for (const std::string& id : ids) fs::remove_all(JobsPath() / id);
+    durable::Sync(JobsPath());
   }
 
   // Folders of workers an earlier, killed coordinator left behind.
@@ -217,6 +272,7 @@ class Coordinator {
       argv.push_back(record::FormatNumber(*job.similarity));
     }
     if (options_.images) argv.push_back("--images");
+    if (options_.video != VideoJobs::kNone) argv.push_back("--video");
     return argv;
   }
 
@@ -234,6 +290,7 @@ class Coordinator {
         fs::remove_all(folder);
         fs::create_directories(folder);
         ProcessSpec spec{WorkerArguments(job, folder), folder, folder / "worker.log"};
+        started_[pending[next]->id] = UtcNow();
         if (std::optional<std::string> error = pool.Start(static_cast<int>(next), spec))
           throw std::runtime_error(*error);
         ++next;
@@ -246,8 +303,16 @@ class Coordinator {
 
   void Finish(const Job& job, const ProcessExit& exit) {
     const fs::path folder = TemporaryFolder(job);
-    const Record record =
-        MakeRecord(job, manifest_.plan.suite, ReadOutcome(folder, exit, options_.timeout_s));
+    WorkerOutcome outcome = ReadOutcome(folder, exit, options_.timeout_s);
+    outcome.started = started_[job.id];
+    started_.erase(job.id);
+    outcome.host = host_;
+    Record record = MakeRecord(job, manifest_.plan.suite, outcome);
+    if (options_.video == VideoJobs::kFailed && !RecordFailed(record)) {
+      std::error_code ignored;
+      for (const char* video : {"video.mp4", "video.gif"}) fs::remove(folder / video, ignored);
+      if (record.contains("video")) record["video"] = nullptr;
+    }
     durable::WriteFile(folder / "result.json",
                        record.dump(2, ' ', false, Record::error_handler_t::replace) + "\n");
     durable::SyncTree(folder);
@@ -296,6 +361,8 @@ class Coordinator {
   int failed_ = 0;                         // of records_: RecordFailed
   int to_run_ = 0;
   Clock::time_point start_ = Clock::now();
+  std::map<std::string, std::string> started_;  // of the running jobs, by id: UtcNow() at their start
+  const std::string host_ = HostName();
 };
 
 }  // namespace
@@ -350,6 +417,8 @@ std::string SummaryLine(const BatchSummary& summary, const fs::path& out) {
       summary.adopted, out.string());
   if (summary.stale > 0)
     line += fmt::format("; {} records of jobs no longer in the suite ignored", summary.stale);
+  if (summary.retried > 0)
+    line += fmt::format("; {} crash/timeout/error jobs run again (--retry-failed)", summary.retried);
   return line;
 }
 

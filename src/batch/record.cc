@@ -104,6 +104,8 @@ Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& o
   if (!r.versions) r.versions = record::Versions{core::RoboflowVersion(), core::MujocoVersion()};
   r.trace = outcome.has_trace ? std::optional<std::string>("jobs/" + job.id + "/trace.jsonl") : std::nullopt;
   r.worker = record::WorkerInfo{outcome.exit_code, outcome.signal, "jobs/" + job.id + "/worker.log"};
+  if (!outcome.started.empty()) r.started = outcome.started;
+  if (!outcome.host.empty()) r.host = outcome.host;
   return record::ToJson(r);
 }
 

@@ -1,5 +1,5 @@
 // `roboflow batch SUITE [--jobs N] [--out DIR] [--shard K/N|slurm]
-// [--timeout S] [--no-images]`: every job of the suite, each in its own
+// [--timeout S] [--no-images] [--video failed|all] [--retry-failed]`: every job of the suite, each in its own
 // worker process (`roboflow run`), resumable; writes results.jsonl,
 // summary.csv and report.html into DIR (docs/batch.md). Inside a Slurm job
 // `--shard slurm` takes the share of the array task and `--jobs` defaults to
@@ -40,6 +40,8 @@ struct Options {
   std::string shard = "1/1";
   double timeout = 3600.0;
   bool no_images = false;
+  std::string video;  // "", "failed" or "all"
+  bool retry_failed = false;
 };
 
 // The worker command: this very executable's `run`. ROBOFLOW_BATCH_WORKER
@@ -95,6 +97,10 @@ int Run(const Options& options) {
     batch_options.timeout_s.reset();
   }
   batch_options.images = !options.no_images;
+  batch_options.video = options.video == "all"      ? batch::VideoJobs::kAll
+                        : options.video == "failed" ? batch::VideoJobs::kFailed
+                                                    : batch::VideoJobs::kNone;
+  batch_options.retry_failed = options.retry_failed;
   batch_options.worker = WorkerCommand();
 
   batch::ProgressPrinter printer(stderr, ::isatty(STDERR_FILENO) == 1);
@@ -140,6 +146,14 @@ void AddBatchCommand(CLI::App& app, CommandContext& context) {
       ->check(CLI::NonNegativeNumber);
   command->add_flag("--no-images", options->no_images,
                     "do not ask workers for trace images (the report then shows none)");
+  command
+      ->add_option("--video", options->video,
+                   "ask workers for video.mp4: 'all' keeps every job's, 'failed' only those of jobs that "
+                   "failed (status not ok or expected false)")
+      ->check(CLI::IsMember({"failed", "all"}));
+  command->add_flag("--retry-failed", options->retry_failed,
+                    "run again the jobs whose record has status crash, timeout or error, instead of "
+                    "counting them as done");
   command->callback([options, jobs, &context] {
     options->jobs_given = jobs->count() > 0;
     context.exit_code = Run(*options);

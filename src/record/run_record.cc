@@ -155,6 +155,8 @@ ordered_json ToJson(const RunRecord& r) {
     worker["log"] = r.worker->log;
     json["worker"] = worker;
   }
+  if (r.started) json["started"] = *r.started;
+  if (r.host) json["host"] = *r.host;
   if (r.scenario_seed) json["scenario_seed"] = *r.scenario_seed;
   if (r.sensor) json["sensor"] = *r.sensor;
   if (r.goal_checks) json["goal_checks"] = *r.goal_checks;
@@ -273,6 +275,10 @@ ParsedRecord FromJson(const ordered_json& json) {
         }
       }
       r.worker = std::move(worker);
+    } else if (key == "started") {
+      read.String(key, value, r.started);
+    } else if (key == "host") {
+      read.String(key, value, r.host);
     } else if (key == "scenario_seed") {
       read.Unsigned(key, value, r.scenario_seed);
     } else if (key == "sensor") {

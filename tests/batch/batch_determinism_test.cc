@@ -1,7 +1,7 @@
 // How a batch is split over workers does not change what it records
 // (docs/determinism.md): the same small suite run by the built `roboflow
 // batch` with real `roboflow run` workers, with --jobs 1, with --jobs 2, and
-// as two --shard runs merged, gives the same records (apart from wall_time),
+// as two --shard runs merged, gives the same records (apart from wall_time, started and host),
 // the same traces and the same trace images, bit for bit.
 
 #include <sys/wait.h>
@@ -50,6 +50,8 @@ std::map<std::string, json> Records(const fs::path& batch) {
   for (const std::string& line : Lines(ReadText(batch / "results.jsonl"))) {
     json record = json::parse(line);
     record.erase("wall_time");
+    record.erase("started");  // when and where the batch started the worker
+    record.erase("host");
     records[record["job"].get<std::string>()] = record;
   }
   return records;

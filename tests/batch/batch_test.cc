@@ -370,7 +370,7 @@ TEST(BatchCommandTest, TornLastLineIsRepairedAndItsJobRecoveredFromItsFolder) {
 
 // The record without what legitimately differs between two runs.
 Record Verdict(Record record) {
-  for (const char* key : {"wall_time", "worker", "test_worker"}) record.erase(key);
+  for (const char* key : {"wall_time", "started", "host", "worker", "test_worker"}) record.erase(key);
   return record;
 }
 
@@ -506,7 +506,9 @@ TEST(BatchCommandTest, CompareMatchesJobsAcrossFileEdits) {
   ASSERT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "new"}, kQuick).exit_code, 0);
   const Ran compared = Roboflow(dir, {"compare", "baseline", "new"});
   EXPECT_EQ(compared.exit_code, 0) << compared.err;
-  EXPECT_EQ(compared.out, "8 jobs: 0 regressed, 0 improved, 0 changed, 8 unchanged, 0 added, 0 removed\n");
+  EXPECT_EQ(compared.out,
+            "5 success rates: 0 regressed, 0 improved, 5 overlap the baseline's (95 % Wilson intervals)\n"
+            "8 jobs: 0 regressed, 0 improved, 0 changed, 8 unchanged, 0 added, 0 removed\n");
 }
 
 TEST(BatchCommandTest, SummaryCsvQuotesErrorTexts) {
@@ -526,7 +528,7 @@ TEST(BatchCommandTest, SummaryCsvQuotesErrorTexts) {
   }
 }
 
-TEST(BatchCommandTest, ReportIsOneSelfContainedFile) {
+TEST(BatchCommandTest, ReportLinksImagesAndReplayPagesFromTheFolder) {
   Scratch dir;
   const auto suite = testing::WriteSuite(dir);
   const Ran ran = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"},
@@ -538,19 +540,97 @@ TEST(BatchCommandTest, ReportIsOneSelfContainedFile) {
   EXPECT_EQ(top, (std::set<std::string>{".lock", "jobs", "report.html", "results.jsonl", "suite.yaml",
                                         "summary.csv"}));
   const std::string html = ReadText(dir / "out/report.html");
-  EXPECT_THAT(testing::ExternalReferences(html), ::testing::IsEmpty());
+  EXPECT_THAT(testing::UnresolvedReferences(html, dir / "out"), ::testing::IsEmpty());
   EXPECT_THAT(html, HasSubstr("<svg"));
   const std::vector<Job> jobs = PlannedJobs(suite);
-  EXPECT_THAT(html, HasSubstr("<section class=\"job\" id=\"fail-" + jobs[3].id + "\">"));
-  // Its trace images, embedded; the passing jobs' are not.
-  const std::string png = ReadText(dir / "out/jobs" / jobs[3].id / "images/step_001.png");
-  EXPECT_THAT(html, HasSubstr("data:image/png;base64," + Base64(png)));
-  EXPECT_EQ(std::count(html.begin(), html.end(), '\n') > 0, true);
-  size_t images = 0;
-  for (size_t at = html.find("data:image/png"); at != std::string::npos;
-       at = html.find("data:image/png", at + 1))
-    ++images;
-  EXPECT_EQ(images, 2u);  // look and pick of the one failed job
+  EXPECT_THAT(html, HasSubstr("<section class=\"job unexpected-job\" id=\"fail-" + jobs[3].id + "\">"));
+  // Its last frame as the one embedded thumbnail, linked to the image in
+  // its folder; no image is embedded as it is.
+  EXPECT_THAT(html, HasSubstr("<a href=\"jobs/" + jobs[3].id + "/images/step_002.png\"><img"));
+  EXPECT_THAT(html, Not(HasSubstr("data:image/png")));
+  size_t thumbnails = 0;
+  for (size_t at = html.find("data:image/jpeg"); at != std::string::npos;
+       at = html.find("data:image/jpeg", at + 1))
+    ++thumbnails;
+  EXPECT_EQ(thumbnails, 1u);
+  // Every job with a trace has its replay page, linked from the report.
+  for (const Job& job : jobs) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out/jobs" / job.id / "replay.html")) << job.id;
+    EXPECT_THAT(html, HasSubstr("<a href=\"jobs/" + job.id + "/replay.html\">replay</a>"));
+  }
+}
+
+// --video all passes --video to every worker; --video failed keeps only the
+// videos of jobs that failed, and says so in the others' records.
+TEST(BatchCommandTest, VideoOfFailedJobsOrOfAll) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const Environment fail_one = With(kQuick, "ROBOFLOW_TEST_WORKER_GOAL_FAIL", "b.scenario.yaml#1");
+  EXPECT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "failed", "--video", "failed"}, fail_one)
+                .exit_code,
+            1);
+  EXPECT_EQ(
+      Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "all", "--video", "all"}, fail_one).exit_code, 1);
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  for (const Job& job : jobs) {
+    const bool failed = job.scenario == "scenarios/b.scenario.yaml" && job.seed == 1;
+    EXPECT_THAT(ReadText(dir / "failed/jobs" / job.id / "worker.log"), HasSubstr(" --video"));
+    EXPECT_EQ(std::filesystem::exists(dir / "failed/jobs" / job.id / "video.mp4"), failed) << job.id;
+    EXPECT_TRUE(std::filesystem::exists(dir / "all/jobs" / job.id / "video.mp4")) << job.id;
+  }
+  for (const Record& record : Records(dir / "failed")) {
+    const bool failed = record["expected"] == false;
+    EXPECT_EQ(record["video"], failed ? Record("video.mp4") : Record(nullptr)) << record.dump();
+  }
+  for (const Record& record : Records(dir / "all")) EXPECT_EQ(record["video"], "video.mp4");
+  const Ran bad = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "bad", "--video", "some"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--video"));
+}
+
+// A crashed job stays recorded as a crash on a plain rerun; with
+// --retry-failed it runs again and its new record replaces the old line.
+TEST(BatchCommandTest, RetryFailedRunsCrashedJobsAgain) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  const Ran crashed = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"},
+                               With(kQuick, "ROBOFLOW_TEST_FAULT", "crash@b.scenario.yaml#1"));
+  EXPECT_EQ(crashed.exit_code, 1);
+  const Ran again = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"}, kQuick);
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_THAT(again.err, HasSubstr("(0 run now, 8 done before, 0 recovered)"));
+  const Ran retried = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out", "--retry-failed"}, kQuick);
+  EXPECT_EQ(retried.exit_code, 0) << retried.err;
+  EXPECT_THAT(retried.err, HasSubstr("(1 run now, 7 done before, 0 recovered)"));
+  EXPECT_THAT(retried.err, HasSubstr("; 1 crash/timeout/error jobs run again (--retry-failed)"));
+  const std::vector<Record> records = Records(dir / "out");
+  ASSERT_EQ(records.size(), static_cast<size_t>(testing::kSuiteJobs));  // one line per job, still
+  for (const Record& record : records) EXPECT_EQ(record["status"], "ok") << record.dump();
+}
+
+// Each record says when and on which host its worker started.
+TEST(BatchCommandTest, RecordsCarryStartTimeAndHost) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  ASSERT_EQ(Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"}, kQuick).exit_code, 0);
+  char host[256] = {};
+  ASSERT_EQ(::gethostname(host, sizeof(host) - 1), 0);
+  for (const Record& record : Records(dir / "out")) {
+    ASSERT_TRUE(record.contains("started")) << record.dump();
+    const std::string started = record["started"];
+    EXPECT_EQ(started.size(), 24u) << started;  // 2026-12-21T14:52:07.123Z
+    EXPECT_EQ(started[10], 'T');
+    EXPECT_EQ(started.back(), 'Z');
+    EXPECT_EQ(record["host"], std::string(host));
+    // After the worker's fields, before the extra ones the worker added.
+    std::vector<std::string> keys;
+    for (auto it = record.begin(); it != record.end(); ++it) keys.push_back(it.key());
+    const auto at = [&](const std::string& key) {
+      return std::find(keys.begin(), keys.end(), key) - keys.begin();
+    };
+    EXPECT_LT(at("worker"), at("started"));
+    EXPECT_LT(at("host"), at("test_worker"));
+  }
 }
 
 TEST(BatchCommandTest, BadInputsGiveTheirExitCodesAndMessages) {
@@ -629,8 +709,19 @@ TEST(BatchCommandTest, RealRunWorkerEndToEnd) {
   // The goal failed: the report shows the job with its images.
   const std::string html = ReadText(dir / "out/report.html");
   EXPECT_THAT(html, HasSubstr("id=\"fail-" + id + "\""));
-  EXPECT_THAT(html, HasSubstr("data:image/png;base64,"));
-  EXPECT_THAT(testing::ExternalReferences(html), ::testing::IsEmpty());
+  EXPECT_THAT(html,
+              HasSubstr("src=\"data:image/jpeg;base64,"));  // the one thumbnail of an unexpected failure
+  EXPECT_THAT(html, HasSubstr("_head.png\">last head frame</a>"));
+  EXPECT_THAT(testing::UnresolvedReferences(html, dir / "out"), ::testing::IsEmpty());
+  // Its replay page: every step of the trace, each frame the trace lists.
+  const std::string replay = ReadText(dir / "out/jobs" / id / "replay.html");
+  EXPECT_THAT(testing::UnresolvedReferences(replay, dir / "out/jobs" / id, true), ::testing::IsEmpty());
+  for (const std::string& line : Lines(ReadText(dir / "out/jobs" / id / "trace.jsonl"))) {
+    const Record step = Record::parse(line);
+    EXPECT_THAT(replay, HasSubstr("id=\"step-" + step["step"].dump() + "\"")) << line;
+    for (const Record& image : step.value("images", Record::array()))
+      EXPECT_THAT(replay, HasSubstr("src=\"" + image.get<std::string>() + "\""));
+  }
 
   const Ran crashed = Roboflow(dir, {"batch", "real.suite.yaml", "--out", "crashed"},
                                {{"ROBOFLOW_BATCH_WORKER", ""}, {"ROBOFLOW_TEST_FAULT", "crash"}});

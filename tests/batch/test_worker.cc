@@ -1,7 +1,8 @@
 // A test double of `roboflow run` for the batch tests: takes the same
 // arguments (run PROGRAM SCENARIO [--seed N] [--out DIR] [--images]
 // [--video] [--similarity M]) and writes a result.json shaped like
-// scenarios.md §4, a trace.jsonl and (with --images) PNG images, from a
+// scenarios.md §4, a trace.jsonl, (with --images) PNG images and (with
+// --video) a stand-in video.mp4, from a
 // deterministic walk of the real program: every node takes its first output
 // (its last one when the goal is to fail) until a terminal, at most
 // kMaxSteps transitions. Faults and timing come from the environment:
@@ -134,6 +135,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 0;
   fs::path out = ".";
   bool images = false;
+  bool video = false;
   std::optional<double> similarity;
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& arg = args[i];
@@ -150,6 +152,7 @@ int main(int argc, char** argv) {
     } else if (arg == "--images") {
       images = true;
     } else if (arg == "--video") {
+      video = true;
     } else if (arg.starts_with("-")) {
       return Fail("unknown option " + arg);
     } else {
@@ -222,20 +225,21 @@ int main(int argc, char** argv) {
     edges[key] = edges.value(key, 0) + 1;
     const std::string outcome = std::string(roboflow::lang::NodeKindName(node->kind)) + "." + edge.output;
     outcomes[outcome] = outcomes.value(outcome, 0) + 1;
-    trace << ordered_json{{"step", steps + 1},
-                          {"graph", graph.name},
-                          {"node", node->name},
-                          {"output", edge.output},
-                          {"next", edge.target}}
-                 .dump()
-          << '\n';
+    ordered_json line = {{"step", steps + 1},
+                         {"graph", graph.name},
+                         {"node", node->name},
+                         {"output", edge.output},
+                         {"next", edge.target}};
     if (images) {
       fs::create_directories(out / "images");
       char name[32];
       std::snprintf(name, sizeof(name), "step_%03d.png", steps + 1);
       std::ofstream(out / "images" / name, std::ios::binary)
           << SolidPng(32, 24, static_cast<unsigned char>(40 * steps), fail_goal ? 40 : 200, 90);
+      // Listed in the step's trace line, as `roboflow run --images` does.
+      line["images"] = ordered_json::array({std::string("images/") + name});
     }
+    trace << line.dump() << '\n';
     current = edge.target;
   }
   const bool has_goal = scenario["goal"] && scenario["goal"].size() > 0;
@@ -268,6 +272,10 @@ int main(int argc, char** argv) {
   record["error"] = error_text.empty() ? ordered_json(nullptr) : ordered_json(error_text);
   record["versions"] = {{"roboflow", "test-worker"}, {"mujoco", "none"}};
   record["trace"] = "trace.jsonl";
+  if (video) {
+    std::ofstream(out / "video.mp4", std::ios::binary) << "not really a video";
+    record["video"] = "video.mp4";
+  }
   record["test_worker"] = true;
   std::ofstream(out / "result.json") << record.dump(2) << '\n';
   std::cout << "test_worker: " << record["status"].get<std::string>() << " " << result << std::endl;

@@ -159,9 +159,11 @@ check "nothing changed against the baseline" grep -qF "6 jobs: 0 regressed, 0 im
   "$work/out/compare.txt"
 
 # A record apart from what is measured: wall_time (and max_rss_mb, should a
-# record carry it), one line per job, sorted by job id (each line starts
-# with it).
-records() { sed -E 's/"(wall_time|max_rss_mb)":[-0-9.eE+]+,//g' "$1/results.jsonl" | sort; }
+# record carry it) and when and where the worker started (started, host),
+# one line per job, sorted by job id (each line starts with it).
+records() {
+  sed -E 's/"(wall_time|max_rss_mb)":[-0-9.eE+]+,//g; s/,"(started|host)":"[^"]*"//g' "$1/results.jsonl" | sort
+}
 ids() { records "$1" | cut -c 9-20; }
 check "same job ids as the local batch" diff <(ids "$work/local") <(ids "$work/out/merged")
 check "six of them" [ "$(ids "$work/out/merged" | wc -l)" -eq 6 ]

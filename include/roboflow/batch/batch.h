@@ -15,6 +15,9 @@
 // resumable (docs/batch.md).
 namespace roboflow::batch {
 
+// Which workers get `--video` (`roboflow batch --video failed|all`).
+enum class VideoJobs { kNone, kFailed, kAll };
+
 struct BatchOptions {
   std::filesystem::path suite;
   std::filesystem::path out;
@@ -22,6 +25,14 @@ struct BatchOptions {
   Shard shard;
   std::optional<double> timeout_s = 3600.0;  // per job, wall clock; none when empty
   bool images = true;                        // pass --images to the worker
+  // kAll and kFailed pass --video to every worker (whether a job fails is
+  // known only once it ran); kFailed then removes the video of each job
+  // that did not fail (record.h RecordFailed) and sets its `video` null.
+  VideoJobs video = VideoJobs::kNone;
+  // Jobs whose record has status crash, timeout or error run again: their
+  // lines leave results.jsonl (rewritten whole, temp file + rename) and
+  // their folders go, before the run.
+  bool retry_failed = false;
   // The worker's executable and leading arguments; the batch appends
   // PROGRAM SCENARIO --seed N --out DIR [--similarity M] [--images].
   std::vector<std::string> worker;
@@ -50,6 +61,7 @@ struct BatchSummary {
   int already_done = 0;              // skipped: recorded by an earlier run
   int adopted = 0;                   // finished folders an interrupted run had not yet recorded
   int ran = 0;                       // run now
+  int retried = 0;                   // of `ran`: crash/timeout/error records run again (--retry-failed)
   int ok = 0;                        // status ok, expectation met or none
   int failed = 0;                    // status not ok or expected false
   int stale = 0;                     // lines in results.jsonl for jobs no longer in the suite

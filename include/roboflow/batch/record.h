@@ -33,6 +33,8 @@ struct WorkerOutcome {
   double wall_time = 0.0;  // seconds from start to end, measured by the batch
   std::string log_tail;    // last lines of worker.log
   bool has_trace = false;  // trace.jsonl exists in the job's folder
+  std::string started;     // when the batch started the worker (record::RunRecord::started); empty: unknown
+  std::string host;        // where it ran; empty: unknown
 };
 
 // The record the batch keeps for `job`: the worker's fields in the

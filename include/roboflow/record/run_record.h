@@ -73,6 +73,11 @@ struct RunRecord {
   std::optional<Versions> versions;
   std::optional<std::string> trace;  // the trace file, relative to the record's folder
   std::optional<WorkerInfo> worker;  // batch records only
+  // When the batch started the worker, UTC, ISO 8601 to the millisecond
+  // ("2026-12-21T14:52:07.123Z"), and the host it ran on (gethostname).
+  // Batch records only; like wall_time, they differ from run to run.
+  std::optional<std::string> started;
+  std::optional<std::string> host;
 
   // A run's fields after those (docs/procedures.md "A job").
   std::optional<std::uint64_t> scenario_seed;         // the scenario's seed + the job's
