@@ -31,3 +31,14 @@ roboflow_add_test(batch_determinism_test
   TIMEOUT 600)
 add_dependencies(batch_determinism_test roboflow)
 target_compile_definitions(batch_determinism_test PRIVATE ROBOFLOW_BIN="$<TARGET_FILE:roboflow>")
+
+# report.html and a replay page in a real browser (chromium-headless-shell)
+# and through tidy; each test skips, saying so, when its tool is absent.
+roboflow_add_test(batch_browser_test
+  SOURCES report_browser_test.cc
+  DEPS roboflow::core nlohmann_json::nlohmann_json opencv_imgcodecs opencv_core
+  TIMEOUT 120)
+add_dependencies(batch_browser_test roboflow batch_test_worker)
+target_compile_definitions(batch_browser_test PRIVATE
+  ROBOFLOW_BIN="$<TARGET_FILE:roboflow>"
+  TEST_WORKER_BIN="$<TARGET_FILE:batch_test_worker>")
