@@ -27,6 +27,26 @@ std::string TagNodes(std::string svg) {
   return svg;
 }
 
+// Graphviz sizes the root element in points ("518pt"), which HTML's <svg>
+// (and tidy) do not take: CSS pixels instead, 4/3 of a point.
+std::string PixelSize(std::string svg) {
+  const size_t root_end = svg.find('>');
+  for (const std::string attribute : {"width=\"", "height=\""}) {
+    const size_t at = svg.find(attribute);
+    if (at == std::string::npos || at > root_end) continue;
+    const size_t value = at + attribute.size();
+    const size_t end = svg.find('"', value);
+    if (end == std::string::npos || end - value < 3 || svg.compare(end - 2, 2, "pt") != 0) continue;
+    try {
+      const double points = std::stod(svg.substr(value, end - 2 - value));
+      svg.replace(value, end - value, fmt::format("{:.0f}", points * 4.0 / 3.0));
+    } catch (const std::exception&) {
+      // Not a number: leave it as Graphviz wrote it.
+    }
+  }
+  return svg;
+}
+
 }  // namespace
 
 std::string ProgramSvg(const lang::Program& program, const std::optional<std::map<std::string, int>>& counts,
@@ -61,7 +81,7 @@ std::string ProgramSvg(const lang::Program& program, const std::optional<std::ma
     if (close == std::string::npos) break;
     svg.erase(open, close + 3 - open);
   }
-  return TagNodes(std::move(svg));
+  return TagNodes(PixelSize(std::move(svg)));
 }
 
 }  // namespace roboflow::batch::report

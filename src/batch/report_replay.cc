@@ -87,7 +87,7 @@ std::string Frames(const std::vector<std::string>& images) {
   for (const std::string& image : images) {
     const std::string href = report::Href(image);
     html += fmt::format(
-        "<figure><a href=\"{0}\"><img loading=\"lazy\" alt=\"{1}\" "
+        "<figure><a href=\"{0}\"><img alt=\"{1}\" "
         "src=\"{0}\"></a><figcaption>{1}</figcaption>"
         "</figure>\n",
         href, HtmlEscape(fs::path(image).filename().string()));
@@ -237,9 +237,10 @@ std::string ReplayHtml(const ReplayInput& input) {
   for (size_t i = 0; i < steps.size(); ++i) {
     const ordered_json& step = steps[i];
     const std::string number = Str(step, "step");
-    html += fmt::format(
-        "<section class=\"step\" id=\"step-{}\">\n<h2>Step {}: {}/{} <small>{}</small></h2>\n", number,
-        number, HtmlEscape(Str(step, "graph")), HtmlEscape(Str(step, "node")), HtmlEscape(Str(step, "kind")));
+    const std::string kind = Str(step, "kind");
+    html += fmt::format("<section class=\"step\" id=\"step-{}\">\n<h2>Step {}: {}/{}{}</h2>\n", number,
+                        number, HtmlEscape(Str(step, "graph")), HtmlEscape(Str(step, "node")),
+                        kind.empty() ? "" : " <small>" + HtmlEscape(kind) + "</small>");
     html += "<p>";
     if (i > 0)
       html += "<a class=\"prev\" href=\"#step-" + Str(steps[i - 1], "step") + "\">&larr; previous</a> ";
