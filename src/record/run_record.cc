@@ -155,6 +155,7 @@ ordered_json ToJson(const RunRecord& r) {
     worker["log"] = r.worker->log;
     json["worker"] = worker;
   }
+  if (r.max_rss_mb) json["max_rss_mb"] = *r.max_rss_mb;
   if (r.scenario_seed) json["scenario_seed"] = *r.scenario_seed;
   if (r.sensor) json["sensor"] = *r.sensor;
   if (r.goal_checks) json["goal_checks"] = *r.goal_checks;
@@ -273,6 +274,8 @@ ParsedRecord FromJson(const ordered_json& json) {
         }
       }
       r.worker = std::move(worker);
+    } else if (key == "max_rss_mb") {
+      read.Number(key, value, r.max_rss_mb);
     } else if (key == "scenario_seed") {
       read.Unsigned(key, value, r.scenario_seed);
     } else if (key == "sensor") {

@@ -3,6 +3,8 @@
 
 #include "roboflow/record/run_record.h"
 
+#include <algorithm>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -94,6 +96,30 @@ TEST(RunRecordTest, ReadsBackWhatItWrote) {
   EXPECT_EQ(parsed.record.status, RunStatus::kCrash);
   EXPECT_EQ(parsed.record.edges, r.edges);
   EXPECT_EQ(parsed.record.worker->signal, 6);
+}
+
+TEST(RunRecordTest, MaxRssFollowsTheWorkerAndReadsBack) {
+  RunRecord r;
+  r.job = "x";
+  r.worker = WorkerInfo{0, std::nullopt, "jobs/x/worker.log"};
+  r.max_rss_mb = 97.5;
+  r.scenario_seed = 7;
+  const ordered_json json = ToJson(r);
+  const std::vector<std::string> keys = Keys(json);
+  const auto worker = std::find(keys.begin(), keys.end(), "worker");
+  ASSERT_NE(worker, keys.end());
+  EXPECT_EQ(*(worker + 1), "max_rss_mb");
+  EXPECT_EQ(*(worker + 2), "scenario_seed");
+  EXPECT_EQ(json["max_rss_mb"], 97.5);
+  const ParsedRecord parsed = FromJson(json);
+  EXPECT_TRUE(parsed.ok());
+  EXPECT_EQ(parsed.record.max_rss_mb, 97.5);
+  EXPECT_TRUE(parsed.record.extra.empty());
+  // A standalone run's result.json has none.
+  EXPECT_FALSE(ToJson(RunRecord{}).contains("max_rss_mb"));
+  const ParsedRecord wrong =
+      FromJson(ordered_json::parse(R"({"job": "a", "status": "ok", "max_rss_mb": "big"})"));
+  EXPECT_EQ(wrong.problems, std::vector<std::string>{"`max_rss_mb` is \"big\", not a number"});
 }
 
 TEST(RunRecordTest, KeepsUnknownFieldsInTheirOrder) {

@@ -73,6 +73,9 @@ struct RunRecord {
   std::optional<Versions> versions;
   std::optional<std::string> trace;  // the trace file, relative to the record's folder
   std::optional<WorkerInfo> worker;  // batch records only
+  // Peak resident memory of the worker process, MB (2^20 bytes), measured by
+  // the batch when it reaps the worker (wait4's ru_maxrss); batch records only.
+  std::optional<double> max_rss_mb;
 
   // A run's fields after those (docs/procedures.md "A job").
   std::optional<std::uint64_t> scenario_seed;         // the scenario's seed + the job's
