@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -104,6 +105,7 @@ Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& o
   if (!r.versions) r.versions = record::Versions{core::RoboflowVersion(), core::MujocoVersion()};
   r.trace = outcome.has_trace ? std::optional<std::string>("jobs/" + job.id + "/trace.jsonl") : std::nullopt;
   r.worker = record::WorkerInfo{outcome.exit_code, outcome.signal, "jobs/" + job.id + "/worker.log"};
+  if (outcome.max_rss_mb) r.max_rss_mb = std::round(*outcome.max_rss_mb * 10.0) / 10.0;
   return record::ToJson(r);
 }
 

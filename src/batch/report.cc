@@ -79,6 +79,7 @@ constexpr std::array<Column, kSummaryColumns.size()> kColumns = {{
     {"wall_time", [](const RunRecord& r) { return Number(r.wall_time); }},
     {"steps", [](const RunRecord& r) { return Decimal(r.steps); }},
     {"error", [](const RunRecord& r) { return r.error; }},
+    {"max_rss_mb", [](const RunRecord& r) { return Number(r.max_rss_mb); }},
 }};
 
 constexpr bool ColumnsAreTheSummarys() {

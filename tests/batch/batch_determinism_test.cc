@@ -44,12 +44,13 @@ int Roboflow(const Scratch& dir, const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// A batch folder's records by job id, without the wall-clock time.
+// A batch folder's records by job id, without the wall-clock time and peak memory.
 std::map<std::string, json> Records(const fs::path& batch) {
   std::map<std::string, json> records;
   for (const std::string& line : Lines(ReadText(batch / "results.jsonl"))) {
     json record = json::parse(line);
     record.erase("wall_time");
+    record.erase("max_rss_mb");  // measured, like wall_time
     records[record["job"].get<std::string>()] = record;
   }
   return records;

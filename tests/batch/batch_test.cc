@@ -370,7 +370,7 @@ TEST(BatchCommandTest, TornLastLineIsRepairedAndItsJobRecoveredFromItsFolder) {
 
 // The record without what legitimately differs between two runs.
 Record Verdict(Record record) {
-  for (const char* key : {"wall_time", "worker", "test_worker"}) record.erase(key);
+  for (const char* key : {"wall_time", "worker", "max_rss_mb", "test_worker"}) record.erase(key);
   return record;
 }
 
@@ -399,10 +399,13 @@ TEST(BatchCommandTest, ShardsMergedEqualOneFullRun) {
     EXPECT_EQ(Verdict(combined.at(id)), Verdict(record)) << id;
     EXPECT_TRUE(std::filesystem::exists(dir / "merged/jobs" / id / "trace.jsonl"));
   }
-  // summary.csv agrees but for the measured wall time.
+  // summary.csv agrees but for what is measured: wall time and peak memory.
   auto rows = [](const std::filesystem::path& file) {
     auto table = testing::ParseCsv(ReadText(file));
-    for (auto& row : table) row.erase(row.begin() + 11);
+    for (auto& row : table) {
+      row.erase(row.begin() + 14);
+      row.erase(row.begin() + 11);
+    }
     return table;
   };
   EXPECT_EQ(rows(dir / "merged/summary.csv"), rows(dir / "full/summary.csv"));
@@ -520,7 +523,7 @@ TEST(BatchCommandTest, SummaryCsvQuotesErrorTexts) {
   const auto rows = testing::ParseCsv(ReadText(dir / "out/summary.csv"));
   ASSERT_EQ(rows.size(), 9u);
   for (size_t i = 1; i < rows.size(); ++i) {
-    ASSERT_EQ(rows[i].size(), 14u);
+    ASSERT_EQ(rows[i].size(), 15u);
     EXPECT_EQ(rows[i][13], error);
     EXPECT_EQ(rows[i][5], "ok");
   }

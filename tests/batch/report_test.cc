@@ -58,7 +58,7 @@ TEST(SummaryCsvTest, OneRowPerRecordedJobWithEveryColumn) {
   records["job0"] = Record::parse(R"({"job": "job0", "program": "programs/pick_block.flow.yaml",
       "scenario": "s/a.scenario.yaml", "seed": 0, "sweep": {"similarity": 0.075}, "status": "ok",
       "result": "success", "goal": "pass", "expected": true, "transitions": 14, "sim_time": 212.4,
-      "wall_time": 9.8, "steps": 106200, "error": null})");
+      "wall_time": 9.8, "steps": 106200, "error": null, "max_rss_mb": 97.5})");
   records["job1"] = Record::parse(R"({"job": "job1", "program": "programs/pick_block.flow.yaml",
       "scenario": "s/b.scenario.yaml", "seed": 1, "sweep": {}, "status": "crash", "result": null,
       "goal": null, "expected": false, "transitions": null, "sim_time": null, "wall_time": 0.5,
@@ -68,14 +68,14 @@ TEST(SummaryCsvTest, OneRowPerRecordedJobWithEveryColumn) {
   ASSERT_EQ(rows.size(), 3u) << csv;  // header + two recorded jobs; job2 has no record
   EXPECT_EQ(rows[0], (std::vector<std::string>{"job", "program", "scenario", "seed", "sweep_similarity",
                                                "status", "result", "goal", "expected", "transitions",
-                                               "sim_time", "wall_time", "steps", "error"}));
+                                               "sim_time", "wall_time", "steps", "error", "max_rss_mb"}));
   EXPECT_EQ(rows[1], (std::vector<std::string>{"job0", "programs/pick_block.flow.yaml", "s/a.scenario.yaml",
                                                "0", "0.075", "ok", "success", "pass", "true", "14", "212.4",
-                                               "9.8", "106200", ""}));
+                                               "9.8", "106200", "", "97.5"}));
   EXPECT_EQ(rows[2], (std::vector<std::string>{"job1", "programs/pick_block.flow.yaml", "s/b.scenario.yaml",
                                                "1", "", "crash", "", "", "false", "", "", "0.5", "",
-                                               "worker died, \"badly\"\nlast line"}));
-  EXPECT_THAT(csv, HasSubstr(",\"worker died, \"\"badly\"\"\nlast line\"\r\n"));
+                                               "worker died, \"badly\"\nlast line", ""}));
+  EXPECT_THAT(csv, HasSubstr(",\"worker died, \"\"badly\"\"\nlast line\",\r\n"));
 }
 
 // The check the report tests rely on finds what a browser would fetch.

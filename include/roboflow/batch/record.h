@@ -30,9 +30,10 @@ struct WorkerOutcome {
   std::optional<int> signal;     // when a signal ended it
   bool timed_out = false;        // the batch killed it at its wall-clock limit
   double timeout_s = 0.0;
-  double wall_time = 0.0;  // seconds from start to end, measured by the batch
-  std::string log_tail;    // last lines of worker.log
-  bool has_trace = false;  // trace.jsonl exists in the job's folder
+  double wall_time = 0.0;            // seconds from start to end, measured by the batch
+  std::string log_tail;              // last lines of worker.log
+  bool has_trace = false;            // trace.jsonl exists in the job's folder
+  std::optional<double> max_rss_mb;  // the worker process's peak resident memory, MB
 };
 
 // The record the batch keeps for `job`: the worker's fields in the
@@ -40,7 +41,8 @@ struct WorkerOutcome {
 // batch-level fields (job, suite, program, scenario, seed, sweep, trace) set
 // from the job, and status/error overridden when the worker crashed, timed
 // out or left no usable result (a result.json without a valid status, or
-// with a field of the wrong type). Adds `worker`: {exit_code, signal, log}.
+// with a field of the wrong type). Adds `worker`: {exit_code, signal, log}
+// and `max_rss_mb` (rounded to 0.1 MB) when the outcome has it.
 Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& outcome);
 
 // `sweep` of a record: {"similarity": v} or {} without a sweep.

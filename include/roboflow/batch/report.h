@@ -14,9 +14,10 @@
 // summary.csv and report.html of a batch folder.
 namespace roboflow::batch {
 
-inline constexpr std::array<std::string_view, 14> kSummaryColumns = {
-    "job",  "program",  "scenario",    "seed",     "sweep_similarity", "status", "result",
-    "goal", "expected", "transitions", "sim_time", "wall_time",        "steps",  "error"};
+inline constexpr std::array<std::string_view, 15> kSummaryColumns = {
+    "job",      "program",   "scenario", "seed",     "sweep_similarity",
+    "status",   "result",    "goal",     "expected", "transitions",
+    "sim_time", "wall_time", "steps",    "error",    "max_rss_mb"};
 
 // One CSV field per RFC 4180: quoted (with quotes doubled) when it holds a
 // comma, a quote, CR or LF, or leading or trailing blanks; as is otherwise.
