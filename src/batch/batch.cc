@@ -65,6 +65,7 @@ WorkerOutcome ReadOutcome(const fs::path& folder, const ProcessExit& exit, std::
   outcome.timed_out = exit.timed_out;
   outcome.timeout_s = timeout_s.value_or(0.0);
   outcome.wall_time = exit.wall_time;
+  outcome.max_rss_mb = exit.max_rss_mb;
   std::error_code error;
   const fs::path result = folder / "result.json";
   if (fs::is_regular_file(result, error)) {
@@ -234,7 +235,7 @@ class Coordinator {
         fs::remove_all(folder);
         fs::create_directories(folder);
         ProcessSpec spec{WorkerArguments(job, folder), folder, folder / "worker.log"};
-        if (std::optional<std::string> error = pool.Start(static_cast<int>(next), spec))
+        if (std::optional<std::string> error = pool.Start(static_cast<int>(next), spec, options_.worker_main))
           throw std::runtime_error(*error);
         ++next;
       }

@@ -3,11 +3,14 @@
 #include <fcntl.h>
 #include <pthread.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <exception>
 
 #include <fmt/format.h>
 
@@ -60,7 +63,7 @@ ProcessPool::~ProcessPool() {
   pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr);
 }
 
-std::optional<std::string> ProcessPool::Start(int tag, const ProcessSpec& spec) {
+std::optional<std::string> ProcessPool::Start(int tag, const ProcessSpec& spec, const ChildMain& child_main) {
   if (spec.argv.empty()) return std::string("no worker command");
   // Everything the child needs is prepared before fork.
   std::vector<char*> argv;
@@ -73,6 +76,9 @@ std::optional<std::string> ProcessPool::Start(int tag, const ProcessSpec& spec) 
   const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log_fd < 0) return fmt::format("cannot create {}: {}", log, std::strerror(errno));
 
+  // A child that does not exec would otherwise write what the caller had
+  // buffered into its log.
+  if (child_main) std::fflush(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int error = errno;
@@ -93,6 +99,25 @@ std::optional<std::string> ProcessPool::Start(int tag, const ProcessSpec& spec) 
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    if (child_main) {
+      // What exec would have closed (O_CLOEXEC): the coordinator's lock on
+      // its folder, its pipes, the other workers' files.
+      ::close_range(3, ~0U, 0);
+      int code = 4;  // docs/cli.md: internal error
+      try {
+        code = child_main(spec.argv);
+      } catch (const std::exception& error) {
+        WriteAll(STDERR_FILENO, "roboflow: internal error: ");
+        WriteAll(STDERR_FILENO, error.what());
+        WriteAll(STDERR_FILENO, "\n");
+      } catch (...) {
+        WriteAll(STDERR_FILENO, "roboflow: internal error: unknown exception\n");
+      }
+      std::fflush(nullptr);
+      // Not exit(): the coordinator's atexit handlers and static objects
+      // are not the child's to run.
+      ::_exit(code);
+    }
     ::execv(argv[0], argv.data());
     ChildFail(STDERR_FILENO, "exec", argv[0]);
   }
@@ -130,10 +155,12 @@ std::vector<ProcessExit> ProcessPool::Reap() {
     // Whatever the worker left running in its group goes with it.
     ::kill(-pid, SIGKILL);
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    rusage usage{};
+    while (::wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
     }
     ProcessExit exit;
     exit.tag = children_[i].tag;
+    exit.max_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB
     exit.wall_time = Seconds(Clock::now() - children_[i].start);
     exit.timed_out = children_[i].killed;
     if (WIFEXITED(status)) exit.exit_code = WEXITSTATUS(status);

@@ -16,6 +16,8 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <thread>
 
 #include <fmt/format.h>
@@ -49,6 +51,38 @@ std::vector<std::string> WorkerCommand() {
   if (const char* worker = std::getenv("ROBOFLOW_BATCH_WORKER"); worker != nullptr && *worker != '\0')
     return {worker, "run"};
   return {fs::read_symlink("/proc/self/exe").string(), "run"};
+}
+
+bool NonEmpty(const char* name) {
+  const char* value = std::getenv(name);
+  return value != nullptr && *value != '\0';
+}
+
+// Threads of this process (/proc/self/task has one entry per thread).
+int ThreadCount() {
+  std::error_code error;
+  int threads = 0;
+  for (fs::directory_iterator it("/proc/self/task", error), end; !error && it != end; it.increment(error))
+    ++threads;
+  return threads;
+}
+
+// How a worker starts (docs/batch.md "The worker"): a fork of this process
+// that runs `roboflow run` in it, so that a job pays no exec, no dynamic
+// loading of ~270 libraries and no library start-up (~0.2 s a job); the old
+// fork + exec with ROBOFLOW_BATCH_EXEC=1 (the benchmark's baseline) or with
+// another worker executable. A fork is only safe from a process with one
+// thread: with more (nothing here starts one today), exec it is.
+batch::ChildMain WorkerMain() {
+  const bool exec =
+      NonEmpty("ROBOFLOW_BATCH_EXEC") && std::string_view(std::getenv("ROBOFLOW_BATCH_EXEC")) != "0";
+  if (NonEmpty("ROBOFLOW_BATCH_WORKER") || exec || ThreadCount() != 1) return {};
+  return [](const std::vector<std::string>& argv) {
+    std::vector<char*> arguments;
+    for (const std::string& argument : argv) arguments.push_back(const_cast<char*>(argument.c_str()));
+    arguments.push_back(nullptr);
+    return Main(static_cast<int>(argv.size()), arguments.data());
+  };
 }
 
 // "suites/paper.suite.yaml" -> "results/paper".
@@ -96,6 +130,7 @@ int Run(const Options& options) {
   }
   batch_options.images = !options.no_images;
   batch_options.worker = WorkerCommand();
+  batch_options.worker_main = WorkerMain();
 
   batch::ProgressPrinter printer(stderr, ::isatty(STDERR_FILENO) == 1);
   const batch::BatchSummary summary =

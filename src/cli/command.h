@@ -26,4 +26,8 @@ void AddBatchCommand(CLI::App& app, CommandContext& context);     // batch.cc
 void AddMergeCommand(CLI::App& app, CommandContext& context);     // merge.cc
 void AddCompareCommand(CLI::App& app, CommandContext& context);   // compare.cc
 
+// The whole `roboflow` command line (main.cc): what main() runs, and what a
+// batch worker forked without exec runs with its `run ...` arguments.
+int Main(int argc, char** argv);
+
 }  // namespace roboflow::cli

@@ -54,7 +54,7 @@ std::optional<std::string> UnknownCommand(CLI::App& app) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int roboflow::cli::Main(int argc, char** argv) {
   using namespace roboflow;
   core::InstallMujocoHandlers();
 
@@ -84,3 +84,5 @@ int main(int argc, char** argv) {
   }
   return context.exit_code;
 }
+
+int main(int argc, char** argv) { return roboflow::cli::Main(argc, argv); }

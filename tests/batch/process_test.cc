@@ -1,8 +1,14 @@
 #include "roboflow/batch/process.h"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -42,6 +48,7 @@ TEST(ProcessPoolTest, ReportsExitCodesSignalsAndTags) {
   std::sort(exits.begin(), exits.end(), [](const auto& a, const auto& b) { return a.tag < b.tag; });
   EXPECT_EQ(exits[0].tag, 7);
   EXPECT_EQ(exits[0].exit_code, 3);
+  EXPECT_GT(exits[0].max_rss_mb, 0.0);  // wait4's peak of the shell
   EXPECT_FALSE(exits[0].signal);
   EXPECT_EQ(exits[1].tag, 8);
   EXPECT_EQ(exits[1].signal, SIGSEGV);
@@ -126,6 +133,84 @@ TEST(ProcessPoolTest, DestructionKillsRunningChildren) {
     EXPECT_TRUE(Alive(pid));
   }
   EXPECT_FALSE(Alive(pid));  // killed and reaped by the destructor
+}
+
+ProcessSpec Forked(const Scratch& dir, const std::string& log) {
+  return {{"/nonexistent/worker", "run", log}, dir.path(), dir / log};
+}
+
+TEST(ProcessPoolTest, AForkedChildRunsItsMainInItsFolderWithoutExec) {
+  Scratch dir;
+  std::filesystem::create_directories(dir / "work");
+  // A descriptor without O_CLOEXEC: exec would keep it too, but a worker
+  // must not hold the coordinator's files (its folder lock among them).
+  const int inherited = ::open((dir / "coordinator.txt").c_str(), O_WRONLY | O_CREAT, 0644);
+  ASSERT_GE(inherited, 0);
+  const std::string parents_memory = "made by the parent " + std::to_string(::getpid());
+  ProcessPool pool(std::nullopt);
+  const ProcessSpec spec{{"/nonexistent/worker", "run", "x"}, dir / "work", dir / "work/worker.log"};
+  const ChildMain main = [&](const std::vector<std::string>& argv) {
+    char cwd[4096] = {};
+    const bool in_folder = ::getcwd(cwd, sizeof cwd) != nullptr;
+    std::printf("argv %s %s %s\n", argv[0].c_str(), argv[1].c_str(), argv[2].c_str());
+    std::printf("%s\n", parents_memory.c_str());
+    std::printf("cwd %s\n", in_folder ? cwd : "?");
+    std::printf("own group %d\n", ::getpgrp() == ::getpid());
+    std::printf("fd %s\n", ::fcntl(inherited, F_GETFD) == -1 ? "closed" : "open");
+    std::fprintf(stderr, "to-stderr\n");
+    std::printf("buffered, flushed at the end");
+    return 5;
+  };
+  ASSERT_FALSE(pool.Start(3, spec, main));
+  ::close(inherited);
+  const std::vector<ProcessExit> exits = WaitAll(pool);
+  ASSERT_EQ(exits.size(), 1u);
+  EXPECT_EQ(exits[0].tag, 3);
+  EXPECT_EQ(exits[0].exit_code, 5);
+  EXPECT_FALSE(exits[0].signal);
+  const std::string log = testing::ReadText(dir / "work/worker.log");
+  EXPECT_THAT(log, HasSubstr("argv /nonexistent/worker run x\n"));  // no exec: argv[0] does not exist
+  EXPECT_THAT(log, HasSubstr(parents_memory + "\n"));
+  EXPECT_THAT(log, HasSubstr("cwd " + (dir / "work").string() + "\n"));
+  EXPECT_THAT(log, HasSubstr("own group 1\n"));
+  EXPECT_THAT(log, HasSubstr("fd closed\n"));
+  EXPECT_THAT(log, HasSubstr("to-stderr\n"));
+  EXPECT_THAT(log, HasSubstr("buffered, flushed at the end"));
+}
+
+TEST(ProcessPoolTest, ForkedChildrenCrashHangAndThrowAloneAndReportTheirPeakMemory) {
+  Scratch dir;
+  ProcessPool pool(1.0);
+  ASSERT_FALSE(
+      pool.Start(0, Forked(dir, "crash.log"), [](const std::vector<std::string>&) -> int { std::abort(); }));
+  ASSERT_FALSE(pool.Start(1, Forked(dir, "hang.log"), [](const std::vector<std::string>&) -> int {
+    for (;;) ::pause();
+  }));
+  ASSERT_FALSE(pool.Start(2, Forked(dir, "throw.log"), [](const std::vector<std::string>&) -> int {
+    throw std::runtime_error("deliberate");
+  }));
+  ASSERT_FALSE(pool.Start(3, Forked(dir, "big.log"), [](const std::vector<std::string>&) {
+    constexpr size_t kBytes = 96u << 20;
+    char* memory = static_cast<char*>(std::malloc(kBytes));
+    if (memory == nullptr) return 9;
+    std::memset(memory, 1, kBytes);  // resident, not only reserved
+    const int sum = memory[kBytes / 2] + memory[kBytes - 1];
+    std::free(memory);
+    return sum == 2 ? 0 : 8;
+  }));
+  std::vector<ProcessExit> exits = WaitAll(pool);
+  ASSERT_EQ(exits.size(), 4u);
+  std::sort(exits.begin(), exits.end(), [](const auto& a, const auto& b) { return a.tag < b.tag; });
+  EXPECT_EQ(exits[0].signal, SIGABRT);
+  EXPECT_FALSE(exits[0].timed_out);
+  EXPECT_TRUE(exits[1].timed_out);
+  EXPECT_EQ(exits[1].signal, SIGKILL);
+  EXPECT_EQ(exits[2].exit_code, 4);  // docs/cli.md: internal error
+  EXPECT_EQ(testing::ReadText(dir / "throw.log"), "roboflow: internal error: deliberate\n");
+  EXPECT_EQ(exits[3].exit_code, 0);
+  EXPECT_FALSE(exits[3].timed_out);
+  EXPECT_GE(exits[3].max_rss_mb, 96.0);
+  EXPECT_LT(exits[0].max_rss_mb, exits[3].max_rss_mb);
 }
 
 }  // namespace

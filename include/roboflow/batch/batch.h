@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "roboflow/batch/job.h"
+#include "roboflow/batch/process.h"
 #include "roboflow/batch/record.h"
 #include "roboflow/core/diagnostics.h"
 
@@ -25,6 +26,11 @@ struct BatchOptions {
   // The worker's executable and leading arguments; the batch appends
   // PROGRAM SCENARIO --seed N --out DIR [--similarity M] [--images].
   std::vector<std::string> worker;
+  // When set, each worker is a fork of the coordinator that calls it with
+  // that command line instead of exec'ing `worker` (ProcessSpec::child_main):
+  // no loader, no library start-up per job. Isolation is the same: one
+  // process per job, its own group, folder and log, the same kills.
+  ChildMain worker_main;
 };
 
 // What a progress display needs after each job.

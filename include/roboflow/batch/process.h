@@ -5,13 +5,21 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-// Worker processes of a batch: fork + exec, each in its own process group
-// with its own working folder and log, ended by the batch's wall-clock limit.
+// Worker processes of a batch: fork + exec (or fork + a function of this
+// program, a ChildMain), each in its own process group with its
+// own working folder and log, ended by the batch's wall-clock limit.
 namespace roboflow::batch {
+
+// What a child runs instead of exec'ing argv[0]: a function of this very
+// program, called in the forked child with the spec's argv; its return value
+// is the child's exit code. The child is a fork of the caller, so it starts
+// with every shared library already loaded.
+using ChildMain = std::function<int(const std::vector<std::string>& argv)>;
 
 struct ProcessSpec {
   std::vector<std::string> argv;  // argv[0] is the executable's path
@@ -23,8 +31,9 @@ struct ProcessExit {
   int tag = 0;  // as given to Start
   std::optional<int> exit_code;
   std::optional<int> signal;
-  bool timed_out = false;  // killed by the pool at its deadline
-  double wall_time = 0.0;  // seconds
+  bool timed_out = false;   // killed by the pool at its deadline
+  double wall_time = 0.0;   // seconds
+  double max_rss_mb = 0.0;  // peak resident memory of the child (wait4's ru_maxrss), MB
 };
 
 // Runs processes concurrently. Each child gets stdin from /dev/null, its own
@@ -44,7 +53,11 @@ class ProcessPool {
 
   // Starts a process; returns an error message when it could not be forked
   // (a failing exec shows as exit code 127 with the reason in the log).
-  std::optional<std::string> Start(int tag, const ProcessSpec& spec);
+  // With `child_main`, the child calls it with spec.argv instead of
+  // exec'ing argv[0]. Only for a caller with one thread: a fork of a
+  // threaded process may inherit a lock another thread held, which exec
+  // would have dropped.
+  std::optional<std::string> Start(int tag, const ProcessSpec& spec, const ChildMain& child_main = {});
 
   // Waits until at least one child has ended or `max_wait` has passed;
   // returns the children that ended, in no particular order.
