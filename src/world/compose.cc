@@ -30,6 +30,12 @@ constexpr const char* kMainFile = "world.xml";
 constexpr const char* kRobotFile = "pr2.xml";
 // Deeper interpenetration than this at the initial state is a layout error.
 constexpr double kStartPenetration = 0.002;
+// The robot's own contacts at most at once: pads and fingers on what it
+// holds or pushes, the arms against furniture, the base on the floor.
+constexpr int kRobotContacts = 100;
+// A piece of furniture that can move (a cart) on the floor and against the
+// robot; what stands on furniture counts as the object's.
+constexpr int kFurnitureContacts = 16;
 
 std::string Dimensions(const Vec3& size) {
   return fmt::format("{:.3g} x {:.3g} x {:.3g} m", size[0], size[1], size[2]);
@@ -113,6 +119,7 @@ class Composer {
   bool NameIsFree(const std::string& name, const core::SourceLocation& where);
 
   Element BuildDocument();
+  int SceneContactsBound() const;
   std::optional<ComposedWorld> Compile(Element document);
   // Items that start inside each other would be shot apart by the contact
   // solver in the first step: report them instead.
@@ -124,8 +131,9 @@ class Composer {
 
   std::string robot_xml_;
   std::vector<Element> robot_globals_;  // <compiler>, <option>, <size>, <visual> of the robot model
-  int robot_nconmax_ = 0;
-  int robot_njmax_ = 0;
+  // Constraint rows the robot can need besides contacts: one per limit and
+  // one per friction loss of each joint and tendon, six per equality.
+  int robot_rows_ = 0;
   std::set<std::string, std::less<>> robot_names_;
   std::set<std::string, std::less<>> names_;
   std::vector<PlacedFurniture> furniture_;
@@ -153,15 +161,11 @@ bool Composer::ReadRobot() {
     return false;
   }
   // The global settings, copied into a world without the robot so that its
-  // physics stays the same, and the contact buffers the robot model asks for.
+  // physics stays the same (the composed world's own <size> follows them).
   for (const char* tag : {"compiler", "option", "size", "visual"}) {
     for (auto* e = document.RootElement()->FirstChildElement(tag); e != nullptr;
          e = e->NextSiblingElement(tag)) {
       robot_globals_.push_back(FromXml(*e));
-      if (std::string_view(tag) == "size") {
-        robot_nconmax_ = std::max(robot_nconmax_, e->IntAttribute("nconmax", 0));
-        robot_njmax_ = std::max(robot_njmax_, e->IntAttribute("njmax", 0));
-      }
     }
   }
   // Every name the robot uses; a scenario item with one of them would make
@@ -171,6 +175,13 @@ bool Composer::ReadRobot() {
     const tinyxml2::XMLElement* element = stack.back();
     stack.pop_back();
     if (const char* name = element->Attribute("name")) robot_names_.insert(name);
+    const std::string_view tag = element->Name();
+    const tinyxml2::XMLElement* parent = element->Parent() ? element->Parent()->ToElement() : nullptr;
+    const std::string_view parent_tag = parent != nullptr ? parent->Name() : "";
+    if (tag == "joint" || tag == "freejoint" ||
+        (parent_tag == "tendon" && (tag == "fixed" || tag == "spatial")))
+      robot_rows_ += 2;
+    if (parent_tag == "equality") robot_rows_ += 6;
     for (auto* child = element->FirstChildElement(); child != nullptr; child = child->NextSiblingElement()) {
       stack.push_back(child);
     }
@@ -491,6 +502,34 @@ void Composer::CheckEvents() {
   }
 }
 
+// Per kind, at least twice the most contacts one object was measured to
+// make at once (ComposeTest.TwentyObjectsOnATableRunSixtySeconds,
+// Pr2SceneTest.BusyTableFitsTheContactBuffers: ~15 an object on a busy
+// table): a block or bottle resting, held by both pads and touching
+// neighbours; an open box on its bottom with things against its walls; a
+// paper cup standing on its wall edges (~30).
+int ObjectContactsBound(ObjectType type) {
+  switch (type) {
+    case ObjectType::kCup:
+      return 64;
+    case ObjectType::kBox:
+      return 24;
+    case ObjectType::kMarker:
+      return 8;
+    case ObjectType::kBlock:
+    case ObjectType::kBottle:
+    case ObjectType::kMesh:
+      return 16;
+  }
+  return 64;
+}
+
+int Composer::SceneContactsBound() const {
+  int contacts = kRobotContacts + kFurnitureContacts * static_cast<int>(furniture_.size());
+  for (const PlacedObject& object : objects_) contacts += ObjectContactsBound(object.object.type());
+  return contacts;
+}
+
 Element Composer::BuildDocument() {
   Element root("mujoco");
   root.Set("model", scenario_.name.empty() ? "roboflow_world" : scenario_.name);
@@ -500,19 +539,20 @@ Element Composer::BuildDocument() {
     for (const Element& global : robot_globals_) root.Add(global);
   }
 
-  // Contact and constraint buffers: pr2.xml sizes them for a busy tabletop
-  // (measured: 20 objects on a table beside the PR2 peak at ~110 contacts,
-  // ~330 rows). Grow them only for bigger scenes, estimating what each object
-  // makes resting and touching its neighbours. njmax costs memory and time as
-  // its square (MuJoCo 2.2 keeps an njmax x njmax matrix in every mjData).
-  int contacts = 100;
-  for (const PlacedObject& object : objects_) {
-    contacts +=
-        object.object.type() == ObjectType::kCup || object.object.type() == ObjectType::kBox ? 16 : 12;
-  }
-  if (contacts > robot_nconmax_) {
-    root.Add("size").Set("nconmax", contacts).Set("njmax", std::max(robot_njmax_, 4 * contacts));
-  }
+  // Contact and constraint buffers, sized to this scene (docs/world.md
+  // "Contact buffers"): MuJoCo 2.2 keeps an njmax x njmax matrix in every
+  // mjData (12 njmax^2 bytes with what comes with it), and a job holds
+  // several (the simulation's, the IK's, the picture snapshot), so pr2.xml's
+  // 2400 rows for a busy table cost ~70 MB each in every scene. The bound:
+  // what the robot makes with itself, the floor, furniture and what it holds
+  // (kRobotContacts), plus per object at least twice the most contacts
+  // measured for its kind (ContactsBound); rows: 4 per contact (condim is at
+  // most 4 in the robot's and the builders' geoms, and an elliptic cone
+  // takes condim rows) plus the robot's limits, friction losses and
+  // equalities. Should a run still fill them, MuJoCo warns and the run is a
+  // sim_error that says so (run::BufferOverflowError), never a quiet ok.
+  const int contacts = SceneContactsBound();
+  root.Add("size").Set("nconmax", contacts).Set("njmax", 4 * contacts + robot_rows_);
 
   // The stage's extent (without the parking lot): MuJoCo derives clip planes
   // and the free camera from <statistic>, which the far parking spots would

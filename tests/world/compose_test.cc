@@ -250,7 +250,7 @@ world:
   EXPECT_TRUE(MoveObject(world, data.get(), "b1", scenario::OnSurface{"trash", {0.05, -0.05}, {}}, 0.0).ok());
 }
 
-TEST(ComposeTest, ContactBuffersGrowWithBigScenes) {
+TEST(ComposeTest, ContactBuffersAreSizedToTheScene) {
   std::string yaml = R"(roboflow_scenario: 1
 name: many
 world:
@@ -264,8 +264,30 @@ world:
         -0.8 + 0.2 * (i % 8), -0.8 + 0.2 * (i / 8));
   }
   ComposedWorld world = ComposeOrFail(yaml, false);
-  EXPECT_EQ(world.model->nconmax, 100 + 64 * 12);
-  EXPECT_EQ(world.model->njmax, 4 * (100 + 64 * 12));
+  // The robot's 100, 16 for the table, 16 per block.
+  EXPECT_EQ(world.model->nconmax, 100 + 16 + 64 * 16);
+  // 4 rows per contact (condim is at most 4), plus the robot's joint and
+  // tendon limits and friction losses and its equalities.
+  EXPECT_GT(world.model->njmax, 4 * world.model->nconmax);
+  EXPECT_LT(world.model->njmax, 4 * world.model->nconmax + 200);
+  // A tabletop's buffers are a fraction of pr2.xml's busy-table 800 / 2400
+  // (~70 MB per mjData): MuJoCo 2.2 keeps an njmax x njmax matrix.
+  const ComposedWorld five = ComposeOrFail(R"(roboflow_scenario: 1
+name: five_blocks
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
+  objects:
+    - {type: block, name: b1, surface: table_1, at: [-0.18, 0.22], size: [0.05, 0.05, 0.05]}
+    - {type: block, name: b2, surface: table_1, at: [-0.15, 0.02], size: [0.05, 0.05, 0.05]}
+    - {type: block, name: b3, surface: table_1, at: [-0.06, 0.14], size: [0.05, 0.05, 0.05]}
+    - {type: block, name: b4, surface: table_1, at: [0.08, -0.04], size: [0.05, 0.05, 0.05]}
+    - {type: block, name: b5, surface: table_1, at: [0.03, 0.05], size: [0.05, 0.05, 0.05]}
+    - {type: box, name: bin, surface: table_1, at: [0.0, -0.35], size: [0.22, 0.30, 0.12]}
+)",
+                                           true);
+  EXPECT_EQ(five.model->nconmax, 100 + 16 + 5 * 16 + 24);
+  EXPECT_LT(five.model->njmax, 1000);
 }
 
 TEST(ComposeTest, FreeMarkerCardLiesOnItsSurface) {
@@ -465,6 +487,9 @@ world:
       "max %d rows (njmax %d)\n",
       wall, steps / wall, max_contacts, m->nconmax, max_rows, m->njmax);
   EXPECT_FALSE(core::DescribeDataWarnings(data.get()).has_value()) << *core::DescribeDataWarnings(data.get());
+  // The scene-sized buffers leave at least twice what the scene used.
+  EXPECT_LT(2 * max_contacts, m->nconmax);
+  EXPECT_LT(2 * max_rows, m->njmax);
   for (const ObjectEntry& object : world.index.objects) {
     const auto pose = *GetObjectPose(world, data.get(), object.name);
     EXPECT_NEAR(pose.p_W[2], 0.74 + object.geometry.size[2] / 2, 0.003) << object.name;
