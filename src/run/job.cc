@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "roboflow/core/exit_codes.h"
+#include "roboflow/core/mujoco.h"
 #include "roboflow/core/version.h"
 #include "roboflow/interpreter/interpreter.h"
 #include "roboflow/lang/parser.h"
@@ -214,6 +215,14 @@ class Job {
         outcome.status = sim.pending_error()->status;
         outcome.error = sim.pending_error()->message;
       }
+      // Any mjData of the job counts: the simulation's, the IK's scratch
+      // copies, the picture snapshots.
+      if (const std::optional<std::string> overflow =
+              BufferOverflowError(core::TakeMujocoWarnings(), *sim.model())) {
+        outcome.error =
+            outcome.status == interpreter::RunStatus::kOk ? *overflow : outcome.error + "; " + *overflow;
+        outcome.status = interpreter::RunStatus::kSimError;
+      }
       if (trace) trace->flush();
 
       const procedures::GoalReport goal = procedures::EvaluateGoal(*job.world, sim.data(), job.scenario);
@@ -324,6 +333,19 @@ std::string StandaloneJobId(const RunRequest& request, const record::JobInputs& 
     }
   }
   return record::JobId(input);
+}
+
+std::optional<std::string> BufferOverflowError(const std::vector<std::string>& warnings,
+                                               const mjModel& model) {
+  std::string text;
+  for (const std::string& warning : warnings) {
+    if (warning.find("nconmax") == std::string::npos && warning.find("njmax") == std::string::npos) continue;
+    if (!text.empty()) text += "; ";
+    text += warning;
+  }
+  if (text.empty()) return std::nullopt;
+  return fmt::format("MuJoCo's preallocated buffers overflowed (this world has nconmax {}, njmax {}): {}",
+                     model.nconmax, model.njmax, text);
 }
 
 ordered_json WithoutWallClock(const ordered_json& result) {

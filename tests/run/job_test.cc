@@ -5,12 +5,15 @@
 
 #include <filesystem>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "roboflow/batch/job.h"
 #include "roboflow/core/exit_codes.h"
+#include "roboflow/core/mujoco.h"
 #include "roboflow/lang/parser.h"
 #include "roboflow/run/inputs.h"
+#include "roboflow/test_support/mujoco_warnings.h"
 #include "roboflow/test_support/temp_dir.h"
 
 namespace roboflow::run {
@@ -85,6 +88,34 @@ TEST(RunJob, ABadInputJobIsNamedByTheFilesItWasGiven) {
             StandaloneJobId(request, {{request.program}, {request.scenario}}, fs::current_path()));
   EXPECT_EQ(report.result["job"], report.record.job);
   EXPECT_EQ(report.result, record::ToJson(report.record));
+}
+
+// MuJoCo's own texts for a full contact and constraint buffer are what
+// the run turns into a sim_error: ten boxes dropped on a floor with room for
+// 2 contacts and 6 rows.
+TEST(BufferOverflowError, MujocosFullBufferWarningsAreTheRunsError) {
+  std::string xml = R"(<mujoco><size nconmax="2" njmax="6"/><worldbody><geom type="plane" size="5 5 0.1"/>)";
+  for (int i = 0; i < 10; ++i)
+    xml += "<body pos=\"" + std::to_string(0.2 * i) +
+           " 0 0.049\"><freejoint/><geom type=\"box\" size=\"0.05 0.05 0.05\"/></body>";
+  xml += "</worldbody></mujoco>";
+  const core::ModelPtr model = core::LoadModelFromXml(xml);
+  const core::DataPtr data = core::MakeData(model.get());
+  std::vector<std::string> warnings;
+  {
+    test_support::AllowMujocoWarnings allow;
+    mj_step(model.get(), data.get());
+    warnings = core::TakeMujocoWarnings();
+  }
+  const std::optional<std::string> error = BufferOverflowError(warnings, *model);
+  ASSERT_TRUE(error) << ::testing::PrintToString(warnings);
+  EXPECT_THAT(*error, ::testing::StartsWith(
+                          "MuJoCo's preallocated buffers overflowed (this world has nconmax 2, njmax 6): "));
+  EXPECT_THAT(*error, ::testing::HasSubstr("nconmax"));
+  // Other warnings are not about the buffers.
+  EXPECT_FALSE(
+      BufferOverflowError({"Inertia matrix is too close to singular at DOF 3. Check model."}, *model));
+  EXPECT_FALSE(BufferOverflowError({}, *model));
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
 
 #include <nlohmann/json.hpp>
 
@@ -46,6 +49,14 @@ struct RunReport {
 // way a job ends is in the report (and in result.json, also for bad input).
 // Its steps: check the request, load the inputs, simulate, judge.
 RunReport RunJob(const RunRequest& request);
+
+// MuJoCo drops the contacts or constraint rows beyond the buffers the
+// composer sized for the scene (nconmax, njmax: world/compose.cc) and only
+// warns, once per mjData. The warnings among `warnings` (core's record of
+// MuJoCo's) that say so, as the error of a sim_error run; nullopt when none:
+// a run whose physics lost contacts is not the scene's, never a quiet ok.
+std::optional<std::string> BufferOverflowError(const std::vector<std::string>& warnings,
+                                               const mjModel& model);
 
 // The result record's fields apart from wall_time: what a rerun must repeat
 // bit for bit (the determinism test compares these).
