@@ -1,7 +1,8 @@
 // How a batch is split over workers does not change what it records
 // (docs/determinism.md): the same small suite run by the built `roboflow
 // batch` with real `roboflow run` workers, with --jobs 1, with --jobs 2, and
-// as two --shard runs merged, gives the same records (apart from wall_time),
+// as two --shard runs merged, and with fork + exec workers instead of forked
+// ones, gives the same records (apart from wall_time and max_rss_mb),
 // the same traces and the same trace images, bit for bit.
 
 #include <sys/wait.h>
@@ -36,10 +37,11 @@ std::string SmallSuite() {
 }
 
 // `roboflow ARGS` in `dir`; its exit code (-1 when it did not exit).
-int Roboflow(const Scratch& dir, const std::string& args) {
-  const std::string command = "cd '" + dir.path().string() +
-                              "' && env -u ROBOFLOW_BATCH_WORKER LP_NUM_THREADS=1 '" + ROBOFLOW_BIN "' " +
-                              args + " >> log.txt 2>&1 < /dev/null";
+int Roboflow(const Scratch& dir, const std::string& args, const std::string& exec = "") {
+  const std::string command =
+      "cd '" + dir.path().string() +
+      "' && env -u ROBOFLOW_BATCH_WORKER LP_NUM_THREADS=1 ROBOFLOW_BATCH_EXEC=" + exec + " '" +
+      ROBOFLOW_BIN "' " + args + " >> log.txt 2>&1 < /dev/null";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -68,7 +70,7 @@ std::map<std::string, std::string> JobFiles(const fs::path& batch, const std::st
   return files;
 }
 
-TEST(BatchDeterminism, JobsOneJobsTwoAndMergedShardsRecordTheSame) {
+TEST(BatchDeterminism, JobsOneJobsTwoMergedShardsAndExecWorkersRecordTheSame) {
   Scratch dir;
   dir.Write("split.suite.yaml", SmallSuite());
   ASSERT_EQ(Roboflow(dir, "batch split.suite.yaml --jobs 1 --out one"), 0) << ReadText(dir / "log.txt");
@@ -78,13 +80,16 @@ TEST(BatchDeterminism, JobsOneJobsTwoAndMergedShardsRecordTheSame) {
   ASSERT_EQ(Roboflow(dir, "batch split.suite.yaml --jobs 1 --shard 2/2 --out shard2"), 0)
       << ReadText(dir / "log.txt");
   ASSERT_EQ(Roboflow(dir, "merge shard1 shard2 -o merged"), 0) << ReadText(dir / "log.txt");
+  // Workers forked from the coordinator (the default, above) and fork +
+  // exec of `roboflow run` (docs/batch.md "The worker") record the same.
+  ASSERT_EQ(Roboflow(dir, "batch split.suite.yaml --jobs 2 --out exec", "1"), 0) << ReadText(dir / "log.txt");
 
   const std::map<std::string, json> one = Records(dir / "one");
   ASSERT_EQ(one.size(), 4u);
   // Each shard ran half of the jobs.
   EXPECT_EQ(Records(dir / "shard1").size(), 2u);
   EXPECT_EQ(Records(dir / "shard2").size(), 2u);
-  for (const char* other : {"two", "merged"}) {
+  for (const char* other : {"two", "merged", "exec"}) {
     const std::map<std::string, json> records = Records(dir / other);
     ASSERT_EQ(records.size(), one.size()) << other;
     for (const auto& [job, record] : one) {
