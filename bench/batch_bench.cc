@@ -1,3 +1,18 @@
+// BM_DefaultSuite: the real default suite (scenarios/default.suite.yaml, 33
+// `roboflow run` jobs with trace images, as scripts/run runs it) through the
+// `roboflow` binary with 1 and 2 workers, each iteration twice from an empty
+// folder: workers forked from the coordinator (the default) and, as the
+// baseline in the same run, fork + exec of `roboflow run` per job
+// (ROBOFLOW_BATCH_EXEC=1). Counters: jobs_per_min, baseline_jobs_per_min,
+// speedup_vs_exec = baseline time / time, fixed_ms_per_job and
+// baseline_fixed_ms_per_job = (batch time x workers - the jobs' own
+// wall_time) / jobs: worker-slot time per job beyond the job itself
+// (process start-up, exit, the coordinator's records), and
+// max_rss_mb / baseline_max_rss_mb: the largest max_rss_mb of any job.
+// ROBOFLOW_BENCH_SUITE=PATH runs another suite instead; with
+// ROBOFLOW_BENCH_KEEP=DIR the batch folders stay in DIR/{fork,exec}-<workers>
+// (e.g. for `roboflow compare results/baseline DIR/fork-2`).
+//
 // Throughput of the batch coordinator (batch::RunBatch) running a 16-job
 // suite with the tests' worker double, with 1 and 2 workers, against a
 // baseline measured in the same run: the same 16 worker processes started
@@ -17,11 +32,17 @@
 
 #include <benchmark/benchmark.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "roboflow/batch/batch.h"
 #include "roboflow/batch/process.h"
@@ -118,6 +139,90 @@ BENCHMARK(BM_Batch)
     ->Args({1, 2})
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+struct SuiteRun {
+  double seconds = 0.0;
+  int jobs = 0;
+  double job_seconds = 0.0;  // sum of the records' wall_time
+  double max_rss_mb = 0.0;
+  int exit_code = 0;
+};
+
+SuiteRun RunSuite(const fs::path& suite, const fs::path& out, int workers, bool exec) {
+  fs::remove_all(out);
+  const std::string command = std::string(exec ? "ROBOFLOW_BATCH_EXEC=1 " : "ROBOFLOW_BATCH_EXEC= ") +
+                              "LP_NUM_THREADS=1 '" + ROBOFLOW_BIN + "' batch '" + suite.string() +
+                              "' --jobs " + std::to_string(workers) + " --out '" + out.string() + "' > '" +
+                              out.string() + ".log' 2>&1";
+  SuiteRun run;
+  const auto start = std::chrono::steady_clock::now();
+  const int status = std::system(command.c_str());
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  std::ifstream results(out / "results.jsonl");
+  for (std::string line; std::getline(results, line);) {
+    const nlohmann::json record = nlohmann::json::parse(line);
+    ++run.jobs;
+    run.job_seconds += record.value("wall_time", 0.0);
+    run.max_rss_mb = std::max(run.max_rss_mb, record.value("max_rss_mb", 0.0));
+  }
+  return run;
+}
+
+void BM_DefaultSuite(benchmark::State& state) {
+  const int workers = static_cast<int>(state.range(0));
+  const char* other = std::getenv("ROBOFLOW_BENCH_SUITE");
+  const fs::path suite = other != nullptr && *other != '\0'
+                             ? fs::absolute(other)
+                             : fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios/default.suite.yaml";
+  const char* keep = std::getenv("ROBOFLOW_BENCH_KEEP");
+  const bool kept = keep != nullptr && *keep != '\0';
+  const fs::path dir =
+      kept ? fs::absolute(keep)
+           : fs::temp_directory_path() / ("roboflow_suite_bench_" + std::to_string(::getpid()));
+  const std::string suffix = "-" + std::to_string(workers);
+  SuiteRun forked, exec;
+  int runs = 0;
+  for (auto _ : state) {
+    // Alternated so that both see the same machine load.
+    const SuiteRun a = RunSuite(suite, dir / ("fork" + suffix), workers, false);
+    const SuiteRun b = RunSuite(suite, dir / ("exec" + suffix), workers, true);
+    // Exit 1 is a job that did not meet its expectation: an outcome, which
+    // both paths must share; 2-4 is a batch that could not run.
+    if (a.exit_code > 1 || b.exit_code != a.exit_code || a.jobs == 0 || a.jobs != b.jobs) {
+      state.SkipWithError(("a batch failed; see " + (dir / ("fork" + suffix + ".log")).string()).c_str());
+      return;  // the folder stays for a look
+    }
+    for (auto [total, one] : {std::pair{&forked, &a}, std::pair{&exec, &b}}) {
+      total->seconds += one->seconds;
+      total->jobs += one->jobs;
+      total->job_seconds += one->job_seconds;
+      total->max_rss_mb = std::max(total->max_rss_mb, one->max_rss_mb);
+    }
+    ++runs;
+  }
+  if (!kept) fs::remove_all(dir);
+  if (runs == 0) return;
+  auto fixed_ms = [workers](const SuiteRun& run) {
+    return 1000.0 * (run.seconds * workers - run.job_seconds) / run.jobs;
+  };
+  state.counters["jobs"] = static_cast<double>(forked.jobs) / runs;
+  state.counters["jobs_per_min"] = 60.0 * forked.jobs / forked.seconds;
+  state.counters["baseline_jobs_per_min"] = 60.0 * exec.jobs / exec.seconds;
+  state.counters["speedup_vs_exec"] = exec.seconds / forked.seconds;
+  state.counters["fixed_ms_per_job"] = fixed_ms(forked);
+  state.counters["baseline_fixed_ms_per_job"] = fixed_ms(exec);
+  state.counters["max_rss_mb"] = forked.max_rss_mb;
+  state.counters["baseline_max_rss_mb"] = exec.max_rss_mb;
+}
+
+BENCHMARK(BM_DefaultSuite)
+    ->ArgNames({"workers"})
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
 }  // namespace
