@@ -191,11 +191,12 @@ TEST(ProcessPoolTest, ForkedChildrenCrashHangAndThrowAloneAndReportTheirPeakMemo
   }));
   ASSERT_FALSE(pool.Start(3, Forked(dir, "big.log"), [](const std::vector<std::string>&) {
     constexpr size_t kBytes = 96u << 20;
-    char* memory = static_cast<char*>(std::malloc(kBytes));
+    // volatile: the compiler may not drop a buffer nobody reads.
+    volatile char* memory = static_cast<volatile char*>(std::malloc(kBytes));
     if (memory == nullptr) return 9;
-    std::memset(memory, 1, kBytes);  // resident, not only reserved
-    const int sum = memory[kBytes / 2] + memory[kBytes - 1];
-    std::free(memory);
+    for (size_t i = 0; i < kBytes; i += 4096) memory[i] = 1;  // resident, not only reserved
+    const int sum = memory[kBytes / 2] + memory[kBytes - 4096];
+    std::free(const_cast<char*>(memory));
     return sum == 2 ? 0 : 8;
   }));
   std::vector<ProcessExit> exits = WaitAll(pool);
