@@ -182,6 +182,7 @@ void BM_DefaultSuite(benchmark::State& state) {
       kept ? fs::absolute(keep)
            : fs::temp_directory_path() / ("roboflow_suite_bench_" + std::to_string(::getpid()));
   const std::string suffix = "-" + std::to_string(workers);
+  fs::create_directories(dir);  // the batches' logs go next to their folders
   SuiteRun forked, exec;
   int runs = 0;
   for (auto _ : state) {
