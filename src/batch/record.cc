@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -106,6 +107,7 @@ Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& o
   r.worker = record::WorkerInfo{outcome.exit_code, outcome.signal, "jobs/" + job.id + "/worker.log"};
   if (!outcome.started.empty()) r.started = outcome.started;
   if (!outcome.host.empty()) r.host = outcome.host;
+  if (outcome.max_rss_mb) r.max_rss_mb = std::round(*outcome.max_rss_mb * 10.0) / 10.0;
   return record::ToJson(r);
 }
 

@@ -157,6 +157,7 @@ ordered_json ToJson(const RunRecord& r) {
   }
   if (r.started) json["started"] = *r.started;
   if (r.host) json["host"] = *r.host;
+  if (r.max_rss_mb) json["max_rss_mb"] = *r.max_rss_mb;
   if (r.scenario_seed) json["scenario_seed"] = *r.scenario_seed;
   if (r.sensor) json["sensor"] = *r.sensor;
   if (r.goal_checks) json["goal_checks"] = *r.goal_checks;
@@ -279,6 +280,8 @@ ParsedRecord FromJson(const ordered_json& json) {
       read.String(key, value, r.started);
     } else if (key == "host") {
       read.String(key, value, r.host);
+    } else if (key == "max_rss_mb") {
+      read.Number(key, value, r.max_rss_mb);
     } else if (key == "scenario_seed") {
       read.Unsigned(key, value, r.scenario_seed);
     } else if (key == "sensor") {

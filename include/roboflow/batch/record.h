@@ -35,6 +35,7 @@ struct WorkerOutcome {
   bool has_trace = false;  // trace.jsonl exists in the job's folder
   std::string started;     // when the batch started the worker (record::RunRecord::started); empty: unknown
   std::string host;        // where it ran; empty: unknown
+  std::optional<double> max_rss_mb;  // the worker process's peak resident memory, MB
 };
 
 // The record the batch keeps for `job`: the worker's fields in the
@@ -42,7 +43,8 @@ struct WorkerOutcome {
 // batch-level fields (job, suite, program, scenario, seed, sweep, trace) set
 // from the job, and status/error overridden when the worker crashed, timed
 // out or left no usable result (a result.json without a valid status, or
-// with a field of the wrong type). Adds `worker`: {exit_code, signal, log}.
+// with a field of the wrong type). Adds `worker`: {exit_code, signal, log}
+// and `max_rss_mb` (rounded to 0.1 MB) when the outcome has it.
 Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& outcome);
 
 // `sweep` of a record: {"similarity": v} or {} without a sweep.

@@ -78,6 +78,9 @@ struct RunRecord {
   // Batch records only; like wall_time, they differ from run to run.
   std::optional<std::string> started;
   std::optional<std::string> host;
+  // Peak resident memory of the worker process, MB (2^20 bytes), measured by
+  // the batch when it reaps the worker (wait4's ru_maxrss); batch records only.
+  std::optional<double> max_rss_mb;
 
   // A run's fields after those (docs/procedures.md "A job").
   std::optional<std::uint64_t> scenario_seed;         // the scenario's seed + the job's
