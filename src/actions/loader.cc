@@ -126,8 +126,7 @@ class Parser {
   std::optional<Arm> ReadArm(const YAML::Node& node) {
     std::optional<std::string> text = yaml::ReadString(node, context_, "arm");
     if (!text) return std::nullopt;
-    if (*text == "right") return Arm::kRight;
-    if (*text == "left") return Arm::kLeft;
+    if (std::optional<Arm> arm = core::pr2::ArmFromName(*text)) return arm;
     context_.Error(node, fmt::format("arm must be right or left, not '{}'", *text));
     return std::nullopt;
   }
@@ -337,9 +336,6 @@ class Parser {
 };
 
 }  // namespace
-
-std::string_view ArmName(Arm arm) { return arm == Arm::kRight ? "right" : "left"; }
-std::string_view GripperName(Gripper gripper) { return gripper == Gripper::kOpen ? "open" : "closed"; }
 
 const Landmark* Action::FindLandmark(std::string_view landmark_name) const {
   for (const Landmark& landmark : landmarks) {

@@ -166,9 +166,6 @@ std::optional<GripperLayout> ResolveGripper(const mjModel* model, Arm which) {
 
 }  // namespace
 
-std::string_view ArmPrefix(Arm arm) { return arm == Arm::kRight ? "r_" : "l_"; }
-std::string_view ArmName(Arm arm) { return arm == Arm::kRight ? "right" : "left"; }
-
 double JointInfo::Clamp(double q) const { return limited ? std::clamp(q, lower, upper) : q; }
 
 bool JointInfo::Within(double q, double slack) const {

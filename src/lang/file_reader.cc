@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "roboflow/core/pr2.h"
 #include "roboflow/yaml/reader.h"
 
 namespace roboflow::lang::detail {
@@ -16,9 +17,8 @@ namespace {
 using core::SourceLocation;
 
 // PR2 head limits (models/pr2/pr2_kinematics.yaml: head_pan_joint, head_tilt_joint).
-constexpr double kPanLimit = 3.007;
-constexpr double kTiltMin = -0.471;
-constexpr double kTiltMax = 1.396;
+using core::pr2::kHeadPan;
+using core::pr2::kHeadTilt;
 
 constexpr std::array<std::string_view, 4> kProcedureKeys = {"look_at", "navigate", "manipulate", "call"};
 constexpr std::array<NodeKind, 4> kProcedureKinds = {NodeKind::kLookAt, NodeKind::kNavigate,
@@ -332,8 +332,10 @@ void Reader::ReadParams(NodeKind kind, const YAML::Node& value, RawNode& node) {
       std::optional<YAML::Node> pan = map.Required("pan");
       std::optional<YAML::Node> tilt = map.Required("tilt");
       map.Finish();
-      std::optional<double> pan_value = pan ? ReadBounded(*pan, "pan", -kPanLimit, kPanLimit) : std::nullopt;
-      std::optional<double> tilt_value = tilt ? ReadBounded(*tilt, "tilt", kTiltMin, kTiltMax) : std::nullopt;
+      std::optional<double> pan_value =
+          pan ? ReadBounded(*pan, "pan", kHeadPan.lower, kHeadPan.upper) : std::nullopt;
+      std::optional<double> tilt_value =
+          tilt ? ReadBounded(*tilt, "tilt", kHeadTilt.lower, kHeadTilt.upper) : std::nullopt;
       if (pan_value) params.pan = *pan_value;
       if (tilt_value) params.tilt = *tilt_value;
       node.params = params;

@@ -18,9 +18,8 @@ namespace fs = std::filesystem;
 using yaml::Context;
 using yaml::MapReader;
 
-constexpr double kPanLimit = 3.007;
-constexpr double kTiltMin = -0.471238;
-constexpr double kTiltMax = 1.39626;
+using core::pr2::kHeadPan;
+using core::pr2::kHeadTilt;
 
 class DemoParser {
  public:
@@ -125,12 +124,12 @@ class DemoParser {
     DemoLookAt look;
     bool ok = true;
     if (auto value = reader.Optional("pan")) {
-      auto pan = detail::ReadInRange(*value, context_, "pan", -kPanLimit, kPanLimit, " rad");
+      auto pan = detail::ReadInRange(*value, context_, "pan", kHeadPan.lower, kHeadPan.upper, " rad");
       ok = ok && pan.has_value();
       look.pan = pan.value_or(0.0);
     }
     if (auto value = reader.Optional("tilt")) {
-      auto tilt = detail::ReadInRange(*value, context_, "tilt", kTiltMin, kTiltMax, " rad");
+      auto tilt = detail::ReadInRange(*value, context_, "tilt", kHeadTilt.lower, kHeadTilt.upper, " rad");
       ok = ok && tilt.has_value();
       look.tilt = tilt.value_or(0.0);
     }
@@ -209,7 +208,7 @@ class DemoParser {
     if (auto value = reader.Optional("arm")) {
       auto arm = detail::ReadChoice(*value, context_, "arm", {"right", "left"});
       ok = ok && arm.has_value();
-      demonstrate.arm = arm == "left" ? Arm::kLeft : Arm::kRight;
+      if (arm) demonstrate.arm = *core::pr2::ArmFromName(*arm);
     }
     if (auto value = reader.Required("poses")) {
       if (!value->IsSequence() || value->size() == 0) {
@@ -267,7 +266,7 @@ class DemoParser {
     if (auto value = reader.Required("gripper")) {
       auto state = detail::ReadChoice(*value, context_, "gripper", {"open", "closed"});
       ok = ok && state.has_value();
-      pose.gripper = state == "closed" ? GripperState::kClosed : GripperState::kOpen;
+      if (state) pose.gripper = *core::pr2::GripperFromName(*state);
     } else {
       ok = false;
     }

@@ -25,38 +25,17 @@ namespace fs = std::filesystem;
 using yaml::Context;
 using yaml::MapReader;
 
-// PR2 limits (models/pr2/pr2_kinematics.yaml, hard limits of the URDF).
-constexpr double kTorsoMax = 0.33;
-constexpr double kPanLimit = 3.007;
-constexpr double kTiltMin = -0.471238;
-constexpr double kTiltMax = 1.39626;
+using core::pr2::kHeadPan;
+using core::pr2::kHeadTilt;
+using core::pr2::kTorsoLift;
 constexpr int kMaxDrawers = 8;
 
-struct JointRange {
-  std::string_view name;
-  bool limited;
-  double low;
-  double high;
-};
-// Order of ArmJoints; forearm and wrist roll are continuous.
-constexpr std::array<JointRange, 7> kLeftArm{{
-    {"shoulder_pan", true, -0.714601836603, 2.2853981634},
-    {"shoulder_lift", true, -0.5236, 1.3963},
-    {"upper_arm_roll", true, -0.8, 3.9},
-    {"elbow_flex", true, -2.3213, 0.0},
-    {"forearm_roll", false, 0.0, 0.0},
-    {"wrist_flex", true, -2.18, 0.0},
-    {"wrist_roll", false, 0.0, 0.0},
-}};
-constexpr std::array<JointRange, 7> kRightArm{{
-    {"shoulder_pan", true, -2.2853981634, 0.714601836603},
-    {"shoulder_lift", true, -0.5236, 1.3963},
-    {"upper_arm_roll", true, -3.9, 0.8},
-    {"elbow_flex", true, -2.3213, 0.0},
-    {"forearm_roll", false, 0.0, 0.0},
-    {"wrist_flex", true, -2.18, 0.0},
-    {"wrist_roll", false, 0.0, 0.0},
-}};
+// "shoulder_pan" for shoulder_pan_joint: how error messages name an arm joint.
+std::string_view JointWord(const core::pr2::JointRange& range) {
+  std::string_view word = range.joint;
+  word.remove_suffix(std::string_view("_joint").size());
+  return word;
+}
 
 constexpr std::string_view kColorList = "red, green, blue, yellow, white, black, orange, purple, gray";
 
@@ -216,16 +195,18 @@ void ScenarioParser::ParseRobot(const YAML::Node& node) {
     if (auto base = yaml::ReadArray<3>(*value, context_, "base")) robot.base = *base;
   }
   if (auto value = reader.Optional("torso")) {
-    if (auto torso = detail::ReadInRange(*value, context_, "torso", 0.0, kTorsoMax, " m"))
+    if (auto torso = detail::ReadInRange(*value, context_, "torso", kTorsoLift.lower, kTorsoLift.upper, " m"))
       robot.torso = *torso;
   }
   if (auto value = reader.Optional("arms")) ParseArms(*value);
   if (auto value = reader.Optional("head")) {
     if (auto head = yaml::ReadArray<2>(*value, context_, "head")) {
-      if (auto pan = detail::ReadInRange((*value)[0], context_, "head pan", -kPanLimit, kPanLimit, " rad")) {
+      if (auto pan = detail::ReadInRange((*value)[0], context_, "head pan", kHeadPan.lower, kHeadPan.upper,
+                                         " rad")) {
         robot.head_pan = *pan;
       }
-      if (auto tilt = detail::ReadInRange((*value)[1], context_, "head tilt", kTiltMin, kTiltMax, " rad")) {
+      if (auto tilt = detail::ReadInRange((*value)[1], context_, "head tilt", kHeadTilt.lower,
+                                          kHeadTilt.upper, " rad")) {
         robot.head_tilt = *tilt;
       }
     }
@@ -247,7 +228,8 @@ void ScenarioParser::ParseArms(const YAML::Node& node) {
   MapReader reader(node, context_, "arms");
   ExplicitArms arms;
   bool ok = true;
-  auto read_arm = [&](std::string_view side, const std::array<JointRange, 7>& ranges, ArmJoints& joints) {
+  auto read_arm = [&](core::pr2::Arm arm, ArmJoints& joints) {
+    const std::string_view side = core::pr2::ArmName(arm);
     std::optional<YAML::Node> value = reader.Required(side);
     if (!value) {
       ok = false;
@@ -259,17 +241,18 @@ void ScenarioParser::ParseArms(const YAML::Node& node) {
       return;
     }
     for (size_t i = 0; i < 7; ++i) {
-      const JointRange& range = ranges[i];
-      if (range.limited && ((*read)[i] < range.low || (*read)[i] > range.high)) {
-        context_.Error((*value)[i], fmt::format("arms.{} joint {} ({}) must be within {}..{} rad, not {}",
-                                                side, i + 1, range.name, range.low, range.high, (*read)[i]));
+      const core::pr2::JointRange& range = core::pr2::ArmRanges(arm)[i];
+      if (!range.Contains((*read)[i])) {
+        context_.Error((*value)[i],
+                       fmt::format("arms.{} joint {} ({}) must be within {}..{} rad, not {}", side, i + 1,
+                                   JointWord(range), range.lower, range.upper, (*read)[i]));
         ok = false;
       }
     }
     joints = *read;
   };
-  read_arm("left", kLeftArm, arms.left);
-  read_arm("right", kRightArm, arms.right);
+  read_arm(core::pr2::Arm::kLeft, arms.left);
+  read_arm(core::pr2::Arm::kRight, arms.right);
   reader.Finish();
   if (ok) scenario_.robot.arms = arms;
 }

@@ -256,12 +256,12 @@ TEST(ParamRuleTest, LookAtLimits) {
   EXPECT_EQ(Diagnose(kHead + "    start: a\n"
                              "    nodes:\n"
                              "      a: {look_at: {pan: -3.1, tilt: 1.5}, next: b}\n"
-                             "      b: {look_at: {pan: 3.007, tilt: -0.471}, next: c}\n"
+                             "      b: {look_at: {pan: 3.007, tilt: -0.4711}, next: c}\n"
                              "      c: {look_at: {pan: zero, tilt: 0}, next: go}\n"
                              "      go: {navigate: {to: a}, outputs: {success: ok, failure: ok}}\n"
                              "      ok: success\n"),
             "p.flow.yaml:8:26: error[param]: pan -3.1 is outside the PR2's range -3.007..3.007 rad\n"
-            "p.flow.yaml:8:38: error[param]: tilt 1.5 is outside the PR2's range -0.471..1.396 rad\n"
+            "p.flow.yaml:8:38: error[param]: tilt 1.5 is outside the PR2's range -0.471238..1.39626 rad\n"
             "p.flow.yaml:10:26: error[param]: pan must be a number, not 'zero'\n");
 }
 

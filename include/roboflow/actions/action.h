@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "roboflow/core/diagnostics.h"
+#include "roboflow/core/pr2.h"
 
 // The typed model of a *.action.yaml file (docs/actions.md): a
 // sparse sequence of tool-frame poses, each relative to a landmark (a
@@ -31,12 +32,11 @@ inline constexpr int kMaxMarkerId = 49;
 // values such as 0.7071 are normal in hand-written files) and normalised.
 inline constexpr double kQuaternionNormTolerance = 0.01;
 
-enum class Arm { kRight, kLeft };
-enum class Gripper { kOpen, kClosed };
-
-// "right" / "left", "open" / "closed", as in the files.
-std::string_view ArmName(Arm arm);
-std::string_view GripperName(Gripper gripper);
+// The PR2's arms and gripper states (core/pr2.h), as in the files.
+using core::pr2::Arm;
+using core::pr2::ArmName;
+using core::pr2::Gripper;
+using core::pr2::GripperName;
 
 struct Landmark {
   std::string name;

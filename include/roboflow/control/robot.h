@@ -9,20 +9,17 @@
 
 #include <mujoco/mujoco.h>
 
+#include "roboflow/core/pr2.h"
+
 namespace roboflow::control {
 
-enum class Arm { kRight, kLeft };
-// "r_" / "l_": the PR2 name prefix of the arm's joints, actuators and sites.
-std::string_view ArmPrefix(Arm arm);
-// "right" / "left", as in action files.
-std::string_view ArmName(Arm arm);
-
-inline constexpr int kArmDofs = 7;
-using ArmJoints = std::array<double, kArmDofs>;
-// Joint names without the arm prefix, from the shoulder out.
-inline constexpr std::array<std::string_view, kArmDofs> kArmJointSuffixes = {
-    "shoulder_pan_joint", "shoulder_lift_joint", "upper_arm_roll_joint", "elbow_flex_joint",
-    "forearm_roll_joint", "wrist_flex_joint",    "wrist_roll_joint"};
+// The PR2's vocabulary (core/pr2.h): arms, their name prefixes, joint order.
+using core::pr2::Arm;
+using core::pr2::ArmJoints;
+using core::pr2::ArmName;
+using core::pr2::ArmPrefix;
+using core::pr2::kArmDofs;
+using core::pr2::kArmJointSuffixes;
 
 // A model that does not have the joints, actuators or sites the controllers
 // need; the message names what is missing.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "roboflow/core/diagnostics.h"
+#include "roboflow/core/pr2.h"
 
 // The typed model of a *.demo.yaml file (docs/scenarios.md §2): a
 // teacher's scripted guidance in a demo scenario, standing in for kinesthetic
@@ -31,8 +32,8 @@ struct DemoCall {
   std::filesystem::path program_path;  // resolved; exists at load time
 };
 
-enum class Arm { kRight, kLeft };
-enum class GripperState { kOpen, kClosed };
+using core::pr2::Arm;
+using GripperState = core::pr2::Gripper;
 
 // One gripper pose the teacher moved the arm to, relative to a scenario
 // object's frame (actions.md §2).

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "roboflow/core/diagnostics.h"
+#include "roboflow/core/pr2.h"
 
 // The typed model of a *.scenario.yaml file (docs/scenarios.md §1).
 // Every field has its default filled in after loading, so a scenario written
@@ -32,9 +33,8 @@ using Rgb = std::array<double, 3>;
 
 enum class ArmPreset { kTucked, kUntucked };
 
-// Joint positions in the PR2 order shoulder_pan, shoulder_lift,
-// upper_arm_roll, elbow_flex, forearm_roll, wrist_flex, wrist_roll.
-using ArmJoints = std::array<double, 7>;
+// Joint positions in the PR2 order (core/pr2.h).
+using core::pr2::ArmJoints;
 
 struct ExplicitArms {
   ArmJoints left{};
