@@ -113,7 +113,15 @@ void BM_LoadGenerated(benchmark::State& state) {
   Measure(state, Generated(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))),
           "big.flow.yaml");
 }
-BENCHMARK(BM_LoadGenerated)->Args({1, 30})->Args({10, 30})->Args({40, 50})->Unit(benchmark::kMillisecond);
+// {1, 10000} and {100, 100}: programs of 10 000 nodes, which validate in
+// well under a second (docs/language.md states the measured time).
+BENCHMARK(BM_LoadGenerated)
+    ->Args({1, 30})
+    ->Args({10, 30})
+    ->Args({40, 50})
+    ->Args({1, 10000})
+    ->Args({100, 100})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -31,3 +31,12 @@ function(roboflow_add_test name)
     PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
   set_property(GLOBAL APPEND PROPERTY ROBOFLOW_TEST_TARGETS ${name})
 endfunction()
+
+# A test that runs the built `roboflow` binary as a child process
+# (test_support/process.h): it links the process runner and builds after the
+# binary. Such tests are not unit tests (roboflow_unit_tests leaves them out).
+function(roboflow_add_cli_test name)
+  roboflow_add_test(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE roboflow::test_process)
+  add_dependencies(${name} roboflow)
+endfunction()

@@ -24,10 +24,8 @@ target_compile_definitions(batch_command_test PRIVATE
 
 # `roboflow batch` with real `roboflow run` workers on four short jobs: --jobs
 # 1, --jobs 2 and two merged shards record the same (docs/determinism.md).
-roboflow_add_test(batch_determinism_test
+roboflow_add_cli_test(batch_determinism_test
   SOURCES batch_determinism_test.cc
   DEPS nlohmann_json::nlohmann_json
   LABELS contract
   TIMEOUT 600)
-add_dependencies(batch_determinism_test roboflow)
-target_compile_definitions(batch_determinism_test PRIVATE ROBOFLOW_BIN="$<TARGET_FILE:roboflow>")

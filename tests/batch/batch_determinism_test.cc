@@ -4,10 +4,8 @@
 // as two --shard runs merged, gives the same records (apart from wall_time),
 // the same traces and the same trace images, bit for bit.
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 
@@ -15,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fixture.h"
+#include "roboflow/test_support/process.h"
 
 namespace roboflow::batch {
 namespace {
@@ -35,13 +34,14 @@ std::string SmallSuite() {
          "/big_block.scenario.yaml]\n    seeds: 2\n";
 }
 
-// `roboflow ARGS` in `dir`; its exit code (-1 when it did not exit).
+// `roboflow ARGS` in `dir` with the real worker; its exit code (-1 when it
+// did not exit). What it printed is appended to dir/log.txt.
 int Roboflow(const Scratch& dir, const std::string& args) {
-  const std::string command = "cd '" + dir.path().string() +
-                              "' && env -u ROBOFLOW_BATCH_WORKER LP_NUM_THREADS=1 '" + ROBOFLOW_BIN "' " +
-                              args + " >> log.txt 2>&1 < /dev/null";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const test_support::Ran ran = test_support::RunRoboflow(args, {.directory = dir.path(),
+                                                                 .environment = {{"LP_NUM_THREADS", "1"}},
+                                                                 .unset = {"ROBOFLOW_BATCH_WORKER"}});
+  std::ofstream(dir.path() / "log.txt", std::ios::app) << ran.out << ran.err;
+  return ran.exit_code;
 }
 
 // A batch folder's records by job id, without the wall-clock time.

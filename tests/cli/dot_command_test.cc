@@ -1,8 +1,5 @@
-// `roboflow dot` end to end: runs the built binary (ROBOFLOW_BIN).
+// `roboflow dot` end to end: runs the built binary.
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -10,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "roboflow/test_support/process.h"
 #include "roboflow/test_support/temp_dir.h"
 
 namespace roboflow {
@@ -18,11 +16,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-struct Ran {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using test_support::Ran;
 
 std::string ReadAll(const std::filesystem::path& file) {
   std::ifstream stream(file, std::ios::binary);
@@ -32,14 +26,7 @@ std::string ReadAll(const std::filesystem::path& file) {
 }
 
 Ran RunRoboflow(const test_support::TempDir& dir, const std::string& arguments) {
-  const std::string command = std::string("cd '") + dir.path().string() + "' && '" + ROBOFLOW_BIN + "' " +
-                              arguments + " > stdout.txt 2> stderr.txt";
-  const int status = std::system(command.c_str());
-  Ran ran;
-  ran.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  ran.out = ReadAll(dir / "stdout.txt");
-  ran.err = ReadAll(dir / "stderr.txt");
-  return ran;
+  return test_support::RunRoboflow(arguments, {.directory = dir.path()});
 }
 
 constexpr const char* kProgram = R"(roboflow: 1

@@ -2,10 +2,7 @@
 // batch's test faults: exit codes, stderr and the stdout verdict. Also what
 // every command shares (docs/cli.md): the -o/--out spellings, an unknown
 // command, errors on stderr only.
-#include <sys/wait.h>
-
 #include <csignal>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,17 +12,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "roboflow/test_support/process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Outcome {
-  int exit_code = -1;
-  int signal = 0;
-  std::string out;
-  std::string err;
-};
+using Outcome = roboflow::test_support::Ran;
 
 std::string ReadAll(const fs::path& file) {
   std::ifstream stream(file);
@@ -41,22 +35,14 @@ fs::path Scratch() {
   return folder;
 }
 
+// `roboflow ARGS` in the test's scratch folder; `environment` is one
+// NAME=VALUE setting or empty.
 Outcome Roboflow(const std::string& args, const std::string& environment = "") {
-  const fs::path folder = Scratch();
-  const fs::path out = folder / "stdout.txt";
-  const fs::path err = folder / "stderr.txt";
-  const std::string command = "cd '" + folder.string() + "' && " + environment + " '" ROBOFLOW_BINARY "' " +
-                              args + " > '" + out.string() + "' 2> '" + err.string() + "' < /dev/null";
-  const int status = std::system(command.c_str());
-  Outcome run;
-  // The shell reports a child killed by signal S as exit code 128 + S.
-  if (WIFEXITED(status)) {
-    run.exit_code = WEXITSTATUS(status);
-    if (run.exit_code > 128) run.signal = run.exit_code - 128;
+  roboflow::test_support::ProcessOptions options{.directory = Scratch()};
+  if (const size_t equals = environment.find('='); equals != std::string::npos) {
+    options.environment[environment.substr(0, equals)] = environment.substr(equals + 1);
   }
-  run.out = ReadAll(out);
-  run.err = ReadAll(err);
-  return run;
+  return roboflow::test_support::RunRoboflow(args, options);
 }
 
 TEST(RunCommand, MissingProgramIsBadInputWithResultJson) {

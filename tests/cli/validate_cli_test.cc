@@ -1,32 +1,21 @@
 // Runs the built `roboflow validate` and checks exit codes, stderr and --json.
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "roboflow/test_support/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kTestDir = ROBOFLOW_LANG_TEST_DIR;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadAll(const fs::path& file) {
-  std::ifstream stream(file);
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
+using Outcome = roboflow::test_support::Ran;
 
 // A folder of this test's own: ctest runs tests in parallel processes.
 fs::path Scratch() {
@@ -39,16 +28,7 @@ fs::path Scratch() {
 // Runs `roboflow ARGS` in `folder` with stdout and stderr captured (not a
 // terminal, as in CI).
 Outcome Roboflow(const std::string& args, const fs::path& folder = kTestDir / "corpus") {
-  const fs::path out = Scratch() / "stdout.txt";
-  const fs::path err = Scratch() / "stderr.txt";
-  const std::string command = "cd '" + folder.string() + "' && '" ROBOFLOW_BINARY "' " + args + " > '" +
-                              out.string() + "' 2> '" + err.string() + "' < /dev/null";
-  const int status = std::system(command.c_str());
-  Outcome run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = ReadAll(out);
-  run.err = ReadAll(err);
-  return run;
+  return roboflow::test_support::RunRoboflow(args, {.directory = folder});
 }
 
 TEST(ValidateCommandTest, ValidProgramExitsZero) {
@@ -234,7 +214,9 @@ TEST(ValidateCommandTest, JsonOfNamesThatAreNotUtf8) {
   const fs::path folder = Scratch();
   std::ofstream(folder / "caf\xe9.flow.yaml") << "roboflow: 1\n";
   std::ofstream(folder / "k.yaml") << "k\xe9y: 1\n";
-  Outcome run = Roboflow("validate --json caf?.flow.yaml k.yaml", folder);
+  // The name's bytes as they are (a shell would pass them the same).
+  Outcome run = roboflow::test_support::RunRoboflow(
+      std::vector<std::string>{"validate", "--json", "caf\xe9.flow.yaml", "k.yaml"}, {.directory = folder});
   EXPECT_EQ(run.exit_code, 1) << run.err;
   const nlohmann::json json = nlohmann::json::parse(run.out);
   ASSERT_EQ(json["files"].size(), 2u);

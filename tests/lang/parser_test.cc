@@ -11,6 +11,30 @@ using testing::MemoryFiles;
 
 const std::filesystem::path kValidDir = std::filesystem::path(ROBOFLOW_LANG_TEST_DIR) / "valid";
 
+// A program as large as a generated one may get: one graph, a chain of
+// 10 000 procedures with a loop back to the start. It loads without a
+// diagnostic (bench/parser_bench measures the time: BM_LoadGenerated/1/10000).
+TEST(LoadProgramTest, TenThousandNodesLoad) {
+  constexpr int kNodes = 10000;
+  std::string text = "roboflow: 1\nname: big\nmain: g\ngraphs:\n  g:\n    start: n0\n    nodes:\n";
+  for (int n = 0; n < kNodes; ++n) {
+    const std::string next = n + 1 < kNodes ? "n" + std::to_string(n + 1) : "ok";
+    if (n % 2 == 0) {
+      text += "      n" + std::to_string(n) + ": {look_at: {pan: 0.1, tilt: 0.5}, next: " + next + "}\n";
+    } else {
+      text += "      n" + std::to_string(n) + ": {manipulate: {action: grab}, outputs: {success: " + next +
+              ", not_found: n0, unreachable: bad, failure: bad}}\n";
+    }
+  }
+  text += "      ok: success\n      bad: failure\n";
+  MemoryFiles files;
+  files.Add("big.flow.yaml", text).Add("actions/grab.action.yaml", "roboflow_action: 1\nname: grab\n");
+  const LoadResult result = files.Load("big.flow.yaml");
+  ASSERT_TRUE(result.program.has_value()) << result.diagnostics.FormatAll();
+  EXPECT_EQ(result.diagnostics.FormatAll(), "");
+  EXPECT_EQ(result.program->main().nodes.size(), static_cast<size_t>(kNodes + 2));
+}
+
 // The example of language.md §2, exactly as written there.
 TEST(LoadProgramTest, SpecExampleCompiles) {
   const std::filesystem::path file = kValidDir / "blocks_in_box/blocks_in_box.flow.yaml";

@@ -15,23 +15,12 @@ roboflow_add_test(run_e2e_test
   DEPS roboflow::run
   TIMEOUT 900)
 
-# The `roboflow run` / `roboflow demo` commands: exit codes and messages; and
-# what all commands share (-o/--out, an unknown command, errors on stderr).
-roboflow_add_test(run_cli_test
-  SOURCES run_cli_test.cc
-  DEPS roboflow::core nlohmann_json::nlohmann_json
-  TIMEOUT 300)
-add_dependencies(run_cli_test roboflow)
-target_compile_definitions(run_cli_test PRIVATE ROBOFLOW_BINARY="$<TARGET_FILE:roboflow>")
-
 # The pictures contract (docs/determinism.md): every scenario of the default
 # suite run with --images --video, with --images and without pictures gives
 # the same trace and result. 33 short runs of the built binary, one test per
 # scenario; `ctest -L contract` runs it alone.
-roboflow_add_test(images_contract_test
+roboflow_add_cli_test(images_contract_test
   SOURCES images_contract_test.cc
   DEPS roboflow::scenario nlohmann_json::nlohmann_json
   LABELS contract
   TIMEOUT 900)
-add_dependencies(images_contract_test roboflow)
-target_compile_definitions(images_contract_test PRIVATE ROBOFLOW_BINARY="$<TARGET_FILE:roboflow>")

@@ -11,11 +11,9 @@
 // the 33 runs affordable; every scenario longer than one look still gets
 // frames drawn mid-procedure.
 
-#include <sys/wait.h>
-
 #include <cctype>
-#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -24,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "roboflow/scenario/suite.h"
+#include "roboflow/test_support/process.h"
 #include "run_files.h"
 
 namespace roboflow::run {
@@ -71,13 +70,16 @@ std::vector<ContractCase> DefaultSuiteScenarios() {
 }
 
 // Runs the binary; returns its exit code (-1 when it did not exit).
-int RunRoboflow(const ContractCase& job, const fs::path& out, const std::string& pictures) {
-  const std::string command = "LP_NUM_THREADS=1 '" ROBOFLOW_BINARY "' run '" + job.program.string() + "' '" +
-                              job.scenario.string() + "' --seed " + std::to_string(job.seed) + " --out '" +
-                              out.string() + "' " + pictures + " > '" + out.string() +
-                              ".stdout' 2>&1 < /dev/null";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// What it printed goes to OUT.stdout, for a look when the test fails.
+int RunRoboflow(const ContractCase& job, const fs::path& out, const std::vector<std::string>& pictures) {
+  std::vector<std::string> arguments = {"run",       job.program.string(),     job.scenario.string(),
+                                        "--seed",    std::to_string(job.seed), "--out",
+                                        out.string()};
+  arguments.insert(arguments.end(), pictures.begin(), pictures.end());
+  const test_support::Ran ran =
+      test_support::RunRoboflow(arguments, {.environment = {{"LP_NUM_THREADS", "1"}}});
+  std::ofstream(out.string() + ".stdout") << ran.out << ran.err;
+  return ran.exit_code;
 }
 
 // The trace without the lines' `images`, one JSON text per line.
@@ -111,11 +113,11 @@ TEST_P(PicturesContract, RunsWithAndWithoutPicturesWriteTheSameTraceAndResult) {
   const fs::path video = folder / "video";
   // A job that ends with status ok exits 0; others (a timeout) exit 1, the
   // same in every mode.
-  const int plain_exit = RunRoboflow(job, plain, "");
+  const int plain_exit = RunRoboflow(job, plain, {});
   ASSERT_TRUE(plain_exit == 0 || plain_exit == 1) << testing::ReadAll(plain.string() + ".stdout");
-  EXPECT_EQ(RunRoboflow(job, images, "--images"), plain_exit)
+  EXPECT_EQ(RunRoboflow(job, images, {"--images"}), plain_exit)
       << testing::ReadAll(images.string() + ".stdout");
-  EXPECT_EQ(RunRoboflow(job, video, "--images --video --video-interval 2"), plain_exit)
+  EXPECT_EQ(RunRoboflow(job, video, {"--images", "--video", "--video-interval", "2"}), plain_exit)
       << testing::ReadAll(video.string() + ".stdout");
 
   const std::vector<std::string> trace = TraceWithoutPictures(plain);

@@ -56,6 +56,18 @@ TEST(ParseTextTest, TextThatIsNotUtf8IsLocated) {
   EXPECT_EQ(fine.FormatAll(), "");
 }
 
+// Editors on Windows save UTF-8 with a byte order mark; it is not part of
+// the text and does not shift the columns of the first line.
+TEST(ParseTextTest, ByteOrderMarkIsIgnored) {
+  core::DiagnosticSink sink;
+  std::optional<YAML::Node> root = ParseText("\xEF\xBB\xBFname: demo\nb: 1\n", "f.yaml", sink);
+  ASSERT_TRUE(root.has_value()) << sink.FormatAll();
+  EXPECT_EQ((*root)["name"].Scalar(), "demo");
+  Context context{"f.yaml", &sink, "param"};
+  EXPECT_FALSE(ReadInt((*root)["name"], context, "seed").has_value());
+  EXPECT_EQ(sink.FormatAll(), "f.yaml:1:7: error[param]: seed must be an integer, not 'demo'\n");
+}
+
 TEST(ParseFileTest, UnreadableFileIsOneDiagnostic) {
   core::DiagnosticSink sink;
   EXPECT_FALSE(ParseFile("/nonexistent/x.yaml", sink, "version").has_value());
@@ -74,6 +86,25 @@ TEST(ReadTest, NumbersMustBePlainScalars) {
   EXPECT_EQ(sink.FormatAll(),
             "f.yaml:2:4: error[param]: tilt must be a number, not '1.5'\n"
             "f.yaml:1:4: error[param]: seed must be an integer, not '1.5'\n");
+}
+
+// One reader takes every number of every file, so this is every file's rule.
+TEST(ReadTest, NotANumberInfinityAndOverflowAreNotNumbers) {
+  core::DiagnosticSink sink;
+  Context context{"f.yaml", &sink, "param"};
+  YAML::Node root =
+      *ParseText("a: nan\nb: .nan\nc: inf\nd: -.inf\ne: 1e999\nf: -1e400\ng: 1e308\n", "f.yaml", sink);
+  for (const char* key : {"a", "b", "c", "d", "e", "f"}) {
+    EXPECT_FALSE(ReadDouble(root[key], context, key).has_value()) << key;
+  }
+  EXPECT_EQ(ReadDouble(root["g"], context, "g"), 1e308);  // finite: the readers' own bounds judge it
+  EXPECT_EQ(sink.FormatAll(),
+            "f.yaml:1:4: error[param]: a must be a number, not 'nan'\n"
+            "f.yaml:2:4: error[param]: b must be a number, not '.nan'\n"
+            "f.yaml:3:4: error[param]: c must be a number, not 'inf'\n"
+            "f.yaml:4:4: error[param]: d must be a number, not '-.inf'\n"
+            "f.yaml:5:4: error[param]: e must be a number, not '1e999'\n"
+            "f.yaml:6:4: error[param]: f must be a number, not '-1e400'\n");
 }
 
 TEST(ReadTest, ArraysCheckTheirLength) {
