@@ -5,8 +5,68 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
 
 namespace roboflow::control {
+namespace {
+
+bool InSubtreeOf(const mjModel* model, int body, int root) {
+  for (int b = body; b > 0; b = model->body_parentid[b]) {
+    if (b == root) return true;
+  }
+  return root == 0;
+}
+
+// A body's name, or its geom's when the body has none or is the world (a
+// floor plane belongs to the world body).
+std::string ContactName(const mjModel* model, int geom) {
+  const int body = model->geom_bodyid[geom];
+  const char* body_name = body > 0 ? mj_id2name(model, mjOBJ_BODY, body) : nullptr;
+  if (body_name != nullptr && *body_name != '\0') return body_name;
+  const char* geom_name = mj_id2name(model, mjOBJ_GEOM, geom);
+  if (geom_name != nullptr && *geom_name != '\0') return geom_name;
+  return fmt::format("geom {}", geom);
+}
+
+}  // namespace
+
+std::string_view ObstructionCauseName(ObstructionCause cause) {
+  switch (cause) {
+    case ObstructionCause::kNone:
+      return "none";
+    case ObstructionCause::kStalled:
+      return "stalled";
+    case ObstructionCause::kContact:
+      return "contact";
+    case ObstructionCause::kMissedTarget:
+      return "missed_target";
+  }
+  return "none";
+}
+
+std::string DescribeObstruction(const MotionReport& report) {
+  std::string contacts;
+  for (const ArmContact& contact : report.contacts) {
+    contacts += fmt::format("{}{} touches {} ({:.1f} N)", contacts.empty() ? "" : ", ", contact.link,
+                            contact.other, contact.force);
+  }
+  switch (report.cause) {
+    case ObstructionCause::kContact:
+      return contacts;
+    case ObstructionCause::kStalled:
+      return fmt::format("{} stalled {:.3f} rad behind its command{}{}", report.worst_joint_name,
+                         report.worst_error, contacts.empty() ? "" : "; ", contacts);
+    case ObstructionCause::kMissedTarget:
+      return fmt::format("the tool stopped {:.3f} m / {:.3f} rad from its target, {} off by {:.3f} rad",
+                         report.tool_position_error, report.tool_orientation_error, report.worst_joint_name,
+                         report.worst_error);
+    case ObstructionCause::kNone:
+      break;
+  }
+  return "reached";
+}
 
 double MoveDuration(const Pose& from, const Pose& to) {
   const double translation = (to.p - from.p).norm();
@@ -25,7 +85,7 @@ ArmJoints JointTrajectory::At(double time) const {
 }
 
 ArmController::ArmController(const mjModel* model, ArmLayout arm, MotionOptions options)
-    : arm_(std::move(arm)), options_(options) {
+    : model_(model), arm_(std::move(arm)), options_(options), scratch_(core::MakeData(model)) {
   for (size_t i = 0; i < arm_.joints.size(); ++i) {
     const JointInfo& joint = arm_.joints[i];
     if (joint.actuator < 0 || joint.actuator >= model->nu) {
@@ -42,6 +102,80 @@ ArmController::ArmController(const mjModel* model, ArmLayout arm, MotionOptions 
                                                    : std::numeric_limits<double>::infinity();
   }
   stall_since_.fill(-1.0);
+  // The tool's kinematic chain: every joint from the tool body to the world
+  // (arm, torso, base). Only these are copied for forward kinematics.
+  for (int b = arm_.tool_body; b > 0; b = model->body_parentid[b]) {
+    for (int j = model->body_jntadr[b]; j >= 0 && j < model->body_jntadr[b] + model->body_jntnum[b]; ++j) {
+      const int type = model->jnt_type[j];
+      const int width = type == mjJNT_FREE ? 7 : type == mjJNT_BALL ? 4 : 1;
+      for (int k = 0; k < width; ++k) chain_qpos_.push_back(model->jnt_qposadr[j] + k);
+    }
+  }
+  // The arm's links: the subtree of its first joint's body; the hand: the
+  // subtree of the tool body; the robot: every body of the base's tree.
+  const int arm_root = model->jnt_bodyid[arm_.joints[0].joint];
+  const int robot_root = model->body_rootid[arm_root];
+  arm_geom_.assign(static_cast<size_t>(model->ngeom), 0);
+  robot_geom_.assign(static_cast<size_t>(model->ngeom), false);
+  for (int g = 0; g < model->ngeom; ++g) {
+    const int body = model->geom_bodyid[g];
+    robot_geom_[g] = model->body_rootid[body] == robot_root && robot_root != 0;
+    if (InSubtreeOf(model, body, arm_.tool_body)) {
+      arm_geom_[g] = 2;
+    } else if (InSubtreeOf(model, body, arm_root)) {
+      arm_geom_[g] = 1;
+    }
+  }
+}
+
+Pose ArmController::ToolPose(const mjData* data, const ArmJoints& joints) const {
+  for (int address : chain_qpos_) scratch_->qpos[address] = data->qpos[address];
+  for (size_t i = 0; i < joints.size(); ++i) scratch_->qpos[arm_.joints[i].qpos] = joints[i];
+  mj_kinematics(model_, scratch_.get());
+  return SitePose(scratch_.get(), arm_.tool_site);
+}
+
+std::vector<ArmContact> ArmController::ForeignContacts(const mjModel* model, const mjData* data) const {
+  // What the hand touches that moves (not welded to the world) is what it is
+  // handling: the object it grasps, holds or pushes. The arm may touch that
+  // object anywhere; anything else it touches is in its way.
+  std::vector<int> handled;  // weld bodies
+  auto other_of = [&](const mjContact& contact, unsigned char kind) {
+    if (arm_geom_[contact.geom1] >= kind && !robot_geom_[contact.geom2]) return contact.geom2;
+    if (arm_geom_[contact.geom2] >= kind && !robot_geom_[contact.geom1]) return contact.geom1;
+    return -1;
+  };
+  for (int c = 0; c < data->ncon; ++c) {
+    const int other = other_of(data->contact[c], 2);
+    if (other < 0) continue;
+    const int weld = model->body_weldid[model->geom_bodyid[other]];
+    if (weld != 0 && std::find(handled.begin(), handled.end(), weld) == handled.end())
+      handled.push_back(weld);
+  }
+  std::vector<ArmContact> contacts;
+  std::vector<std::pair<int, int>> pairs;  // (arm body, other body), parallel to contacts
+  for (int c = 0; c < data->ncon; ++c) {
+    const mjContact& contact = data->contact[c];
+    const int other = other_of(contact, 1);
+    if (other < 0) continue;
+    const int weld = model->body_weldid[model->geom_bodyid[other]];
+    if (weld != 0 && std::find(handled.begin(), handled.end(), weld) != handled.end()) continue;
+    mjtNum force[6];
+    mj_contactForce(model, data, c, force);  // contact frame: force[0] is the normal
+    const int link = model->geom_bodyid[other == contact.geom1 ? contact.geom2 : contact.geom1];
+    const std::pair<int, int> key(link, model->geom_bodyid[other]);
+    const auto at = std::find(pairs.begin(), pairs.end(), key);
+    if (at == pairs.end()) {
+      pairs.push_back(key);
+      const char* link_name = mj_id2name(model, mjOBJ_BODY, link);
+      contacts.push_back({link_name != nullptr ? link_name : fmt::format("body {}", link),
+                          ContactName(model, other), force[0]});
+    } else {
+      contacts[static_cast<size_t>(at - pairs.begin())].force += force[0];
+    }
+  }
+  std::erase_if(contacts, [&](const ArmContact& contact) { return contact.force < options_.contact_force; });
+  return contacts;
 }
 
 double ArmController::FeasibleDuration(const ArmJoints& start, const ArmJoints& goal) const {
@@ -53,7 +187,8 @@ double ArmController::FeasibleDuration(const ArmJoints& start, const ArmJoints& 
   return duration;
 }
 
-double ArmController::MoveTo(const mjData* data, const ArmJoints& goal, double duration) {
+double ArmController::MoveTo(const mjData* data, const ArmJoints& goal, double duration,
+                             const std::optional<Pose>& X_WTool_target) {
   for (size_t i = 0; i < goal.size(); ++i) {
     if (!std::isfinite(goal[i])) {
       throw std::invalid_argument("arm goal for '" + arm_.joints[i].name + "' is not a number");
@@ -68,6 +203,9 @@ double ArmController::MoveTo(const mjData* data, const ArmJoints& goal, double d
             ? joint.Clamp(goal[i])
             : trajectory_.start[i] + std::remainder(goal[i] - trajectory_.start[i], 2.0 * std::numbers::pi);
   }
+  X_WTool_target_ = X_WTool_target ? *X_WTool_target : ToolPose(data, trajectory_.goal);
+  foreign_contact_since_ = -1.0;
+  sensed_contacts_.clear();
   trajectory_.start_time = data->time;
   requested_duration_ = std::max(0.0, duration);
   trajectory_.duration = std::max(requested_duration_, FeasibleDuration(trajectory_.start, trajectory_.goal));
@@ -89,9 +227,11 @@ void ArmController::Command(mjData* data) const {
   for (size_t i = 0; i < command_.size(); ++i) data->ctrl[arm_.joints[i].actuator] = command_[i];
 }
 
-void ArmController::Finish(const mjData* data, MotionOutcome outcome, int worst, double error) {
+void ArmController::Finish(const mjData* data, ObstructionCause cause, int worst, double error,
+                           std::vector<ArmContact> contacts) {
   MotionReport report;
-  report.outcome = outcome;
+  report.outcome = cause == ObstructionCause::kNone ? MotionOutcome::kReached : MotionOutcome::kObstructed;
+  report.cause = cause;
   report.requested_duration = requested_duration_;
   report.planned_duration = trajectory_.duration;
   report.time_taken = data->time - trajectory_.start_time;
@@ -100,12 +240,24 @@ void ArmController::Finish(const mjData* data, MotionOutcome outcome, int worst,
   report.worst_error = error;
   report.goal = trajectory_.goal;
   report.final_joints = ReadArmJoints(data, arm_);
-  report_ = report;
+  const Pose X_WTool = ToolPose(data, report.final_joints);
+  report.tool_position_error = (X_WTool.p - X_WTool_target_.p).norm();
+  report.tool_orientation_error = RotationAngle(X_WTool.q, X_WTool_target_.q);
+  report.contacts = std::move(contacts);
   phase_ = Phase::kIdle;
-  if (outcome == MotionOutcome::kObstructed) {
+  if (report.outcome == MotionOutcome::kObstructed) {
     // Stop pushing: the servos hold where the arm is now, not where it was
     // told to go.
     command_ = report.final_joints;
+  }
+  report_ = std::move(report);
+}
+
+void ArmController::AfterStep(const mjModel* model, const mjData* data) {
+  if (phase_ == Phase::kMoving || phase_ == Phase::kSettling) {
+    sensed_contacts_ = ForeignContacts(model, data);
+  } else {
+    sensed_contacts_.clear();
   }
 }
 
@@ -121,19 +273,40 @@ void ArmController::Update(const mjModel* /*model*/, mjData* data) {
   }
   if (phase_ == Phase::kMoving || phase_ == Phase::kSettling) {
     const ArmJoints q = ReadArmJoints(data, arm_);
+    // The contacts of the last step with their forces, as the arm's links
+    // felt them (AfterStep).
+    std::vector<ArmContact> contacts = sensed_contacts_;
     // A joint far behind its command that has stopped moving is blocked.
+    int worst_lag_joint = 0;
+    double worst_lag = 0.0;
     for (size_t i = 0; i < q.size(); ++i) {
       const double lag = std::abs(command_[i] - q[i]);
+      if (lag > worst_lag) {
+        worst_lag = lag;
+        worst_lag_joint = static_cast<int>(i);
+      }
       const double speed = std::abs(data->qvel[arm_.joints[i].dof]);
       if (lag > options_.stall_error && speed < options_.stall_velocity) {
         if (stall_since_[i] < 0.0) stall_since_[i] = now;
         if (now - stall_since_[i] >= options_.stall_time) {
-          Finish(data, MotionOutcome::kObstructed, static_cast<int>(i), lag);
+          Finish(data, ObstructionCause::kStalled, static_cast<int>(i), lag, std::move(contacts));
           Command(data);
           return;
         }
       } else {
         stall_since_[i] = -1.0;
+      }
+    }
+    // An arm link pressing on something for a while: going on would shove
+    // it, or the robot.
+    if (contacts.empty()) {
+      foreign_contact_since_ = -1.0;
+    } else {
+      if (foreign_contact_since_ < 0.0) foreign_contact_since_ = now;
+      if (now - foreign_contact_since_ >= options_.contact_time) {
+        Finish(data, ObstructionCause::kContact, worst_lag_joint, worst_lag, std::move(contacts));
+        Command(data);
+        return;
       }
     }
     if (phase_ == Phase::kSettling) {
@@ -146,10 +319,21 @@ void ArmController::Update(const mjModel* /*model*/, mjData* data) {
           worst = static_cast<int>(i);
         }
       }
+      bool on_target = false;
       if (worst_error <= options_.joint_tolerance) {
-        Finish(data, MotionOutcome::kReached, worst, worst_error);
+        const Pose X_WTool = ToolPose(data, q);
+        on_target = (X_WTool.p - X_WTool_target_.p).norm() <= options_.position_tolerance &&
+                    RotationAngle(X_WTool.q, X_WTool_target_.q) <= options_.orientation_tolerance;
+      }
+      if (on_target) {
+        if (contacts.empty()) {
+          Finish(data, ObstructionCause::kNone, worst, worst_error);
+        } else {
+          Finish(data, ObstructionCause::kContact, worst, worst_error, std::move(contacts));
+        }
       } else if (now >= trajectory_.end_time() + options_.settle_window) {
-        Finish(data, MotionOutcome::kObstructed, worst, worst_error);
+        Finish(data, contacts.empty() ? ObstructionCause::kMissedTarget : ObstructionCause::kContact, worst,
+               worst_error, std::move(contacts));
       }
     }
   }

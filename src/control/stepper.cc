@@ -56,6 +56,7 @@ SimStatus Stepper::Step() {
     }
     for (Controller* controller : controllers_) controller->Update(model_, data_);
     mj_step2(model_, data_);
+    for (Controller* controller : controllers_) controller->AfterStep(model_, data_);
   } catch (const core::MujocoError& error) {
     ++steps_;
     Fail(error.what());

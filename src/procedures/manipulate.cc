@@ -179,6 +179,7 @@ ReachPlan SolveReach(SimRobot& robot, const actions::Action& action, const Landm
     plan.X_BT[i] = control::ToPose(X_BLi) * StepPose(step);
   }
   plan.solutions.resize(n);
+  plan.X_WB = robot.BasePose();
   plan.all_reachable = true;
   for (actions::Arm arm : {actions::Arm::kRight, actions::Arm::kLeft}) {
     std::vector<size_t> indices;
@@ -239,15 +240,15 @@ std::string RunSteps(SimRobot& robot, const actions::Action& action, const Reach
     const int a = ArmIndex(step.arm);
     const control::Pose X_B_from = last_target[a] ? *last_target[a] : robot.ToolPoseInBase(step.arm);
     const control::MotionReport report =
-        robot.MoveJoints(step.arm, X_B_from, plan.X_BT[i], plan.solutions[i].joints);
+        robot.MoveJoints(step.arm, X_B_from, plan.X_BT[i], plan.solutions[i].joints, plan.X_WB);
     last_target[a] = plan.X_BT[i];
     json entry = MotionJson(report);
     entry["step"] = i + 1;
     if (report.outcome == control::MotionOutcome::kObstructed) {
       moves.push_back(entry);
       return fail(failed_check::kObstructed,
-                  fmt::format("step {}: the {} arm was obstructed ({} off by {:.3f} rad)", i + 1,
-                              actions::ArmName(step.arm), report.worst_joint_name, report.worst_error));
+                  fmt::format("step {}: the {} arm was obstructed ({})", i + 1, actions::ArmName(step.arm),
+                              control::DescribeObstruction(report)));
     }
     control::GripperController& gripper = robot.GripperOf(step.arm);
     if (holding[a] && gripper.slip()) {
@@ -263,13 +264,28 @@ std::string RunSteps(SimRobot& robot, const actions::Action& action, const Reach
       entry["gripper"] = actions::GripperName(step.gripper);
       if (grasping) {
         entry["grasp"] = GraspJson(*grasp);
-        if (grasp->outcome != control::GraspOutcome::kObject) {
+        // What the demonstration's close did (docs/actions.md `grasp`); a
+        // file without it is judged as a grasp, as before the key existed.
+        const actions::Grasp demonstrated = step.grasp.value_or(actions::Grasp::kObject);
+        entry["demonstrated_grasp"] = actions::GraspName(demonstrated);
+        const bool on_object = grasp->outcome == control::GraspOutcome::kObject;
+        if (demonstrated == actions::Grasp::kObject && !on_object) {
           moves.push_back(entry);
           return fail(
               failed_check::kGrasp,
               fmt::format("step {}: the gripper closed on nothing (gap {:.4f} m)", i + 1, grasp->gap));
         }
-        holding[a] = true;
+        if (demonstrated == actions::Grasp::kNone && on_object) {
+          // The teacher closed an empty hand (to push, say); this one closed
+          // on something: the world is not as demonstrated, and the hand
+          // would carry along what it pinched.
+          moves.push_back(entry);
+          return fail(failed_check::kGrasp,
+                      fmt::format("step {}: the gripper closed on an object (gap {:.4f} m), but the "
+                                  "demonstration closed on nothing (grasp: none)",
+                                  i + 1, grasp->gap));
+        }
+        holding[a] = on_object;
       } else {
         holding[a] = false;
       }

@@ -117,8 +117,8 @@ std::optional<std::string> Navigation::Untuck(const std::array<std::optional<con
     entry["arm"] = is_right ? "right" : "left";
     stages.push_back(entry);
     if (moved.outcome == control::MotionOutcome::kObstructed) {
-      return fmt::format("the {} arm was obstructed untucking ({} off by {:.3f} rad)",
-                         is_right ? "right" : "left", moved.worst_joint_name, moved.worst_error);
+      return fmt::format("the {} arm was obstructed untucking ({})", is_right ? "right" : "left",
+                         control::DescribeObstruction(moved));
     }
   }
   return std::nullopt;

@@ -203,10 +203,12 @@ control::Pose SimRobot::BasePose() const {
 actions::Gripper SimRobot::gripper_state(actions::Arm arm) const { return gripper_state_[ArmIndex(arm)]; }
 
 control::MotionReport SimRobot::MoveJoints(actions::Arm arm, const control::Pose& X_B_from,
-                                           const control::Pose& X_B_to, const control::ArmJoints& goal) {
+                                           const control::Pose& X_B_to, const control::ArmJoints& goal,
+                                           const std::optional<control::Pose>& X_WB) {
   control::ArmController& controller = ArmOf(arm);
   const double duration = control::MoveDuration(X_B_from, X_B_to);
-  const double planned = controller.MoveTo(data_.get(), goal, duration);
+  const control::Pose X_WTool_target = (X_WB ? *X_WB : BasePose()) * X_B_to;
+  const double planned = controller.MoveTo(data_.get(), goal, duration, X_WTool_target);
   if (!Advance([&] { return !controller.moving(); }, planned + 1.0 + kCommandSlack)) {
     throw RunEndedError(
         {RunStatus::kError, fmt::format("the {} arm's controller did not finish a {:.2f} s move",
@@ -247,8 +249,8 @@ SkillResult SimRobot::MoveArm(actions::Arm arm, const control::Pose& X_BT,
   const control::MotionReport report = MoveJoints(arm, X_B_from, X_BT, ik.joints);
   result.details["move"] = MotionJson(report);
   if (report.outcome == control::MotionOutcome::kObstructed) {
-    result.message = fmt::format("the {} arm was obstructed ({} off by {:.3f} rad)", actions::ArmName(arm),
-                                 report.worst_joint_name, report.worst_error);
+    result.message = fmt::format("the {} arm was obstructed ({})", actions::ArmName(arm),
+                                 control::DescribeObstruction(report));
     return result;
   }
   result.ok = true;

@@ -66,12 +66,24 @@ json IkJson(const control::IkResult& ik) {
 }
 
 json MotionJson(const control::MotionReport& report) {
-  return {{"outcome", report.outcome == control::MotionOutcome::kReached ? "reached" : "obstructed"},
-          {"requested_duration", Round(report.requested_duration, 4)},
-          {"planned_duration", Round(report.planned_duration, 4)},
-          {"time_taken", Round(report.time_taken, 4)},
-          {"worst_joint", report.worst_joint_name},
-          {"worst_error", Round(report.worst_error, 5)}};
+  json contacts = json::array();
+  for (const control::ArmContact& contact : report.contacts) {
+    contacts.push_back(
+        {{"link", contact.link}, {"other", contact.other}, {"force", Round(contact.force, 2)}});
+  }
+  json move = {{"outcome", report.outcome == control::MotionOutcome::kReached ? "reached" : "obstructed"},
+               {"requested_duration", Round(report.requested_duration, 4)},
+               {"planned_duration", Round(report.planned_duration, 4)},
+               {"time_taken", Round(report.time_taken, 4)},
+               {"worst_joint", report.worst_joint_name},
+               {"worst_error", Round(report.worst_error, 5)},
+               {"tool_position_error", Round(report.tool_position_error, 5)},
+               {"tool_orientation_error", Round(report.tool_orientation_error, 5)},
+               {"contacts", contacts}};
+  if (report.outcome == control::MotionOutcome::kObstructed) {
+    move["cause"] = std::string(control::ObstructionCauseName(report.cause));
+  }
+  return move;
 }
 
 json GraspJson(const control::GraspReport& grasp) {

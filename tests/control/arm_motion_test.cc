@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "pr2_fixture.h"
@@ -205,5 +206,118 @@ TEST_F(Pr2ArmMotion, AnArmDrivenIntoATableIsObstructedAndStopsPushing) {
   for (size_t i = 0; i < kArmDofs; ++i) EXPECT_NEAR(now[i], report.final_joints[i], 0.05);
 }
 
+// The hand's error when every joint is up to `slack` rad off `goal`, the
+// signs chosen so that the errors add up at the tool (what a forearm resting
+// on something, pressing each joint a little, can do).
+ArmJoints OffInTheWorstDirection(IkSolver& ik, const mjData* data, const ArmJoints& goal, double slack) {
+  const Eigen::Vector3d p_goal = ik.ForwardKinematics(data, goal).p;
+  std::array<Eigen::Vector3d, kArmDofs> moved;
+  size_t largest = 0;
+  for (size_t i = 0; i < kArmDofs; ++i) {
+    ArmJoints q = goal;
+    q[i] += slack;
+    moved[i] = ik.ForwardKinematics(data, q).p - p_goal;
+    if (moved[i].norm() > moved[largest].norm()) largest = i;
+  }
+  const Eigen::Vector3d direction = moved[largest].normalized();
+  ArmJoints off = goal;
+  for (size_t i = 0; i < kArmDofs; ++i) off[i] += moved[i].dot(direction) >= 0.0 ? slack : -slack;
+  return off;
+}
+
+TEST_F(Pr2ArmMotion, JointsWithinToleranceWithTheHandFiveCentimetresShortAreNotReached) {
+  SetUpWith("");
+  std::mt19937_64 rng(17);
+  // Far out in front, the hand level: long lever arms, as for the far block.
+  const Pose X_BaseTool = At(0.85, -0.2, 0.85);
+  const IkResult ik = ik_->SolveInBase(data_.get(), X_BaseTool, std::nullopt, rng);
+  ASSERT_TRUE(ik.success);
+  const Pose X_WTool_target = ik_->ForwardKinematics(data_.get(), ik.joints);
+  // The arm is sent to joints each 0.029 rad off the IK solution: it ends
+  // there, every joint within the old 0.03 rad of the solution, the hand
+  // centimetres from the target.
+  const ArmJoints off = OffInTheWorstDirection(*ik_, data_.get(), ik.joints, 0.029);
+  const double hand_short = (ik_->ForwardKinematics(data_.get(), off).p - X_WTool_target.p).norm();
+  std::printf("hand %.4f m from the target with every joint 0.029 rad off\n", hand_short);
+  ASSERT_GT(hand_short, 0.05);
+  const double planned = arm_->MoveTo(data_.get(), off, 1.0, X_WTool_target);
+  ASSERT_EQ(RunMove(planned).outcome, RunOutcome::kConditionMet);
+  const MotionReport& report = *arm_->report();
+  for (size_t i = 0; i < kArmDofs; ++i) EXPECT_LE(std::abs(report.final_joints[i] - ik.joints[i]), 0.03) << i;
+  EXPECT_EQ(report.outcome, MotionOutcome::kObstructed);
+  EXPECT_EQ(report.cause, ObstructionCause::kMissedTarget);
+  EXPECT_NEAR(report.tool_position_error, hand_short, 0.01);
+  EXPECT_TRUE(report.contacts.empty());
+  EXPECT_THAT(DescribeObstruction(report), ::testing::StartsWith("the tool stopped 0.0"));
+  // Ground truth agrees: the tool site in the simulation is as far off.
+  mj_forward(model_.get(), data_.get());
+  EXPECT_GT((SitePose(data_.get(), robot_.arm(Arm::kRight).tool_site).p - X_WTool_target.p).norm(), 0.05);
+
+  // The same joints with their own pose as the target: reached.
+  const double again = arm_->MoveTo(data_.get(), off, 0.5);
+  RunMove(again);
+  EXPECT_EQ(arm_->report()->outcome, MotionOutcome::kReached);
+  EXPECT_LT(arm_->report()->tool_position_error, 0.01);
+}
+
+TEST_F(Pr2ArmMotion, ABaseShovedDuringTheMoveLeavesTheToolOffItsTarget) {
+  SetUpWith("");
+  std::mt19937_64 rng(17);
+  const IkResult ik = ik_->SolveInBase(data_.get(), At(0.65, -0.2, 0.85, kPointingDown), std::nullopt, rng);
+  ASSERT_TRUE(ik.success);
+  const Pose X_WTool_target = ik_->ForwardKinematics(data_.get(), ik.joints);
+  const double planned = arm_->MoveTo(data_.get(), ik.joints, 1.0, X_WTool_target);
+  // 15 mm back, as the table's edge pushed the base in blocks_in_box:
+  // odometry (the base joints) sees it; the arm's joints do not.
+  stepper_->RunFor(0.3);
+  data_->qpos[robot_.base_joints[0].qpos] -= 0.015;
+  ASSERT_EQ(RunMove(planned).outcome, RunOutcome::kConditionMet);
+  const MotionReport& report = *arm_->report();
+  EXPECT_LE(report.worst_error, MotionOptions{}.joint_tolerance);
+  EXPECT_EQ(report.outcome, MotionOutcome::kObstructed);
+  EXPECT_EQ(report.cause, ObstructionCause::kMissedTarget);
+  EXPECT_NEAR(report.tool_position_error, 0.015, 0.005);
+}
+
+// The forearm-on-the-table case of blocks_in_box seeds 1 and 2: the arm
+// reaches out low with its forearm rising from the elbow, over a table whose
+// near edge is under the forearm, 3 cm above the forearm's axis there.
+TEST_F(Pr2ArmMotion, AForearmOnTheTablesEdgeIsObstructedAndTheContactNamed) {
+  // Elbow low, forearm rising 0.8 rad, the gripper level.
+  const ArmJoints goal = {0.0, 1.0, 0.0, -1.8, 0.0, -0.8, 0.0};
+  SetUpWith("");
+  const ArmLayout& right = robot_.arm(Arm::kRight);
+  for (size_t i = 0; i < kArmDofs; ++i) data_->qpos[right.joints[i].qpos] = goal[i];
+  mj_kinematics(model_.get(), data_.get());
+  const int forearm_body = mj_name2id(model_.get(), mjOBJ_BODY, "r_forearm_link");
+  const int wrist_body = mj_name2id(model_.get(), mjOBJ_BODY, "r_wrist_flex_link");
+  const Eigen::Map<const Eigen::Vector3d> p_elbow(data_->xpos + 3 * forearm_body);
+  const Eigen::Map<const Eigen::Vector3d> p_wrist(data_->xpos + 3 * wrist_body);
+  const Eigen::Vector3d p_edge = 0.5 * (p_elbow + p_wrist);
+  const Pose X_WTool_free = SitePose(data_.get(), right.tool_site);
+  const double top = p_edge.z() + 0.03;
+  ASSERT_GT(X_WTool_free.p.z(), top + 0.04) << "the hand must be above the table";
+  const double far_end = p_edge.x() + 0.6;
+  const std::string table = "<body name=\"table\" pos=\"" + std::to_string(0.5 * (p_edge.x() + far_end)) +
+                            " " + std::to_string(p_edge.y()) + " " + std::to_string(0.5 * top) +
+                            "\"><geom name=\"table_top\" type=\"box\" size=\"" +
+                            std::to_string(0.5 * (far_end - p_edge.x())) + " 0.4 " +
+                            std::to_string(0.5 * top) + "\"/></body>";
+
+  SetUpWith(table);
+  const double planned = arm_->MoveTo(data_.get(), goal, 1.0);
+  ASSERT_EQ(RunMove(planned).outcome, RunOutcome::kConditionMet);
+  const MotionReport& report = *arm_->report();
+  for (const ArmContact& contact : report.contacts)
+    std::printf("contact: %s - %s %.1f N\n", contact.link.c_str(), contact.other.c_str(), contact.force);
+  std::printf("%s\n", DescribeObstruction(report).c_str());
+  EXPECT_EQ(report.outcome, MotionOutcome::kObstructed);
+  EXPECT_EQ(report.cause, ObstructionCause::kContact);
+  ASSERT_FALSE(report.contacts.empty());
+  EXPECT_EQ(report.contacts[0].link, "r_forearm_link");
+  EXPECT_EQ(report.contacts[0].other, "table");
+  EXPECT_GE(report.contacts[0].force, MotionOptions{}.contact_force);
+  EXPECT_THAT(DescribeObstruction(report), ::testing::StartsWith("r_forearm_link touches table ("));
+}
 }  // namespace
 }  // namespace roboflow::control

@@ -70,19 +70,29 @@ TEST(IkJson, SaysWhetherTheTargetIsReachableAndHowCloseIkCame) {
       "joints": [0.12346, 0.0, 0.0, -1.0, 0.0, -0.5, 0.0]})"));
 }
 
-TEST(MotionJson, NamesTheOutcomeAndTheWorstJoint) {
+TEST(MotionJson, NamesTheOutcomeTheWorstJointAndTheContacts) {
   control::MotionReport report;
   report.outcome = control::MotionOutcome::kObstructed;
+  report.cause = control::ObstructionCause::kContact;
   report.requested_duration = 0.5;
   report.planned_duration = 0.61234;
   report.time_taken = 1.6;
   report.worst_joint_name = "r_elbow_flex_joint";
   report.worst_error = 0.123456;
-  EXPECT_EQ(MotionJson(report), json::parse(R"({"outcome": "obstructed", "requested_duration": 0.5,
-      "planned_duration": 0.6123, "time_taken": 1.6, "worst_joint": "r_elbow_flex_joint",
-      "worst_error": 0.12346})"));
+  report.tool_position_error = 0.0612345;
+  report.tool_orientation_error = 0.012;
+  report.contacts = {{"r_forearm_link", "table_1", 35.1234}};
+  EXPECT_EQ(MotionJson(report), json::parse(R"({"outcome": "obstructed", "cause": "contact",
+      "requested_duration": 0.5, "planned_duration": 0.6123, "time_taken": 1.6,
+      "worst_joint": "r_elbow_flex_joint", "worst_error": 0.12346, "tool_position_error": 0.06123,
+      "tool_orientation_error": 0.012,
+      "contacts": [{"link": "r_forearm_link", "other": "table_1", "force": 35.12}]})"));
+  EXPECT_EQ(control::DescribeObstruction(report), "r_forearm_link touches table_1 (35.1 N)");
   report.outcome = control::MotionOutcome::kReached;
+  report.cause = control::ObstructionCause::kNone;
+  report.contacts.clear();
   EXPECT_EQ(MotionJson(report)["outcome"], "reached");
+  EXPECT_FALSE(MotionJson(report).contains("cause"));
 }
 
 TEST(GraspJson, SaysWhetherTheFingersHoldSomething) {

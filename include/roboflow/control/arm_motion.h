@@ -2,12 +2,15 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
 #include "roboflow/control/controller.h"
 #include "roboflow/control/pose.h"
 #include "roboflow/control/robot.h"
+#include "roboflow/core/mujoco.h"
 
 namespace roboflow::control {
 
@@ -29,10 +32,27 @@ struct JointTrajectory {
 };
 
 struct MotionOptions {
-  // Joint tracking tolerance (rad) the arm must be back within, no later than
-  // `settle_window` after the move's end (actions.md §3 "Postcondition").
-  double joint_tolerance = 0.03;
+  // A move is reached when, no later than `settle_window` after its end
+  // (actions.md §3 "Postcondition"):
+  // - the tool frame, by forward kinematics from the arm's joint encoders and
+  //   the base pose from odometry, is within `position_tolerance` /
+  //   `orientation_tolerance` of the move's target (in world: a base that was
+  //   shoved counts against the move);
+  // - every joint is within `joint_tolerance` of its goal (the arm has
+  //   settled in the configuration it was sent to);
+  // - no arm link touches anything it is not meant to (see `contact_force`).
+  double position_tolerance = 0.01;     // m
+  double orientation_tolerance = 0.05;  // rad
+  double joint_tolerance = 0.03;        // rad
   double settle_window = 1.0;
+  // Contact sensing of the arm's own links (a PR2 feels it through its joint
+  // efforts): a contact of an arm link with something other than the robot
+  // or the object the arm's gripper is handling, pressing with at least
+  // `contact_force` N, is an obstruction when the move is judged, or as soon
+  // as it has lasted `contact_time` s during the move (pressing on only
+  // shoves the robot and what it touches).
+  double contact_force = 1.0;  // N
+  double contact_time = 0.2;   // s
   // Early obstruction: a joint whose tracking error (commanded vs measured)
   // exceeds `stall_error` while it hardly moves (|qdot| < `stall_velocity`)
   // for `stall_time` is blocked; waiting for the end of the move would only
@@ -48,6 +68,24 @@ struct MotionOptions {
 
 enum class MotionOutcome { kReached, kObstructed };
 
+// Why a move was obstructed.
+enum class ObstructionCause {
+  kNone,          // reached
+  kStalled,       // a joint stopped far behind its command
+  kContact,       // an arm link touched something it is not meant to
+  kMissedTarget,  // the settle window ended with the tool or a joint off its target
+};
+std::string_view ObstructionCauseName(ObstructionCause cause);  // "stalled", "contact", "missed_target"
+
+// One contact of an arm link, as the arm's contact sensing reports it: the
+// arm's body, the other geom's body (its geom when the body has no name),
+// and the normal force (mj_contactForce), summed over the pair's contacts.
+struct ArmContact {
+  std::string link;
+  std::string other;
+  double force = 0.0;  // N
+};
+
 struct MotionReport {
   MotionOutcome outcome = MotionOutcome::kReached;
   double requested_duration = 0.0;  // s, as asked by MoveTo (actions.md §3 timing)
@@ -59,12 +97,28 @@ struct MotionReport {
   double worst_error = 0.0;  // rad, measured vs goal (reached) or commanded (obstructed)
   ArmJoints goal{};
   ArmJoints final_joints{};
+  ObstructionCause cause = ObstructionCause::kNone;
+  // The tool frame from the encoders (FK) against the move's target, world
+  // frame, when the move ended.
+  double tool_position_error = 0.0;     // m
+  double tool_orientation_error = 0.0;  // rad
+  // The arm-link contacts that obstructed it (the ones present when it
+  // ended; empty for a reached move).
+  std::vector<ArmContact> contacts;
 };
 
+// "the right arm was obstructed: r_forearm_link touches table_1 (35.2 N)",
+// "... (r_elbow_flex_joint stalled, 0.150 rad behind)", "... (the tool
+// stopped 0.061 m / 0.012 rad from its target, r_elbow_flex_joint off by
+// 0.029 rad)": the why of an obstructed move for an outcome's reason.
+std::string DescribeObstruction(const MotionReport& report);
+
 // Drives one arm's position servos along joint trajectories and judges each
-// move from the arm's own joint encoders: reached when every joint is within
-// tolerance of the goal, obstructed otherwise (then it holds where it is,
-// and stops pushing). Register it with the Stepper; it runs every step.
+// move from the robot's own sensing: the arm's joint encoders (through
+// forward kinematics on a scratch mjData of its own, with the base pose from
+// odometry), and the contact sensing of the arm's links. Reached or
+// obstructed as MotionOptions says; an obstructed arm holds where it is and
+// stops pushing. Register it with the Stepper; it runs every step.
 class ArmController : public Controller {
  public:
   ArmController(const mjModel* model, ArmLayout arm, MotionOptions options = {});
@@ -76,7 +130,12 @@ class ArmController : public Controller {
   // take the short way round. Replaces any current move. Returns the planned
   // duration. Throws std::invalid_argument for a goal or duration that is not
   // a finite number (a caller's bug: it would blow up the simulation).
-  double MoveTo(const mjData* data, const ArmJoints& goal, double duration);
+  //
+  // `X_WTool_target`: the tool pose the move is for, in world (the base pose
+  // the robot believes, times the target in the base frame); without it, the
+  // forward kinematics of `goal` with the base and torso where they are now.
+  double MoveTo(const mjData* data, const ArmJoints& goal, double duration,
+                const std::optional<Pose>& X_WTool_target = std::nullopt);
   // The shortest duration the arm can follow from `start` to `goal`.
   double FeasibleDuration(const ArmJoints& start, const ArmJoints& goal) const;
   // Holds the arm at its current joints (no move in progress).
@@ -89,16 +148,37 @@ class ArmController : public Controller {
   const ArmLayout& arm() const { return arm_; }
   // The servo targets currently commanded.
   const ArmJoints& command() const { return command_; }
+  // X_WTool by forward kinematics from `joints`, with the base (odometry)
+  // and torso joints as in `data`; nothing else of `data` is read.
+  Pose ToolPose(const mjData* data, const ArmJoints& joints) const;
+  // The arm-link contacts in `data` that the arm is not meant to make, at
+  // least MotionOptions::contact_force each (see there).
+  std::vector<ArmContact> ForeignContacts(const mjModel* model, const mjData* data) const;
 
   void Update(const mjModel* model, mjData* data) override;
+  // Senses the arm links' contacts with their forces (see Controller).
+  void AfterStep(const mjModel* model, const mjData* data) override;
 
  private:
   enum class Phase { kIdle, kMoving, kSettling };
-  void Finish(const mjData* data, MotionOutcome outcome, int worst, double error);
+  void Finish(const mjData* data, ObstructionCause cause, int worst, double error,
+              std::vector<ArmContact> contacts = {});
   void Command(mjData* data) const;
 
+  const mjModel* model_;
   ArmLayout arm_;
   MotionOptions options_;
+  // Forward kinematics: the joints (qpos addresses) on the tool body's chain
+  // to the world, copied from the live state into a scratch mjData.
+  std::vector<int> chain_qpos_;
+  core::DataPtr scratch_;
+  // Per geom: 1 for the arm's links (shoulder pan link down), 2 for the
+  // hand (the tool body's subtree: palm and fingers), 0 otherwise.
+  std::vector<unsigned char> arm_geom_;
+  std::vector<bool> robot_geom_;  // the robot's whole body tree
+  Pose X_WTool_target_;
+  double foreign_contact_since_ = -1.0;
+  std::vector<ArmContact> sensed_contacts_;  // after the last step, while moving
   Phase phase_ = Phase::kIdle;
   JointTrajectory trajectory_;
   double requested_duration_ = 0.0;

@@ -13,6 +13,10 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual void Update(const mjModel* model, mjData* data) = 0;
+  // Called after mj_step2 of every step: the contacts of the step and their
+  // forces (efc_force) are consistent only there, so what senses contact
+  // forces reads them here, for the next Update.
+  virtual void AfterStep(const mjModel* /*model*/, const mjData* /*data*/) {}
 };
 
 }  // namespace roboflow::control

@@ -44,6 +44,9 @@ struct ReachPlan {
   std::vector<control::IkResult> solutions;  // per step
   bool all_reachable = false;
   std::optional<size_t> first_unreachable;  // step index
+  // The base pose (odometry) the targets were planned from: every move is
+  // judged against X_WB * X_BT in world. nullopt: the base pose at each move.
+  std::optional<control::Pose> X_WB;
 };
 
 // Phase 2, reachable: X_BT = X_BL * X_LT per step (X_BL the identity for

@@ -136,10 +136,14 @@ class SimRobot {
   // --- Arms, grippers, head -----------------------------------------------
   // One move of `arm` to joints `goal`, timed for the tool going from
   // X_B_from to X_B_to (docs/procedures.md "manipulate", step 3); the report
-  // of the arm's encoders.
+  // of the arm's own sensing. The move is judged against the tool target
+  // X_WB * X_B_to in world, X_WB the base pose the robot believed when it
+  // planned (odometry; the current one when not given): a base shoved
+  // during the move leaves the tool off its target.
   // Throws RunEndedError (status error) when its controller never finishes.
   control::MotionReport MoveJoints(actions::Arm arm, const control::Pose& X_B_from,
-                                   const control::Pose& X_B_to, const control::ArmJoints& goal);
+                                   const control::Pose& X_B_to, const control::ArmJoints& goal,
+                                   const std::optional<control::Pose>& X_WB = std::nullopt);
   // Opens or closes the gripper and waits until it settles; for a close, the
   // grasp report.
   std::optional<control::GraspReport> Grip(actions::Arm arm, actions::Gripper state);
