@@ -285,6 +285,22 @@ class Parser {
     } else {
       ok = false;
     }
+    if (auto value = reader.Optional("grasp")) {
+      std::optional<std::string> grasp = yaml::ReadString(*value, context_, "grasp");
+      if (grasp && *grasp == "object") {
+        step.grasp = Grasp::kObject;
+      } else if (grasp && *grasp == "none") {
+        step.grasp = Grasp::kNone;
+      } else {
+        if (grasp) context_.Error(*value, fmt::format("grasp must be object or none, not '{}'", *grasp));
+        ok = false;
+      }
+      if (step.grasp && step.gripper != Gripper::kClosed) {
+        context_.Error(*value,
+                       fmt::format("{}: grasp says what a close grasped; this step's gripper is open", what));
+        ok = false;
+      }
+    }
     if (auto value = reader.Optional("joints")) {
       auto joints = yaml::ReadArray<7>(*value, context_, "joints (the 7 arm joints, shoulder out)");
       ok = ok && joints.has_value();
@@ -340,6 +356,7 @@ class Parser {
 
 std::string_view ArmName(Arm arm) { return arm == Arm::kRight ? "right" : "left"; }
 std::string_view GripperName(Gripper gripper) { return gripper == Gripper::kOpen ? "open" : "closed"; }
+std::string_view GraspName(Grasp grasp) { return grasp == Grasp::kObject ? "object" : "none"; }
 
 const Landmark* Action::FindLandmark(std::string_view landmark_name) const {
   for (const Landmark& landmark : landmarks) {

@@ -50,6 +50,7 @@ std::string WriteActionYaml(const Action& action) {
   for (const Step& step : action.steps) {
     out += fmt::format("  - {{frame: {}, position: {}, orientation: {}, gripper: {}", step.frame,
                        List(step.position), List(step.orientation), GripperName(step.gripper));
+    if (step.grasp) out += fmt::format(", grasp: {}", GraspName(*step.grasp));
     if (step.arm_given) out += fmt::format(", arm: {}", ArmName(step.arm));
     if (step.joints) out += fmt::format(", joints: {}", List(*step.joints));
     out += "}\n";

@@ -247,8 +247,12 @@ class Recorder {
       const control::ArmJoints joints = sim_->robot().ArmJoints(action.arm);
       const control::Pose X_BT = sim_->robot().ToolPoseInBase(action.arm);
       const actions::Gripper gripper = ToActionGripper(pose.gripper);
-      const procedures::SkillResult gripped = sim_->robot().SetGripper(action.arm, gripper);
-      if (gripped.details.contains("grasp")) entry["grasp"] = gripped.details["grasp"];
+      // A close is a step from open to closed; what it did (object or
+      // nothing) goes into the action, for the replay to check against.
+      const bool closes = gripper == actions::Gripper::kClosed &&
+                          sim_->robot().gripper_state(action.arm) == actions::Gripper::kOpen;
+      const std::optional<control::GraspReport> grasp = sim_->robot().Grip(action.arm, gripper);
+      if (grasp) entry["grasp"] = procedures::GraspJson(*grasp);
 
       // The nearest perceived landmark by x-y distance from the tool frame.
       int best = -1;
@@ -262,6 +266,10 @@ class Recorder {
       }
       actions::Step recorded;
       recorded.gripper = gripper;
+      if (closes && grasp) {
+        recorded.grasp = grasp->outcome == control::GraspOutcome::kObject ? actions::Grasp::kObject
+                                                                          : actions::Grasp::kNone;
+      }
       recorded.arm = action.arm;
       recorded.location = pose.location;
       std::array<double, 7> seed{};

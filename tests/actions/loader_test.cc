@@ -81,6 +81,17 @@ TEST(ActionLoader, StepsInheritTheActionsArm) {
   EXPECT_EQ(result.action->steps[4].arm, Arm::kRight);  // named its own
 }
 
+TEST(ActionLoader, ReadsWhatADemonstratedCloseGrasped) {
+  ActionLoadResult result = Parse(Edit("gripper: closed}", "gripper: closed, grasp: none}"));
+  ASSERT_TRUE(result.action.has_value()) << result.diagnostics.FormatAll();
+  EXPECT_EQ(result.action->steps[1].grasp, Grasp::kNone);
+  // Files without the key (written before it) leave it unset.
+  EXPECT_FALSE(result.action->steps[2].grasp.has_value());
+  result = Parse(Edit("gripper: closed}", "gripper: closed, grasp: object}"));
+  ASSERT_TRUE(result.action.has_value()) << result.diagnostics.FormatAll();
+  EXPECT_EQ(result.action->steps[1].grasp, Grasp::kObject);
+}
+
 TEST(ActionLoader, SimilarityDefaultsTo75Millimetres) {
   ActionLoadResult result = Parse(Edit("similarity: 0.075 ", "#"));
   ASSERT_TRUE(result.action.has_value()) << result.diagnostics.FormatAll();
@@ -156,10 +167,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{
             "GripperState", Edit("gripper: closed}", "gripper: shut}"), kFile.c_str(),
             "a/block_to_box.action.yaml:15:79: error[action]: gripper must be open or closed, not 'shut'"},
+        BadCase{"GraspValue", Edit("gripper: closed}", "gripper: closed, grasp: maybe}"), kFile.c_str(),
+                "a/block_to_box.action.yaml:15:94: error[action]: grasp must be object or none, not 'maybe'"},
+        BadCase{"GraspOnAnOpenStep",
+                Edit("orientation: [1, 0, 0, 0], gripper: open}",
+                     "orientation: [1, 0, 0, 0], gripper: open, "
+                     "grasp: none}"),
+                kFile.c_str(),
+                "a/block_to_box.action.yaml:18:108: error[action]: step 5: grasp says what a close grasped; "
+                "this step's gripper is open"},
         BadCase{"UnknownStepKey", Edit("gripper: closed}", "gripper: closed, speed: 2}"), kFile.c_str(),
                 "a/block_to_box.action.yaml:15:87: error[action]: unknown key 'speed' in step 2 (expected "
                 "one of: "
-                "arm, frame, gripper, joints, orientation, position)"},
+                "arm, frame, grasp, gripper, joints, orientation, position)"},
         BadCase{
             "NameDoesNotMatchFile", kSpecExample, "a/other.action.yaml",
             "a/other.action.yaml:2:7: error[action]: action name 'block_to_box' does not match its file name "

@@ -25,6 +25,7 @@ void ExpectEqual(const Action& a, const Action& b) {
     EXPECT_EQ(a.steps[i].orientation, b.steps[i].orientation);
     EXPECT_EQ(a.steps[i].gripper, b.steps[i].gripper);
     EXPECT_EQ(a.steps[i].joints, b.steps[i].joints);
+    EXPECT_EQ(a.steps[i].grasp, b.steps[i].grasp);
     EXPECT_EQ(a.steps[i].arm, b.steps[i].arm);
     EXPECT_EQ(a.steps[i].arm_given, b.steps[i].arm_given);
   }
@@ -62,6 +63,8 @@ TEST(ActionWriter, RandomActionsRoundTripExactly) {
       const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
       for (int k = 0; k < 4; ++k) step.orientation[k] = q[k] / norm;
       step.gripper = coin(rng) ? Gripper::kOpen : Gripper::kClosed;
+      if (step.gripper == Gripper::kClosed && coin(rng))
+        step.grasp = coin(rng) ? Grasp::kObject : Grasp::kNone;
       if (coin(rng))
         step.joints = std::array<double, 7>{any(rng), any(rng), any(rng), any(rng), any(rng), any(rng), -0.0};
       step.arm_given = coin(rng) == 1;

@@ -185,6 +185,51 @@ TEST_F(ManipulateTest, AGraspOnNothingFailsTheGraspCheck) {
   EXPECT_EQ(details["moves"][0]["grasp"]["outcome"], "empty");
 }
 
+TEST_F(ManipulateTest, AnEmptyCloseDemonstratedAsEmptyIsNoGrasp) {
+  // The same close over nothing, demonstrated as closing on nothing (a
+  // closed hand to push with): fine.
+  actions::Action close_here;
+  close_here.name = "close_here";
+  actions::Step step;
+  step.frame = std::string(actions::kBaseFrame);
+  const control::Pose X_BT = robot_->ToolPoseInBase(actions::Arm::kRight);
+  step.position = {X_BT.p.x(), X_BT.p.y(), X_BT.p.z()};
+  step.orientation = {X_BT.q.w(), X_BT.q.x(), X_BT.q.y(), X_BT.q.z()};
+  step.gripper = actions::Gripper::kClosed;
+  step.grasp = actions::Grasp::kNone;
+  close_here.steps.push_back(step);
+  json details = json::object();
+  const ReachPlan plan = SolveReach(*robot_, close_here, {}, details);
+  ASSERT_TRUE(plan.all_reachable) << details.dump(2);
+  EXPECT_EQ(RunSteps(*robot_, close_here, plan, details), "success") << details.dump(2);
+  ASSERT_EQ(details["moves"].size(), 1u);
+  EXPECT_EQ(details["moves"][0]["grasp"]["outcome"], "empty");
+  EXPECT_EQ(details["moves"][0]["demonstrated_grasp"], "none");
+}
+
+TEST_F(ManipulateTest, AnEmptyDemonstratedCloseThatClosesOnTheBlockFails) {
+  // The demonstrated approach and close on b1, but recorded as a close on
+  // nothing: this close grasps the block, which the demonstration did not.
+  actions::Action pinch = action_;
+  pinch.steps.resize(2);
+  pinch.steps[1].grasp = actions::Grasp::kNone;
+  json details = json::object();
+  EXPECT_EQ(Manipulate(*robot_, pinch, 0.075, details), "failure") << details.dump(2);
+  EXPECT_EQ(details["failed_check"], "grasp");
+  EXPECT_THAT(
+      details["reason"].get<std::string>(),
+      ::testing::MatchesRegex("step 2: the gripper closed on an object \\(gap 0\\.0[0-9]+ m\\), but the "
+                              "demonstration closed on nothing \\(grasp: none\\)"));
+  ASSERT_EQ(details["moves"].size(), 2u);
+  EXPECT_EQ(details["moves"][0]["outcome"], "reached");
+  EXPECT_EQ(details["moves"][1]["grasp"]["outcome"], "object");
+  // The ground truth: the block is between the fingers.
+  const std::optional<world::ObjectPose> b1 = world::GetObjectPose(*scene_.world, robot_->data(), "b1");
+  ASSERT_TRUE(b1);
+  const control::Pose X_WT = robot_->BasePose() * robot_->ToolPoseInBase(actions::Arm::kRight);
+  EXPECT_LT((Eigen::Vector3d(b1->p_W[0], b1->p_W[1], b1->p_W[2]) - X_WT.p).norm(), 0.04);
+}
+
 TEST_F(ManipulateTest, ManipulateStopsAtTheFirstPhaseThatFails) {
   actions::Action big = action_;
   big.landmarks[0].dims = std::array<double, 3>{0.4, 0.5, 0.3};  // nothing that big on the table

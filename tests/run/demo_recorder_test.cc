@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "roboflow/actions/action.h"
 #include "roboflow/core/exit_codes.h"
 #include "roboflow/lang/parser.h"
 #include "roboflow/test_support/temp_dir.h"
@@ -77,6 +78,30 @@ TEST_F(DemoRecorderTest, StoresEachPoseRelativeToTheNearestPerceivedLandmarkOrTh
   const lang::LoadResult program = lang::LoadProgram(report.program_file);
   ASSERT_TRUE(program.program) << program.diagnostics.FormatAll();
   EXPECT_GT(report.sim_time, 1.0);
+}
+
+// What each close did is stored with the step: a close on the block is a
+// grasp, a close of the empty hand (to push with, say) is not; a step that
+// stays closed is no close.
+TEST_F(DemoRecorderTest, StoresWhetherEachCloseGraspedSomething) {
+  const DemoReport report = Record(
+      "        - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: [0, 1.0, 0], gripper: closed}\n"
+      "        - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: [0, 1.0, 0], gripper: open}\n"
+      "        - {relative_to: b1, position: [0.0, 0.0, 0.015], rpy: [0, 1.0, 0], gripper: closed}\n"
+      "        - {relative_to: b1, position: [0.0, 0.0, 0.15], rpy: [0, 1.0, 0], gripper: closed}\n");
+  ASSERT_EQ(report.exit_code, core::kExitOk) << report.diagnostics.FormatAll();
+  ASSERT_EQ(report.actions.size(), 1u);
+  const std::vector<actions::Step>& steps = report.actions[0].steps;
+  ASSERT_EQ(steps.size(), 4u);
+  EXPECT_EQ(steps[0].grasp, actions::Grasp::kNone);
+  EXPECT_FALSE(steps[1].grasp.has_value());
+  EXPECT_EQ(steps[2].grasp, actions::Grasp::kObject);
+  EXPECT_FALSE(steps[3].grasp.has_value());
+  // And it is in the file.
+  const actions::ActionLoadResult written = actions::LoadAction(dir_ / "actions" / "hover.action.yaml");
+  ASSERT_TRUE(written.action) << written.diagnostics.FormatAll();
+  EXPECT_EQ(written.action->steps[0].grasp, actions::Grasp::kNone);
+  EXPECT_EQ(written.action->steps[2].grasp, actions::Grasp::kObject);
 }
 
 TEST_F(DemoRecorderTest, APoseRelativeToNoObjectIsReportedAtThePose) {

@@ -33,10 +33,14 @@ inline constexpr double kQuaternionNormTolerance = 0.01;
 
 enum class Arm { kRight, kLeft };
 enum class Gripper { kOpen, kClosed };
+// What the demonstration's close at a step did: the fingers stopped on an
+// object, or closed on nothing (a closed hand for a push).
+enum class Grasp { kObject, kNone };
 
 // "right" / "left", "open" / "closed", as in the files.
 std::string_view ArmName(Arm arm);
 std::string_view GripperName(Gripper gripper);
+std::string_view GraspName(Grasp grasp);  // "object" / "none"
 
 struct Landmark {
   std::string name;
@@ -54,8 +58,11 @@ struct Step {
   std::array<double, 4> orientation{1, 0, 0, 0};  // q_LT, w x y z, unit
   Gripper gripper = Gripper::kOpen;               // state after reaching the pose
   std::optional<std::array<double, 7>> joints;    // demonstrated arm joints, IK seed
-  Arm arm = Arm::kRight;                          // the action's arm unless the step names one
-  bool arm_given = false;                         // the step named its arm
+  // Closed steps only: what the demonstrated close grasped (docs/actions.md
+  // `grasp`); nullopt in files written before the key: judged as a grasp.
+  std::optional<Grasp> grasp;
+  Arm arm = Arm::kRight;   // the action's arm unless the step names one
+  bool arm_given = false;  // the step named its arm
   core::SourceLocation location;
 };
 
