@@ -2,6 +2,10 @@
 
 #include "roboflow/procedures/sim_robot.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
@@ -21,7 +25,49 @@ constexpr double kGripperTimeout = 4.0;  // s; the gripper settles or gives up w
 
 int ArmIndex(actions::Arm arm) { return arm == actions::Arm::kRight ? 0 : 1; }
 
+// A velocity command of this many m/s (rad/s) per m (rad) of drift: the
+// servos' own response is much faster, so the loop is stable and a 1 cm
+// drift is taken back within about half a second.
+constexpr double kBaseHoldGain = 4.0;  // 1/s
+
 }  // namespace
+
+BaseHold::BaseHold(const mjModel* model, const control::RobotLayout& robot) {
+  for (const control::JointInfo& joint : robot.base_joints) {
+    if (joint.actuator < 0) continue;
+    Axis axis;
+    axis.qpos = joint.qpos;
+    axis.actuator = joint.actuator;
+    axis.angle = joint.name == "base_yaw";
+    if (model->actuator_ctrllimited[joint.actuator]) {
+      axis.ctrl_min = model->actuator_ctrlrange[2 * joint.actuator];
+      axis.ctrl_max = model->actuator_ctrlrange[2 * joint.actuator + 1];
+    }
+    axes_.push_back(axis);
+  }
+}
+
+void BaseHold::Hold(const mjData* data) {
+  hold_.clear();
+  for (const Axis& axis : axes_) hold_.push_back(data->qpos[axis.qpos]);
+  active_ = true;
+}
+
+void BaseHold::Release(mjData* data) {
+  if (!active_) return;
+  active_ = false;
+  for (const Axis& axis : axes_) data->ctrl[axis.actuator] = 0.0;
+}
+
+void BaseHold::Update(const mjModel* /*model*/, mjData* data) {
+  if (!active_) return;
+  for (size_t i = 0; i < axes_.size(); ++i) {
+    const Axis& axis = axes_[i];
+    double error = hold_[i] - data->qpos[axis.qpos];
+    if (axis.angle) error = std::remainder(error, 2.0 * std::numbers::pi);
+    data->ctrl[axis.actuator] = std::clamp(kBaseHoldGain * error, axis.ctrl_min, axis.ctrl_max);
+  }
+}
 
 SimRobot::SimRobot(const world::ComposedWorld& world, RobotOptions options)
     : world_(world), options_(std::move(options)), rng_(options_.seed) {
@@ -53,6 +99,10 @@ SimRobot::SimRobot(const world::ComposedWorld& world, RobotOptions options)
   }
   head_ = std::make_unique<control::HeadController>(m, *robot_.head);
   stepper_->AddController(head_.get());
+  if (!robot_.base_joints.empty()) {
+    base_hold_ = std::make_unique<BaseHold>(m, robot_);
+    stepper_->AddController(base_hold_.get());
+  }
 
   // The robot's own geoms, for the self-filter: bodies of the robot's tree.
   const int root = m->body_rootid[robot_.base_body];
@@ -209,7 +259,12 @@ control::MotionReport SimRobot::MoveJoints(actions::Arm arm, const control::Pose
   const double duration = control::MoveDuration(X_B_from, X_B_to);
   const control::Pose X_WTool_target = (X_WB ? *X_WB : BasePose()) * X_B_to;
   const double planned = controller.MoveTo(data_.get(), goal, duration, X_WTool_target);
-  if (!Advance([&] { return !controller.moving(); }, planned + 1.0 + kCommandSlack)) {
+  // The base holds the pose it has now while the arm moves (it does not
+  // chase X_WB: a base already off it shows up in the move's report).
+  if (base_hold_) base_hold_->Hold(data_.get());
+  const bool finished = Advance([&] { return !controller.moving(); }, planned + 1.0 + kCommandSlack);
+  if (base_hold_) base_hold_->Release(data_.get());
+  if (!finished) {
     throw RunEndedError(
         {RunStatus::kError, fmt::format("the {} arm's controller did not finish a {:.2f} s move",
                                         actions::ArmName(arm), planned)});

@@ -93,6 +93,27 @@ TEST(RunOutcomes, SimulatedTimeBudgetIsATimeoutDuringTheProcedure) {
   EXPECT_NEAR(run.result["sim_time"].get<double>(), 3.0, 0.01);
 }
 
+// issue 17 item 5: an event that would put an object inside another (here
+// b1 into the box's wall) cannot drive the physics unstable: the placement
+// is refused before the state is touched, and the run ends at once as an
+// `error` naming the event's line and the item in the way, at the time it
+// fired; no reset, no hang. (Physics that does go unstable is
+// UnstablePhysicsIsASimError below.)
+TEST(RunOutcomes, AnEventPuttingAnObjectInsideAnotherEndsTheRunAtTheEvent) {
+  const fs::path folder = Scratch();
+  const fs::path scenario = EditedScenario(
+      folder, "goal:", "events:\n  - {at_time: 0.5, move: {object: b1, pos: [0.86, -0.35, 0.8]}}\ngoal:");
+  const RunReport run = RunIn(folder, kScenarios / "blocks_in_box.flow.yaml", scenario);
+  EXPECT_EQ(run.exit_code, core::kExitInternalError) << run.result.dump(2);
+  EXPECT_EQ(run.result["status"], "error");
+  EXPECT_EQ(run.result["error"],
+            "the scenario's event at " + scenario.string() +
+                ":21:5 (at_time 0.5: move b1) could not be applied: the spot for 'b1' is "
+                "taken by 'bin' (during main/look_down)");
+  EXPECT_NEAR(run.result["sim_time"].get<double>(), 0.5, 0.003);
+  EXPECT_EQ(run.result["transitions"], 1);
+}
+
 // The block is moved away (a scenario event at 3 s) after the robot perceived
 // it and while the hand approaches: the gripper closes on nothing, the
 // grasp check fails, the program takes the failure edge.

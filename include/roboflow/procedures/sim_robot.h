@@ -89,6 +89,31 @@ struct SkillResult {
   nlohmann::json details = nlohmann::json::object();
 };
 
+// Holds the base where it stands while the arms work: a position loop
+// around the base's velocity servos on odometry (the base joints), so the
+// reaction of a swinging arm or a brush against furniture does not turn or
+// shove it (docs/procedures.md "manipulate"). A navigator registered later
+// overrides it while it drives.
+class BaseHold : public control::Controller {
+ public:
+  BaseHold(const mjModel* model, const control::RobotLayout& robot);
+  // Starts holding the base pose in `data`; Release stops (velocity 0).
+  void Hold(const mjData* data);
+  void Release(mjData* data);
+  void Update(const mjModel* model, mjData* data) override;
+
+ private:
+  struct Axis {
+    int qpos = -1;
+    int actuator = -1;
+    double ctrl_min = -1.0, ctrl_max = 1.0;
+    bool angle = false;
+  };
+  std::vector<Axis> axes_;
+  std::vector<double> hold_;
+  bool active_ = false;
+};
+
 class SimRobot {
  public:
   // The world's model must outlive this object; the state starts at the
@@ -194,6 +219,7 @@ class SimRobot {
   std::array<std::unique_ptr<control::IkSolver>, 2> ik_;
   std::array<actions::Gripper, 2> gripper_state_ = {actions::Gripper::kOpen, actions::Gripper::kOpen};
   std::unique_ptr<control::HeadController> head_;
+  std::unique_ptr<BaseHold> base_hold_;  // null for a fixed base
   std::unique_ptr<render::OffscreenRenderer> renderer_;
   std::vector<bool> robot_geom_;  // per geom: part of the robot's body tree (the self-filter)
 
