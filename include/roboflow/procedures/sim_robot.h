@@ -89,6 +89,31 @@ struct SkillResult {
   nlohmann::json details = nlohmann::json::object();
 };
 
+// Holds the base where it stands while the arms work: a position loop
+// around the base's velocity servos on odometry (the base joints), so the
+// reaction of a swinging arm or a brush against furniture does not turn or
+// shove it (docs/procedures.md "manipulate"). A navigator registered later
+// overrides it while it drives.
+class BaseHold : public control::Controller {
+ public:
+  BaseHold(const mjModel* model, const control::RobotLayout& robot);
+  // Starts holding the base pose in `data`; Release stops (velocity 0).
+  void Hold(const mjData* data);
+  void Release(mjData* data);
+  void Update(const mjModel* model, mjData* data) override;
+
+ private:
+  struct Axis {
+    int qpos = -1;
+    int actuator = -1;
+    double ctrl_min = -1.0, ctrl_max = 1.0;
+    bool angle = false;
+  };
+  std::vector<Axis> axes_;
+  std::vector<double> hold_;
+  bool active_ = false;
+};
+
 class SimRobot {
  public:
   // The world's model must outlive this object; the state starts at the
@@ -136,10 +161,14 @@ class SimRobot {
   // --- Arms, grippers, head -----------------------------------------------
   // One move of `arm` to joints `goal`, timed for the tool going from
   // X_B_from to X_B_to (docs/procedures.md "manipulate", step 3); the report
-  // of the arm's encoders.
+  // of the arm's own sensing. The move is judged against the tool target
+  // X_WB * X_B_to in world, X_WB the base pose the robot believed when it
+  // planned (odometry; the current one when not given): a base shoved
+  // during the move leaves the tool off its target.
   // Throws RunEndedError (status error) when its controller never finishes.
   control::MotionReport MoveJoints(actions::Arm arm, const control::Pose& X_B_from,
-                                   const control::Pose& X_B_to, const control::ArmJoints& goal);
+                                   const control::Pose& X_B_to, const control::ArmJoints& goal,
+                                   const std::optional<control::Pose>& X_WB = std::nullopt);
   // Opens or closes the gripper and waits until it settles; for a close, the
   // grasp report.
   std::optional<control::GraspReport> Grip(actions::Arm arm, actions::Gripper state);
@@ -190,6 +219,7 @@ class SimRobot {
   std::array<std::unique_ptr<control::IkSolver>, 2> ik_;
   std::array<actions::Gripper, 2> gripper_state_ = {actions::Gripper::kOpen, actions::Gripper::kOpen};
   std::unique_ptr<control::HeadController> head_;
+  std::unique_ptr<BaseHold> base_hold_;  // null for a fixed base
   std::unique_ptr<render::OffscreenRenderer> renderer_;
   std::vector<bool> robot_geom_;  // per geom: part of the robot's body tree (the self-filter)
 
