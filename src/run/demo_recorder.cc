@@ -36,13 +36,6 @@ struct DemoError {
   core::SourceLocation location;
 };
 
-actions::Arm ToActionArm(scenario::Arm arm) {
-  return arm == scenario::Arm::kRight ? actions::Arm::kRight : actions::Arm::kLeft;
-}
-actions::Gripper ToActionGripper(scenario::GripperState state) {
-  return state == scenario::GripperState::kOpen ? actions::Gripper::kOpen : actions::Gripper::kClosed;
-}
-
 // R = Rz(yaw) Ry(pitch) Rx(roll): fixed-axis roll-pitch-yaw (REP-103).
 Eigen::Quaterniond FromRpy(const std::array<double, 3>& rpy) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
@@ -216,7 +209,7 @@ class Recorder {
 
     actions::Action action;
     action.name = show.action;
-    action.arm = ToActionArm(show.arm);
+    action.arm = show.arm;  // one Arm type (core/pr2.h)
     std::vector<int> used;  // candidate indices, in order of first use
     const control::Pose X_WB = sim_->robot().BasePose();
     for (const scenario::DemoPose& pose : show.poses) {
@@ -246,7 +239,7 @@ class Recorder {
       // The pose as the robot measured it: forward kinematics of its joints.
       const control::ArmJoints joints = sim_->robot().ArmJoints(action.arm);
       const control::Pose X_BT = sim_->robot().ToolPoseInBase(action.arm);
-      const actions::Gripper gripper = ToActionGripper(pose.gripper);
+      const actions::Gripper gripper = pose.gripper;
       // A close is a step from open to closed; what it did (object or
       // nothing) goes into the action, for the replay to check against.
       const bool closes = gripper == actions::Gripper::kClosed &&

@@ -2,6 +2,6 @@
 # into one MuJoCo model (robot + floor + furniture + objects + markers).
 roboflow_add_module(world
   SOURCES builders.cc changes.cc collision.cc compose.cc layout_check.cc marker.cc mesh.cc mjcf.cc placement.cc
-          world_index.cc
+          scene_buffers.cc world_index.cc
   PUBLIC_DEPS roboflow::core roboflow::scenario opencv_core
   PRIVATE_DEPS opencv_aruco opencv_imgproc opencv_imgcodecs assimp::assimp tinyxml2::tinyxml2 fmt::fmt)

@@ -14,6 +14,7 @@
 #include "roboflow/world/collision.h"
 #include "roboflow/world/marker.h"
 #include "roboflow/world/placement.h"
+#include "scene_buffers.h"
 
 namespace roboflow::world {
 namespace {
@@ -30,12 +31,6 @@ constexpr const char* kMainFile = "world.xml";
 constexpr const char* kRobotFile = "pr2.xml";
 // Deeper interpenetration than this at the initial state is a layout error.
 constexpr double kStartPenetration = 0.002;
-// The robot's own contacts at most at once: pads and fingers on what it
-// holds or pushes, the arms against furniture, the base on the floor.
-constexpr int kRobotContacts = 100;
-// A piece of furniture that can move (a cart) on the floor and against the
-// robot; what stands on furniture counts as the object's.
-constexpr int kFurnitureContacts = 16;
 
 std::string Dimensions(const Vec3& size) {
   return fmt::format("{:.3g} x {:.3g} x {:.3g} m", size[0], size[1], size[2]);
@@ -119,7 +114,7 @@ class Composer {
   bool NameIsFree(const std::string& name, const core::SourceLocation& where);
 
   Element BuildDocument();
-  int SceneContactsBound() const;
+  int ContactsBound() const;
   std::optional<ComposedWorld> Compile(Element document);
   // Items that start inside each other would be shot apart by the contact
   // solver in the first step: report them instead.
@@ -502,32 +497,10 @@ void Composer::CheckEvents() {
   }
 }
 
-// Per kind, at least twice the most contacts one object was measured to
-// make at once (ComposeTest.TwentyObjectsOnATableRunSixtySeconds,
-// Pr2SceneTest.BusyTableFitsTheContactBuffers: ~15 an object on a busy
-// table): a block or bottle resting, held by both pads and touching
-// neighbours; an open box on its bottom with things against its walls; a
-// paper cup standing on its wall edges (~30).
-int ObjectContactsBound(ObjectType type) {
-  switch (type) {
-    case ObjectType::kCup:
-      return 64;
-    case ObjectType::kBox:
-      return 24;
-    case ObjectType::kMarker:
-      return 8;
-    case ObjectType::kBlock:
-    case ObjectType::kBottle:
-    case ObjectType::kMesh:
-      return 16;
-  }
-  return 64;
-}
-
-int Composer::SceneContactsBound() const {
-  int contacts = kRobotContacts + kFurnitureContacts * static_cast<int>(furniture_.size());
-  for (const PlacedObject& object : objects_) contacts += ObjectContactsBound(object.object.type());
-  return contacts;
+int Composer::ContactsBound() const {
+  std::vector<ObjectType> types;
+  for (const PlacedObject& object : objects_) types.push_back(object.object.type());
+  return world::SceneContactsBound(furniture_.size(), types);
 }
 
 Element Composer::BuildDocument() {
@@ -539,20 +512,9 @@ Element Composer::BuildDocument() {
     for (const Element& global : robot_globals_) root.Add(global);
   }
 
-  // Contact and constraint buffers, sized to this scene (docs/world.md
-  // "Contact buffers"): MuJoCo 2.2 keeps an njmax x njmax matrix in every
-  // mjData (12 njmax^2 bytes with what comes with it), and a job holds
-  // several (the simulation's, the IK's, the picture snapshot), so pr2.xml's
-  // 2400 rows for a busy table cost ~70 MB each in every scene. The bound:
-  // what the robot makes with itself, the floor, furniture and what it holds
-  // (kRobotContacts), plus per object at least twice the most contacts
-  // measured for its kind (ContactsBound); rows: 4 per contact (condim is at
-  // most 4 in the robot's and the builders' geoms, and an elliptic cone
-  // takes condim rows) plus the robot's limits, friction losses and
-  // equalities. Should a run still fill them, MuJoCo warns and the run is a
-  // sim_error that says so (run::BufferOverflowError), never a quiet ok.
-  const int contacts = SceneContactsBound();
-  root.Add("size").Set("nconmax", contacts).Set("njmax", 4 * contacts + robot_rows_);
+  // Contact and constraint buffers sized to this scene (scene_buffers.h).
+  const int contacts = ContactsBound();
+  root.Add("size").Set("nconmax", contacts).Set("njmax", SceneConstraintRows(contacts, robot_rows_));
 
   // The stage's extent (without the parking lot): MuJoCo derives clip planes
   // and the free camera from <statistic>, which the far parking spots would

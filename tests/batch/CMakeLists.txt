@@ -29,9 +29,6 @@ roboflow_add_cli_test(batch_determinism_test
   DEPS nlohmann_json::nlohmann_json
   LABELS contract
   TIMEOUT 600)
-<<<<<<< HEAD
-add_dependencies(batch_determinism_test roboflow)
-target_compile_definitions(batch_determinism_test PRIVATE ROBOFLOW_BIN="$<TARGET_FILE:roboflow>")
 
 # report.html and a replay page in a real browser (chromium-headless-shell)
 # and through tidy; each test skips, saying so, when its tool is absent.
@@ -43,5 +40,3 @@ add_dependencies(batch_browser_test roboflow batch_test_worker)
 target_compile_definitions(batch_browser_test PRIVATE
   ROBOFLOW_BIN="$<TARGET_FILE:roboflow>"
   TEST_WORKER_BIN="$<TARGET_FILE:batch_test_worker>")
-=======
->>>>>>> vocab

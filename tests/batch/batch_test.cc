@@ -370,7 +370,8 @@ TEST(BatchCommandTest, TornLastLineIsRepairedAndItsJobRecoveredFromItsFolder) {
 
 // The record without what legitimately differs between two runs.
 Record Verdict(Record record) {
-  for (const char* key : {"wall_time", "started", "host", "worker", "max_rss_mb", "test_worker"}) record.erase(key);
+  for (const char* key : {"wall_time", "started", "host", "worker", "max_rss_mb", "test_worker"})
+    record.erase(key);
   return record;
 }
 

@@ -26,7 +26,7 @@ std::string ReadAll(const std::filesystem::path& file) {
 }
 
 Ran RunRoboflow(const test_support::TempDir& dir, const std::string& arguments) {
-  return test_support::RunRoboflow(arguments, {.directory = dir.path()});
+  return test_support::RunRoboflow(arguments, test_support::InDirectory(dir.path()));
 }
 
 constexpr const char* kProgram = R"(roboflow: 1

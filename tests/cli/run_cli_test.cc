@@ -38,7 +38,7 @@ fs::path Scratch() {
 // `roboflow ARGS` in the test's scratch folder; `environment` is one
 // NAME=VALUE setting or empty.
 Outcome Roboflow(const std::string& args, const std::string& environment = "") {
-  roboflow::test_support::ProcessOptions options{.directory = Scratch()};
+  roboflow::test_support::ProcessOptions options = roboflow::test_support::InDirectory(Scratch());
   if (const size_t equals = environment.find('='); equals != std::string::npos) {
     options.environment[environment.substr(0, equals)] = environment.substr(equals + 1);
   }

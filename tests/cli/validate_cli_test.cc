@@ -28,7 +28,7 @@ fs::path Scratch() {
 // Runs `roboflow ARGS` in `folder` with stdout and stderr captured (not a
 // terminal, as in CI).
 Outcome Roboflow(const std::string& args, const fs::path& folder = kTestDir / "corpus") {
-  return roboflow::test_support::RunRoboflow(args, {.directory = folder});
+  return roboflow::test_support::RunRoboflow(args, roboflow::test_support::InDirectory(folder));
 }
 
 TEST(ValidateCommandTest, ValidProgramExitsZero) {
@@ -216,7 +216,8 @@ TEST(ValidateCommandTest, JsonOfNamesThatAreNotUtf8) {
   std::ofstream(folder / "k.yaml") << "k\xe9y: 1\n";
   // The name's bytes as they are (a shell would pass them the same).
   Outcome run = roboflow::test_support::RunRoboflow(
-      std::vector<std::string>{"validate", "--json", "caf\xe9.flow.yaml", "k.yaml"}, {.directory = folder});
+      std::vector<std::string>{"validate", "--json", "caf\xe9.flow.yaml", "k.yaml"},
+      roboflow::test_support::InDirectory(folder));
   EXPECT_EQ(run.exit_code, 1) << run.err;
   const nlohmann::json json = nlohmann::json::parse(run.out);
   ASSERT_EQ(json["files"].size(), 2u);

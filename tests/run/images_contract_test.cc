@@ -70,14 +70,19 @@ std::vector<ContractCase> DefaultSuiteScenarios() {
 }
 
 // Runs the binary; returns its exit code (-1 when it did not exit).
+test_support::ProcessOptions OneThreadedRasteriser() {
+  test_support::ProcessOptions options;
+  options.environment["LP_NUM_THREADS"] = "1";
+  return options;
+}
+
 // What it printed goes to OUT.stdout, for a look when the test fails.
 int RunRoboflow(const ContractCase& job, const fs::path& out, const std::vector<std::string>& pictures) {
   std::vector<std::string> arguments = {"run",       job.program.string(),     job.scenario.string(),
                                         "--seed",    std::to_string(job.seed), "--out",
                                         out.string()};
   arguments.insert(arguments.end(), pictures.begin(), pictures.end());
-  const test_support::Ran ran =
-      test_support::RunRoboflow(arguments, {.environment = {{"LP_NUM_THREADS", "1"}}});
+  const test_support::Ran ran = test_support::RunRoboflow(arguments, OneThreadedRasteriser());
   std::ofstream(out.string() + ".stdout") << ran.out << ran.err;
   return ran.exit_code;
 }

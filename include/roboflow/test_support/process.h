@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace roboflow::test_support {
@@ -27,6 +28,12 @@ struct ProcessOptions {
   std::map<std::string, std::string> environment;  // set on top of the test's environment
   std::vector<std::string> unset;                  // names removed from it
 };
+// Options that only set the working directory.
+inline ProcessOptions InDirectory(std::filesystem::path directory) {
+  ProcessOptions options;
+  options.directory = std::move(directory);
+  return options;
+}
 
 // A child started by Spawn; stdin is /dev/null, stdout and stderr go to
 // files read back by Wait.
