@@ -31,7 +31,8 @@ roboflow_add_cli_test(batch_determinism_test
   TIMEOUT 600)
 
 # report.html and a replay page in a real browser (chromium-headless-shell)
-# and through tidy; each test skips, saying so, when its tool is absent.
+# and through tidy (scripts/setup installs both; a missing one fails the test,
+# saying so, rather than skipping it).
 roboflow_add_test(batch_browser_test
   SOURCES report_browser_test.cc
   DEPS roboflow::core nlohmann_json::nlohmann_json opencv_imgcodecs opencv_core

@@ -114,7 +114,7 @@ constexpr const char* kNoBrowser =
     "browser";
 
 TEST_F(ReportBrowserTest, ReportOpensWithVerdictRatesChartsLegendAndResolvingImages) {
-  if (browser_.empty()) GTEST_SKIP() << kNoBrowser;
+  if (browser_.empty()) FAIL() << kNoBrowser;
   const std::string url = "file://" + (dir_ / "out/report.html").string();
   const std::string dom = DumpDom(url);
   EXPECT_THAT(dom, HasSubstr("id=\"verdict\""));
@@ -133,7 +133,7 @@ TEST_F(ReportBrowserTest, ReportOpensWithVerdictRatesChartsLegendAndResolvingIma
 }
 
 TEST_F(ReportBrowserTest, ReplayPageOpensWithStepsGraphAndResolvingFrames) {
-  if (browser_.empty()) GTEST_SKIP() << kNoBrowser;
+  if (browser_.empty()) FAIL() << kNoBrowser;
   const std::string job = JobWithReplay();
   ASSERT_FALSE(job.empty());
   const fs::path folder = dir_ / "out/jobs" / job;
@@ -150,7 +150,7 @@ TEST_F(ReportBrowserTest, ReplayPageOpensWithStepsGraphAndResolvingFrames) {
 
 TEST_F(ReportBrowserTest, ReportAndReplayAreTidyClean) {
   const std::string tidy = FindProgram("tidy");
-  if (tidy.empty()) GTEST_SKIP() << "tidy is not installed (scripts/setup installs it): HTML not checked";
+  if (tidy.empty()) FAIL() << "tidy is not installed (scripts/setup installs it): HTML not checked";
   const std::string job = JobWithReplay();
   ASSERT_FALSE(job.empty());
   for (const fs::path& page : {dir_ / "out/report.html", dir_ / "out/jobs" / job / "replay.html"}) {
