@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "roboflow/core/files.h"
 #include "roboflow/test_support/process.h"
 #include "roboflow/test_support/temp_dir.h"
 
@@ -18,12 +19,8 @@ using ::testing::StartsWith;
 
 using test_support::Ran;
 
-std::string ReadAll(const std::filesystem::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
+// The file's bytes, "" when it is missing.
+std::string ReadAll(const std::filesystem::path& file) { return roboflow::core::ReadFile(file).value_or(""); }
 
 Ran RunRoboflow(const test_support::TempDir& dir, const std::string& arguments) {
   return test_support::RunRoboflow(arguments, test_support::InDirectory(dir.path()));

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "roboflow/core/files.h"
 #include "roboflow/test_support/process.h"
 
 namespace {
@@ -21,12 +22,8 @@ using ::testing::HasSubstr;
 
 using Outcome = roboflow::test_support::Ran;
 
-std::string ReadAll(const fs::path& file) {
-  std::ifstream stream(file);
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
+// The file's bytes, "" when it is missing.
+std::string ReadAll(const std::filesystem::path& file) { return roboflow::core::ReadFile(file).value_or(""); }
 
 fs::path Scratch() {
   const fs::path folder =
