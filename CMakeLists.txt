@@ -28,6 +28,17 @@ find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libgvc libcgraph)
+# OMPL (libompl-dev, 1.5.x): the arm's joint-space planner (src/control,
+# docs/control.md). Its CMake package gives variables only; one imported
+# target keeps the modules' link lines alike. Only libompl itself is linked:
+# the package also lists Boost's development links and ODE, which Debian's
+# libompl-dev does not pull in (libompl.so brings its Boost runtime along).
+find_package(ompl 1.5 REQUIRED)
+list(GET OMPL_LIBRARIES 0 roboflow_ompl_library)
+add_library(roboflow_ompl INTERFACE)
+target_include_directories(roboflow_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(roboflow_ompl INTERFACE ${roboflow_ompl_library})
+add_library(ompl::ompl ALIAS roboflow_ompl)
 
 include(cmake/RoboflowModules.cmake)
 

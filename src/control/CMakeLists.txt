@@ -4,4 +4,4 @@ file(GLOB roboflow_control_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 roboflow_add_module(control
   SOURCES ${roboflow_control_sources}
   PUBLIC_DEPS roboflow::core Eigen3::Eigen mujoco::mujoco
-  PRIVATE_DEPS fmt::fmt)
+  PRIVATE_DEPS fmt::fmt ompl::ompl)

@@ -189,32 +189,67 @@ double ArmController::FeasibleDuration(const ArmJoints& start, const ArmJoints& 
 
 double ArmController::MoveTo(const mjData* data, const ArmJoints& goal, double duration,
                              const std::optional<Pose>& X_WTool_target) {
-  for (size_t i = 0; i < goal.size(); ++i) {
-    if (!std::isfinite(goal[i])) {
-      throw std::invalid_argument("arm goal for '" + arm_.joints[i].name + "' is not a number");
+  return MoveAlong(data, std::span<const ArmJoints>(&goal, 1), duration, X_WTool_target);
+}
+
+double ArmController::MoveAlong(const mjData* data, std::span<const ArmJoints> waypoints, double duration,
+                                const std::optional<Pose>& X_WTool_target) {
+  if (waypoints.empty()) throw std::invalid_argument("arm move without a goal");
+  for (const ArmJoints& waypoint : waypoints) {
+    for (size_t i = 0; i < waypoint.size(); ++i) {
+      if (!std::isfinite(waypoint[i])) {
+        throw std::invalid_argument("arm goal for '" + arm_.joints[i].name + "' is not a number");
+      }
     }
   }
   if (!std::isfinite(duration)) throw std::invalid_argument("arm move duration is not a number");
-  trajectory_.start = ReadArmJoints(data, arm_);
-  for (size_t i = 0; i < goal.size(); ++i) {
-    const JointInfo& joint = arm_.joints[i];
-    trajectory_.goal[i] =
-        joint.limited
-            ? joint.Clamp(goal[i])
-            : trajectory_.start[i] + std::remainder(goal[i] - trajectory_.start[i], 2.0 * std::numbers::pi);
+  requested_duration_ = std::max(0.0, duration);
+  // The segments: each from the previous waypoint (the first from the
+  // arm's joints now), continuous joints the short way round.
+  segments_.clear();
+  ArmJoints from = ReadArmJoints(data, arm_);
+  std::vector<double> lengths;
+  double total_length = 0.0;
+  for (const ArmJoints& waypoint : waypoints) {
+    JointTrajectory segment;
+    segment.start = from;
+    double length = 0.0;
+    for (size_t i = 0; i < waypoint.size(); ++i) {
+      const JointInfo& joint = arm_.joints[i];
+      segment.goal[i] = joint.limited ? joint.Clamp(waypoint[i])
+                                      : from[i] + std::remainder(waypoint[i] - from[i], 2.0 * std::numbers::pi);
+      length = std::max(length, std::abs(segment.goal[i] - from[i]));
+    }
+    lengths.push_back(length);
+    total_length += length;
+    segments_.push_back(segment);
+    from = segment.goal;
   }
-  X_WTool_target_ = X_WTool_target ? *X_WTool_target : ToolPose(data, trajectory_.goal);
+  double start_time = data->time;
+  for (size_t k = 0; k < segments_.size(); ++k) {
+    JointTrajectory& segment = segments_[k];
+    const double share = segments_.size() == 1 ? 1.0 : total_length > 0.0 ? lengths[k] / total_length : 0.0;
+    segment.start_time = start_time;
+    segment.duration = std::max(requested_duration_ * share, FeasibleDuration(segment.start, segment.goal));
+    start_time = segment.end_time();
+  }
+  segment_ = 0;
+  trajectory_ = segments_.front();
+  X_WTool_target_ = X_WTool_target ? *X_WTool_target : ToolPose(data, segments_.back().goal);
   foreign_contact_since_ = -1.0;
   sensed_contacts_.clear();
-  trajectory_.start_time = data->time;
-  requested_duration_ = std::max(0.0, duration);
-  trajectory_.duration = std::max(requested_duration_, FeasibleDuration(trajectory_.start, trajectory_.goal));
   command_ = trajectory_.start;
   has_command_ = true;
   phase_ = Phase::kMoving;
   stall_since_.fill(-1.0);
   report_.reset();
-  return trajectory_.duration;
+  return PlannedDuration();
+}
+
+double ArmController::PlannedDuration() const {
+  double total = 0.0;
+  for (const JointTrajectory& segment : segments_) total += segment.duration;
+  return total;
 }
 
 void ArmController::Hold(const mjData* data) {
@@ -233,12 +268,12 @@ void ArmController::Finish(const mjData* data, ObstructionCause cause, int worst
   report.outcome = cause == ObstructionCause::kNone ? MotionOutcome::kReached : MotionOutcome::kObstructed;
   report.cause = cause;
   report.requested_duration = requested_duration_;
-  report.planned_duration = trajectory_.duration;
-  report.time_taken = data->time - trajectory_.start_time;
+  report.planned_duration = PlannedDuration();
+  report.time_taken = data->time - segments_.front().start_time;
   report.worst_joint = worst;
   report.worst_joint_name = arm_.joints[static_cast<size_t>(worst)].name;
   report.worst_error = error;
-  report.goal = trajectory_.goal;
+  report.goal = segments_.back().goal;
   report.final_joints = ReadArmJoints(data, arm_);
   const Pose X_WTool = ToolPose(data, report.final_joints);
   report.tool_position_error = (X_WTool.p - X_WTool_target_.p).norm();
@@ -265,6 +300,11 @@ void ArmController::Update(const mjModel* /*model*/, mjData* data) {
   if (!has_command_) return;
   const double now = data->time;
   if (phase_ == Phase::kMoving) {
+    // On to the next segment once this one has ended (the segments are
+    // back to back, so no step is lost between them).
+    while (now >= trajectory_.end_time() && segment_ + 1 < segments_.size()) {
+      trajectory_ = segments_[++segment_];
+    }
     command_ = trajectory_.At(now);
     if (now >= trajectory_.end_time()) {
       command_ = trajectory_.goal;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -136,6 +137,16 @@ class ArmController : public Controller {
   // forward kinematics of `goal` with the base and torso where they are now.
   double MoveTo(const mjData* data, const ArmJoints& goal, double duration,
                 const std::optional<Pose>& X_WTool_target = std::nullopt);
+  // A move through `waypoints` (the last is the goal; the arm's current
+  // joints are the start), one straight joint-space segment after the other,
+  // each eased from rest to rest so the arm stays on the segment the planner
+  // checked (ArmPlanner). `duration` is shared among the segments in
+  // proportion to their largest joint change, each lengthened to what the
+  // arm can follow. One waypoint is MoveTo. Judged like MoveTo, once, at the
+  // end (the stall and contact checks run throughout). Throws
+  // std::invalid_argument for no waypoints or a non-finite value.
+  double MoveAlong(const mjData* data, std::span<const ArmJoints> waypoints, double duration,
+                   const std::optional<Pose>& X_WTool_target = std::nullopt);
   // The shortest duration the arm can follow from `start` to `goal`.
   double FeasibleDuration(const ArmJoints& start, const ArmJoints& goal) const;
   // Holds the arm at its current joints (no move in progress).
@@ -164,6 +175,7 @@ class ArmController : public Controller {
   void Finish(const mjData* data, ObstructionCause cause, int worst, double error,
               std::vector<ArmContact> contacts = {});
   void Command(mjData* data) const;
+  double PlannedDuration() const;  // the segments' durations, summed
 
   const mjModel* model_;
   ArmLayout arm_;
@@ -180,7 +192,10 @@ class ArmController : public Controller {
   double foreign_contact_since_ = -1.0;
   std::vector<ArmContact> sensed_contacts_;  // after the last step, while moving
   Phase phase_ = Phase::kIdle;
-  JointTrajectory trajectory_;
+  JointTrajectory trajectory_;  // the segment being driven
+  // The move's segments, back to back; trajectory_ is segments_[segment_].
+  std::vector<JointTrajectory> segments_;
+  size_t segment_ = 0;
   double requested_duration_ = 0.0;
   std::array<double, kArmDofs> top_speed_{};  // rad/s, infinity when unbounded
   ArmJoints command_{};
