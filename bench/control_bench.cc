@@ -18,6 +18,17 @@
 //   joints (the hard case: far from the answer). Counters: median_ms, p95_ms,
 //   success (fraction), and baseline_iteration_us = one solver iteration's
 //   MuJoCo work (mj_kinematics + mj_comPos + mj_jacSite) timed in the same run.
+// BM_ArmPlan: ArmPlanner::Plan for the right arm sweeping (shoulder pan
+//   -1.0 -> -0.1 rad, arm straight and level) past a post standing 0.71 m
+//   from the pan axis and reaching above the arm: the straight path collides,
+//   RRTConnect plans around it (the tests' problem,
+//   tests/control/arm_planner_test.cc). Baselines in the same run, on the same
+//   scene: the straight-path check of the same sweep with the post 3 cm
+//   below the arm (free: every configuration checked), one bare
+//   mj_kinematics + mj_collision on the unmodified model, one bare mj_step.
+//   Counters: plan_ms, straight_check_ms, collision_us, step_us, and the
+//   ratios plan_x_straight, plan_x_step, check_x_collision (one planner
+//   configuration check / a bare mj_collision).
 
 #include <benchmark/benchmark.h>
 
@@ -25,13 +36,16 @@
 #include <chrono>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "roboflow/control/arm_motion.h"
+#include "roboflow/control/arm_planner.h"
 #include "roboflow/control/gripper.h"
 #include "roboflow/control/head.h"
 #include "roboflow/control/ik.h"
 #include "roboflow/control/stepper.h"
+#include "roboflow/core/files.h"
 #include "roboflow/core/mujoco.h"
 #include "roboflow/core/paths.h"
 
@@ -191,6 +205,114 @@ void BM_IkSolve(benchmark::State& state) {
   state.counters["median_x_iteration"] = times[times.size() / 2] / iteration_seconds;
 }
 BENCHMARK(BM_IkSolve)->UseManualTime()->Unit(benchmark::kMicrosecond)->Iterations(2000);
+
+// The PR2 (pr2.xml) on a floor with a post of height `top` at `post_xy`.
+core::ModelPtr LoadPr2WithPost(const Eigen::Vector2d& post_xy, double top) {
+  std::string scene =
+      "<mujoco model=\"plan_bench\"><include file=\"pr2.xml\"/><worldbody>"
+      "<geom name=\"floor\" type=\"plane\" size=\"5 5 0.1\"/>";
+  if (top > 0.0) {
+    scene += "<body name=\"post\" pos=\"" + std::to_string(post_xy.x()) + " " + std::to_string(post_xy.y()) +
+             " " + std::to_string(0.5 * top) + "\"><geom type=\"box\" size=\"0.01 0.01 " +
+             std::to_string(0.5 * top) + "\"/></body>";
+  }
+  scene += "</worldbody></mujoco>";
+  return core::LoadModelFromXml(scene, {{"pr2.xml", core::ReadExistingFile(core::ModelPath("pr2/pr2.xml"))}},
+                                "plan_bench.xml");
+}
+
+core::DataPtr PoseForSweep(const mjModel* model, const control::RobotLayout& robot,
+                           const control::ArmJoints& q) {
+  core::DataPtr data = core::MakeData(model);
+  const control::ArmLayout& right = robot.arm(control::Arm::kRight);
+  const control::ArmLayout& left = robot.arm(control::Arm::kLeft);
+  for (size_t i = 0; i < q.size(); ++i) {
+    data->qpos[right.joints[i].qpos] = q[i];
+    data->qpos[left.joints[i].qpos] = std::array<double, 7>{0.4, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0}[i];
+  }
+  data->qpos[robot.torso->qpos] = 0.1;
+  mj_forward(model, data.get());
+  control::HoldCurrentPosture(model, data.get(), robot);
+  return data;
+}
+
+void BM_ArmPlan(benchmark::State& state) {
+  constexpr control::ArmJoints kStart = {-1.0, 0.0, 0.0, 0.0, 0.0, -0.1, 0.0};
+  constexpr control::ArmJoints kGoal = {-0.1, 0.0, 0.0, 0.0, 0.0, -0.1, 0.0};
+  // Where the post goes and the forearm's lowest point above it.
+  double bottom = 0.0;
+  Eigen::Vector2d post_xy;
+  {
+    const core::ModelPtr bare = LoadPr2WithPost(Eigen::Vector2d::Zero(), 0.0);
+    const control::RobotLayout robot = control::ResolveRobot(bare.get());
+    control::ArmJoints mid = kStart;
+    mid[0] = 0.5 * (kStart[0] + kGoal[0]);
+    const core::DataPtr data = PoseForSweep(bare.get(), robot, mid);
+    const int pan = mj_name2id(bare.get(), mjOBJ_BODY, "r_shoulder_pan_link");
+    post_xy = Eigen::Vector2d(data->xpos[3 * pan], data->xpos[3 * pan + 1]) +
+              0.71 * Eigen::Vector2d(std::cos(mid[0]), std::sin(mid[0]));
+    const int forearm = mj_name2id(bare.get(), mjOBJ_GEOM, "r_forearm");
+    bottom = data->geom_xpos[3 * forearm + 2] - bare->geom_size[3 * forearm];
+  }
+  const core::ModelPtr blocked = LoadPr2WithPost(post_xy, bottom + 0.22);
+  const core::ModelPtr clear = LoadPr2WithPost(post_xy, bottom - 0.03);
+  const control::RobotLayout robot = control::ResolveRobot(blocked.get());
+  const core::DataPtr blocked_data = PoseForSweep(blocked.get(), robot, kStart);
+  const core::DataPtr clear_data = PoseForSweep(clear.get(), robot, kStart);
+  control::ArmPlanner planner(blocked.get(), robot.arm(control::Arm::kRight));
+  control::ArmPlanner straight(clear.get(), robot.arm(control::Arm::kRight));
+
+  // Baselines.
+  const std::array<control::ArmJoints, 2> path = {kStart, kGoal};
+  constexpr int kChecks = 20;
+  const auto c0 = Clock::now();
+  for (int i = 0; i < kChecks; ++i) {
+    if (straight.CheckPath(clear_data.get(), path)) state.SkipWithError("the clear sweep collides");
+  }
+  const double check_seconds = std::chrono::duration<double>(Clock::now() - c0).count() / kChecks;
+  const control::ArmPlan straight_plan = straight.Plan(clear_data.get(), kStart, kGoal);
+  const core::DataPtr scratch = core::MakeData(blocked.get());
+  mju_copy(scratch->qpos, blocked_data->qpos, blocked->nq);
+  constexpr int kCollisions = 2000;
+  const auto k0 = Clock::now();
+  for (int i = 0; i < kCollisions; ++i) {
+    scratch->qpos[robot.arm(control::Arm::kRight).joints[0].qpos] = kStart[0] + 0.0005 * (i % 1000);
+    mj_kinematics(blocked.get(), scratch.get());
+    mj_collision(blocked.get(), scratch.get());
+  }
+  const double collision_seconds = std::chrono::duration<double>(Clock::now() - k0).count() / kCollisions;
+  const core::DataPtr stepping = PoseForSweep(blocked.get(), robot, kStart);
+  constexpr int kSteps = 2000;
+  const auto s0 = Clock::now();
+  for (int i = 0; i < kSteps; ++i) mj_step(blocked.get(), stepping.get());
+  const double step_seconds = std::chrono::duration<double>(Clock::now() - s0).count() / kSteps;
+
+  std::vector<double> times;
+  control::ArmPlan plan;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    plan = planner.Plan(blocked_data.get(), kStart, kGoal);
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    state.SetIterationTime(seconds);
+    times.push_back(seconds);
+    if (plan.status != control::PlanStatus::kPlanned) state.SkipWithError("no plan around the post");
+  }
+  std::sort(times.begin(), times.end());
+  const double plan_seconds = times[times.size() / 2];
+  state.counters["plan_ms"] = 1e3 * plan_seconds;
+  state.counters["waypoints"] = static_cast<double>(plan.waypoints.size());
+  state.counters["iterations"] = plan.iterations;
+  state.counters["configurations"] = plan.checked_configurations;
+  state.counters["straight_check_ms"] = 1e3 * check_seconds;
+  state.counters["straight_configurations"] = straight_plan.checked_configurations;
+  state.counters["collision_us"] = 1e6 * collision_seconds;
+  state.counters["step_us"] = 1e6 * step_seconds;
+  state.counters["plan_x_straight"] = plan_seconds / check_seconds;
+  state.counters["plan_x_step"] = plan_seconds / step_seconds;
+  state.counters["check_x_collision"] =
+      check_seconds / std::max(1, straight_plan.checked_configurations) / collision_seconds;
+}
+BENCHMARK(BM_ArmPlan)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 
 }  // namespace
 

@@ -216,8 +216,9 @@ double ArmController::MoveAlong(const mjData* data, std::span<const ArmJoints> w
     double length = 0.0;
     for (size_t i = 0; i < waypoint.size(); ++i) {
       const JointInfo& joint = arm_.joints[i];
-      segment.goal[i] = joint.limited ? joint.Clamp(waypoint[i])
-                                      : from[i] + std::remainder(waypoint[i] - from[i], 2.0 * std::numbers::pi);
+      segment.goal[i] = joint.limited
+                            ? joint.Clamp(waypoint[i])
+                            : from[i] + std::remainder(waypoint[i] - from[i], 2.0 * std::numbers::pi);
       length = std::max(length, std::abs(segment.goal[i] - from[i]));
     }
     lengths.push_back(length);
@@ -225,10 +226,21 @@ double ArmController::MoveAlong(const mjData* data, std::span<const ArmJoints> w
     segments_.push_back(segment);
     from = segment.goal;
   }
+  // A detour is driven at the joint speed the straight move would have had
+  // (the requested duration over the straight path's largest joint change),
+  // not squeezed into the straight move's time.
+  double straight_length = 0.0;
+  for (size_t i = 0; i < kArmDofs; ++i) {
+    straight_length =
+        std::max(straight_length, std::abs(segments_.back().goal[i] - segments_.front().start[i]));
+  }
+  const double reference_length = std::max(straight_length, 1e-9);
   double start_time = data->time;
   for (size_t k = 0; k < segments_.size(); ++k) {
     JointTrajectory& segment = segments_[k];
-    const double share = segments_.size() == 1 ? 1.0 : total_length > 0.0 ? lengths[k] / total_length : 0.0;
+    const double share = segments_.size() == 1 ? 1.0
+                         : total_length > 0.0  ? lengths[k] / std::min(reference_length, total_length)
+                                               : 0.0;
     segment.start_time = start_time;
     segment.duration = std::max(requested_duration_ * share, FeasibleDuration(segment.start, segment.goal));
     start_time = segment.end_time();

@@ -152,10 +152,12 @@ std::string DescribeCollision(const ArmCollision& collision) {
 
 ArmPlanner::ArmPlanner(const mjModel* model, ArmLayout arm, PlannerOptions options)
     : arm_(std::move(arm)), options_(options) {
-  if (!(options_.resolution > 0.0) || !(options_.link_clearance >= 0.0) || !(options_.hand_clearance >= 0.0) ||
-      !(options_.self_clearance >= 0.0) || options_.max_iterations < 1 || !(options_.range > 0.0)) {
+  if (!(options_.resolution > 0.0) || !(options_.link_clearance >= 0.0) ||
+      !(options_.hand_clearance >= -0.005) || !(options_.self_clearance >= 0.0) ||
+      options_.max_iterations < 1 || !(options_.range > 0.0)) {
     throw std::invalid_argument(
-        "planner options: resolution and range must be > 0, clearances >= 0, max_iterations >= 1");
+        "planner options: resolution and range must be > 0, link and self clearances >= 0, the hand's >= "
+        "-0.005 m, max_iterations >= 1");
   }
   // OMPL reports its progress at "info" level on stdout; only errors matter
   // here (the plan's outcome is in the move's report).
@@ -168,6 +170,9 @@ ArmPlanner::ArmPlanner(const mjModel* model, ArmLayout arm, PlannerOptions optio
   m->nconmax = std::max(m->nconmax, 2000);
   const int arm_root = m->jnt_bodyid[arm_.joints[0].joint];
   const int robot_root = m->body_rootid[arm_root];
+  const Arm other_arm = arm_.arm == Arm::kRight ? Arm::kLeft : Arm::kRight;
+  const int other_arm_root =
+      mj_name2id(m, mjOBJ_BODY, (std::string(ArmPrefix(other_arm)) + "shoulder_pan_link").c_str());
   kind_.assign(static_cast<size_t>(m->ngeom), kNone);
   for (int g = 0; g < m->ngeom; ++g) {
     const int body = m->geom_bodyid[g];
@@ -180,7 +185,11 @@ ArmPlanner::ArmPlanner(const mjModel* model, ArmLayout arm, PlannerOptions optio
       } else if (InSubtreeOf(m, body, arm_root)) {
         kind = kLink;
       } else if (robot) {
-        kind = kRobotBody;
+        // The other arm is not an obstacle: its servos give way when this
+        // arm's hand brushes it (the default suite's five_blocks pushes the
+        // untucked left gripper aside to reach a block), and moving it out of
+        // the way is not planned here. The trunk, head and base are rigid.
+        kind = other_arm_root > 0 && InSubtreeOf(m, body, other_arm_root) ? kNone : kRobotBody;
       } else if (!Movable(m, body)) {
         kind = kFurniture;
       }
@@ -194,18 +203,50 @@ ArmPlanner::ArmPlanner(const mjModel* model, ArmLayout arm, PlannerOptions optio
     m->geom_conaffinity[g] = obstacle ? 1 : 0;
     // MuJoCo reports a pair once it is closer than the larger of the two
     // margins: the arm's geoms carry the clearance, the obstacles none.
-    m->geom_margin[g] = kind == kLink ? options_.link_clearance : kind == kHand ? options_.hand_clearance : 0.0;
+    m->geom_margin[g] = kind == kLink   ? options_.link_clearance
+                        : kind == kHand ? std::max(0.0, options_.hand_clearance)
+                                        : 0.0;
     m->geom_gap[g] = 0.0;
+    if (arm_geom) arm_geoms_.push_back(g);
+    // Every geom of a movable body can stand in for a perceived box.
+    if (!robot && Movable(m, body)) proxy_geoms_.push_back(g);
   }
   // The robot knows its own joints, odometry and the furniture's joints
   // (hinges and slides); free bodies' positions are not its knowledge.
   for (int j = 0; j < m->njnt; ++j) {
-    if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) copied_qpos_.push_back(m->jnt_qposadr[j]);
+    if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE)
+      copied_qpos_.push_back(m->jnt_qposadr[j]);
   }
   scratch_ = core::MakeData(m);
 }
 
 ArmPlanner::~ArmPlanner() = default;
+
+size_t ArmPlanner::SetObstacles(std::span<const BoxObstacle> obstacles) {
+  mjModel* m = model_.get();
+  proxies_.clear();
+  for (size_t k = 0; k < obstacles.size() && k < proxy_geoms_.size(); ++k) {
+    const BoxObstacle& obstacle = obstacles[k];
+    Proxy proxy;
+    proxy.geom = proxy_geoms_[k];
+    proxy.name = obstacle.name;
+    proxy.hand_may_touch = obstacle.hand_may_touch;
+    const int g = proxy.geom;
+    // A box of the perceived size (its pose is written per check: the
+    // kinematics put the body where the simulation has it).
+    m->geom_type[g] = mjGEOM_BOX;
+    for (int i = 0; i < 3; ++i) m->geom_size[3 * g + i] = std::max(1e-4, obstacle.half_extents[i]);
+    m->geom_rbound[g] = obstacle.half_extents.norm();
+    m->geom_margin[g] = 0.0;
+    const Eigen::Matrix3d R = obstacle.X_WO.q.normalized().toRotationMatrix();
+    for (int i = 0; i < 3; ++i) {
+      proxy.xpos[static_cast<size_t>(i)] = obstacle.X_WO.p[i];
+      for (int j = 0; j < 3; ++j) proxy.xmat[static_cast<size_t>(3 * i + j)] = R(i, j);
+    }
+    proxies_.push_back(std::move(proxy));
+  }
+  return proxies_.size();
+}
 
 void ArmPlanner::LoadReference(const mjData* reference) {
   for (int address : copied_qpos_) scratch_->qpos[address] = reference->qpos[address];
@@ -230,7 +271,7 @@ std::optional<ArmCollision> ArmPlanner::CollisionAtLoaded(const ArmJoints& joint
   ++checked_;
   std::optional<ArmCollision> closest;
   int closest_arm = -1, closest_other = -1;
-  for (int c = 0; c < d->ncon; ++c) {
+  for (int c = 0; c < (proxies_only_ ? 0 : d->ncon); ++c) {
     const mjContact& contact = d->contact[c];
     const unsigned char k1 = kind_[static_cast<size_t>(contact.geom1)];
     const unsigned char k2 = kind_[static_cast<size_t>(contact.geom2)];
@@ -250,10 +291,42 @@ std::optional<ArmCollision> ArmPlanner::CollisionAtLoaded(const ArmJoints& joint
       closest_other = other;
     }
   }
+  // The perceived boxes, against each of the arm's geoms near enough.
+  const Proxy* closest_proxy = nullptr;
+  for (const Proxy& proxy : proxies_) {
+    if (!proxy.active) continue;
+    const int g = proxy.geom;
+    std::copy(proxy.xpos.begin(), proxy.xpos.end(), d->geom_xpos + 3 * g);
+    std::copy(proxy.xmat.begin(), proxy.xmat.end(), d->geom_xmat + 9 * g);
+    for (int a : arm_geoms_) {
+      const bool hand = kind_[static_cast<size_t>(a)] == kHand;
+      if (hand && proxy.hand_may_touch) continue;
+      const double clearance = hand ? options_.hand_clearance : options_.link_clearance;
+      const double centres = mju_dist3(d->geom_xpos + 3 * a, d->geom_xpos + 3 * g);
+      if (centres > m->geom_rbound[a] + m->geom_rbound[g] + clearance) continue;
+      // MuJoCo's pair functions expect the lower geom type first.
+      const int type = m->geom_type[a];
+      const bool arm_first = type <= mjGEOM_BOX;
+      mjfCollision collide =
+          arm_first ? mjCOLLISIONFUNC[type][mjGEOM_BOX] : mjCOLLISIONFUNC[mjGEOM_BOX][type];
+      if (collide == nullptr) continue;
+      mjContact contacts[mjMAXCONPAIR];
+      const double margin = std::max(0.0, clearance);
+      const int n = arm_first ? collide(m, d, contacts, a, g, margin) : collide(m, d, contacts, g, a, margin);
+      for (int c = 0; c < n; ++c) {
+        if (contacts[c].dist >= clearance) continue;
+        if (!closest || contacts[c].dist < closest->distance) {
+          closest = ArmCollision{"", "", contacts[c].dist};
+          closest_arm = a;
+          closest_proxy = &proxy;
+        }
+      }
+    }
+  }
   if (closest) {
     const char* link = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[closest_arm]);
     closest->link = link != nullptr ? link : fmt::format("body {}", m->geom_bodyid[closest_arm]);
-    closest->other = BodyOrGeomName(m, closest_other);
+    closest->other = closest_proxy != nullptr ? closest_proxy->name : BodyOrGeomName(m, closest_other);
   }
   return closest;
 }
@@ -276,8 +349,8 @@ std::optional<ArmCollision> ArmPlanner::CheckSegmentLoaded(const ArmJoints& a, c
   return std::nullopt;
 }
 
-std::optional<ArmCollision> ArmPlanner::CheckPath(const mjData* reference, std::span<const ArmJoints> waypoints,
-                                                  double* at) {
+std::optional<ArmCollision> ArmPlanner::CheckPath(const mjData* reference,
+                                                  std::span<const ArmJoints> waypoints, double* at) {
   LoadReference(reference);
   if (waypoints.empty()) return std::nullopt;
   if (waypoints.size() == 1) {
@@ -300,6 +373,21 @@ ArmPlan ArmPlanner::Plan(const mjData* reference, const ArmJoints& start, const 
   plan.waypoints = {start, goal};
   checked_ = 0;
   LoadReference(reference);
+  // Perceived boxes the arm touches already are what it handles (or rests
+  // against): left out of this plan. Each is checked alone.
+  std::vector<bool> touched(proxies_.size(), false);
+  for (Proxy& proxy : proxies_) proxy.active = false;
+  proxies_only_ = true;
+  for (size_t k = 0; k < proxies_.size(); ++k) {
+    proxies_[k].active = true;
+    touched[k] = CollisionAtLoaded(start).has_value();
+    proxies_[k].active = false;
+  }
+  proxies_only_ = false;
+  for (size_t k = 0; k < proxies_.size(); ++k) {
+    proxies_[k].active = !touched[k];
+    if (touched[k]) plan.ignored_obstacles.push_back(proxies_[k].name);
+  }
   if (std::optional<ArmCollision> hit = CollisionAtLoaded(start)) {
     plan.status = PlanStatus::kStartInCollision;
     plan.collision = std::move(hit);
@@ -341,10 +429,11 @@ ArmPlan ArmPlanner::Plan(const mjData* reference, const ArmJoints& start, const 
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(
       [this](const ob::State* state) { return !CollisionAtLoaded(ToJoints(state)).has_value(); });
-  auto validator = std::make_shared<SegmentValidator>(si.get(), [this](const ArmJoints& a, const ArmJoints& b) {
-    double t = 2.0;
-    return CheckSegmentLoaded(a, b, false, &t) ? t : 2.0;
-  });
+  auto validator =
+      std::make_shared<SegmentValidator>(si.get(), [this](const ArmJoints& a, const ArmJoints& b) {
+        double t = 2.0;
+        return CheckSegmentLoaded(a, b, false, &t) ? t : 2.0;
+      });
   validator->set_resolution(options_.resolution);
   si->setMotionValidator(validator);
   si->setup();
@@ -364,7 +453,8 @@ ArmPlan ArmPlanner::Plan(const mjData* reference, const ArmJoints& start, const 
   planner->setup();
   int iterations = 0;
   const int budget = options_.max_iterations;
-  const ob::PlannerTerminationCondition budget_spent([&iterations, budget] { return iterations++ >= budget; });
+  const ob::PlannerTerminationCondition budget_spent(
+      [&iterations, budget] { return iterations++ >= budget; });
   const ob::PlannerStatus solved = planner->solve(budget_spent);
   plan.iterations = std::min(iterations, budget);
   if (solved != ob::PlannerStatus::EXACT_SOLUTION || !problem->hasExactSolution()) {

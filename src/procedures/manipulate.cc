@@ -239,11 +239,22 @@ std::string RunSteps(SimRobot& robot, const actions::Action& action, const Reach
     const actions::Step& step = action.steps[i];
     const int a = ArmIndex(step.arm);
     const control::Pose X_B_from = last_target[a] ? *last_target[a] : robot.ToolPoseInBase(step.arm);
+    // The straight joint path checked against the furniture, planned
+    // around when it collides (SimRobot::PlanArmMove).
+    const ArmMovePlan path = robot.PlanArmMove(step.arm, plan.X_BT[i], plan.solutions[i].joints);
+    if (!path.found) {
+      moves.push_back({{"step", i + 1}, {"path", path.details}});
+      d["moves"] = moves;
+      d["failed_check"] = failed_check::kCollisionFree;
+      d["reason"] = fmt::format("step {}: {}", i + 1, path.reason);
+      return std::string(output::kUnreachable);
+    }
     const control::MotionReport report =
-        robot.MoveJoints(step.arm, X_B_from, plan.X_BT[i], plan.solutions[i].joints, plan.X_WB);
+        robot.MoveJoints(step.arm, X_B_from, plan.X_BT[i], path.goal, plan.X_WB, path.waypoints);
     last_target[a] = plan.X_BT[i];
     json entry = MotionJson(report);
     entry["step"] = i + 1;
+    if (!path.details.empty()) entry["path"] = path.details;
     if (report.outcome == control::MotionOutcome::kObstructed) {
       moves.push_back(entry);
       return fail(failed_check::kObstructed,

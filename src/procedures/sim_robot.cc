@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
+#include "roboflow/core/random.h"
 #include "roboflow/procedures/trace_json.h"
 
 namespace roboflow::procedures {
@@ -254,11 +255,13 @@ actions::Gripper SimRobot::gripper_state(actions::Arm arm) const { return grippe
 
 control::MotionReport SimRobot::MoveJoints(actions::Arm arm, const control::Pose& X_B_from,
                                            const control::Pose& X_B_to, const control::ArmJoints& goal,
-                                           const std::optional<control::Pose>& X_WB) {
+                                           const std::optional<control::Pose>& X_WB,
+                                           std::span<const control::ArmJoints> path) {
   control::ArmController& controller = ArmOf(arm);
   const double duration = control::MoveDuration(X_B_from, X_B_to);
   const control::Pose X_WTool_target = (X_WB ? *X_WB : BasePose()) * X_B_to;
-  const double planned = controller.MoveTo(data_.get(), goal, duration, X_WTool_target);
+  const double planned = path.empty() ? controller.MoveTo(data_.get(), goal, duration, X_WTool_target)
+                                      : controller.MoveAlong(data_.get(), path, duration, X_WTool_target);
   // The base holds the pose it has now while the arm moves (it does not
   // chase X_WB: a base already off it shows up in the move's report).
   if (base_hold_) base_hold_->Hold(data_.get());
@@ -270,6 +273,118 @@ control::MotionReport SimRobot::MoveJoints(actions::Arm arm, const control::Pose
                                         actions::ArmName(arm), planned)});
   }
   return *controller.report();
+}
+
+control::ArmPlanner& SimRobot::Planner(actions::Arm arm) {
+  auto& planner = planners_[ArmIndex(arm)];
+  if (!planner) planner = std::make_unique<control::ArmPlanner>(model(), Solver(arm).arm());
+  return *planner;
+}
+
+namespace {
+
+nlohmann::json CollisionJson(const control::ArmCollision& collision) {
+  return {{"link", collision.link}, {"other", collision.other}, {"distance", Round(collision.distance, 4)}};
+}
+
+}  // namespace
+
+ArmMovePlan SimRobot::PlanArmMove(actions::Arm arm, const control::Pose& X_BT, const control::ArmJoints& goal,
+                                  bool avoid_perceived_objects) {
+  control::ArmPlanner& planner = Planner(arm);
+  // Movable objects as the robot knows them: the boxes of its last
+  // perception, in world by the odometry it perceived with. The landmarks
+  // the current action was matched to are what its steps handle (grasp,
+  // release into, push): the demonstration brings the hand to them, so the
+  // hand may touch them; the links may not.
+  std::vector<control::BoxObstacle> obstacles;
+  if (last_perception_ && avoid_perceived_objects) {
+    const std::vector<perception::PerceivedObject>& objects = last_perception_->perception.objects;
+    for (size_t i = 0; i < objects.size(); ++i) {
+      const bool landmark = i < last_labels_.size() && !last_labels_[i].empty();
+      const perception::PerceivedObject& object = objects[i];
+      control::BoxObstacle box;
+      box.name = landmark ? fmt::format("perceived object {} ({})", i, last_labels_[i])
+                          : fmt::format("perceived object {}", i);
+      box.hand_may_touch = landmark;
+      box.X_WO = last_perception_->X_WB * control::ToPose(object.X_BL);
+      // x along the longer side; a symmetric object's frame is the base's,
+      // not its sides': its longer extent both ways.
+      const double half_y = object.symmetric ? object.dims[1] / 2 : object.dims[0] / 2;
+      box.half_extents = Eigen::Vector3d(object.dims[1] / 2, half_y, object.dims[2] / 2);
+      obstacles.push_back(std::move(box));
+    }
+  }
+  const size_t modelled = planner.SetObstacles(obstacles);
+  const control::ArmJoints start = ArmJoints(arm);
+  ArmMovePlan result;
+  result.goal = goal;
+  result.plan = planner.Plan(data_.get(), start, goal);
+  int alternative = 0;
+  std::optional<control::ArmCollision> goal_collision;
+  if (result.plan.status == control::PlanStatus::kGoalInCollision) {
+    // The elbow on the table at the goal: the arm has other ways to hold
+    // the tool there. The PR2's redundancy is the elbow's swivel about the
+    // shoulder-wrist line, which the upper-arm roll mostly sets: IK seeded
+    // with the goal's upper-arm roll turned by growing amounts either way
+    // finds the nearest other solutions first (a far one would swing the arm
+    // and what it holds through a large reconfiguration). Fixed seeds; the
+    // generator is drawn from only by IK's own restarts when a seed's
+    // descent fails.
+    goal_collision = result.plan.collision;
+    control::IkSolver& solver = Solver(arm);
+    const control::JointInfo& roll = solver.arm().joints[2];
+    for (int k = 1; k <= kGoalAlternatives; ++k) {
+      control::ArmJoints seed = goal;
+      const double turn = kSwivelStep * ((k + 1) / 2) * (k % 2 == 1 ? 1.0 : -1.0);
+      seed[2] = roll.Clamp(goal[2] + turn);
+      const control::IkResult ik = solver.SolveInBase(data_.get(), X_BT, seed, rng_);
+      if (!ik.success || planner.CollisionAt(data_.get(), ik.joints)) continue;
+      alternative = k;
+      result.goal = ik.joints;
+      result.plan = planner.Plan(data_.get(), start, ik.joints);
+      break;
+    }
+  }
+  const control::ArmPlan& plan = result.plan;
+  result.found = plan.found() || plan.status == control::PlanStatus::kStartInCollision;
+  if (plan.status != control::PlanStatus::kStraight || alternative > 0 || goal_collision) {
+    nlohmann::json& d = result.details;
+    d["status"] = std::string(control::PlanStatusName(plan.status));
+    if (goal_collision) {
+      d["goal_collision"] = CollisionJson(*goal_collision);
+      d["goal_alternative"] = alternative;  // 0: none of the other IK solutions was free
+    }
+    if (plan.collision) {
+      d["collision"] = CollisionJson(*plan.collision);
+      d["collision_at"] = Round(plan.collision_at, 3);
+    }
+    if (!plan.ignored_obstacles.empty()) d["ignored_obstacles"] = plan.ignored_obstacles;
+    if (modelled < obstacles.size()) d["unmodelled_obstacles"] = obstacles.size() - modelled;
+    d["waypoints"] = plan.waypoints.size();
+    d["raw_waypoints"] = plan.raw_waypoints;
+    d["iterations"] = plan.iterations;
+    d["checked_configurations"] = plan.checked_configurations;
+  }
+  if (plan.found()) {
+    result.waypoints.assign(plan.waypoints.begin() + 1, plan.waypoints.end());
+  } else if (plan.status == control::PlanStatus::kStartInCollision) {
+    // Nothing can be planned from a start that already breaks a clearance
+    // (a hand resting on the table after a push): the straight move, judged
+    // by the arm's contact sensing as before there was a planner.
+    result.waypoints = {result.goal};
+  } else {
+    const std::string why =
+        plan.status == control::PlanStatus::kGoalInCollision
+            ? fmt::format("the goal collides: {}, and none of {} other IK solutions is free",
+                          control::DescribeCollision(*plan.collision), kGoalAlternatives)
+            : fmt::format(
+                  "the straight path collides ({}) and RRTConnect found no way "
+                  "around in {} iterations",
+                  control::DescribeCollision(*plan.collision), plan.iterations);
+    result.reason = fmt::format("no collision-free path for the {} arm: {}", actions::ArmName(arm), why);
+  }
+  return result;
 }
 
 std::optional<control::GraspReport> SimRobot::Grip(actions::Arm arm, actions::Gripper state) {
@@ -301,7 +416,17 @@ SkillResult SimRobot::MoveArm(actions::Arm arm, const control::Pose& X_BT,
                                  ik.within_limits ? "" : ", outside the joint limits");
     return result;
   }
-  const control::MotionReport report = MoveJoints(arm, X_B_from, X_BT, ik.joints);
+  // A move the caller (the demonstration recorder: the teacher) sends
+  // straight to a pose: furniture and the robot's body only; which
+  // perceived object the hand is meant to reach is not known here.
+  const ArmMovePlan path = PlanArmMove(arm, X_BT, ik.joints, /*avoid_perceived_objects=*/false);
+  if (!path.details.empty()) result.details["path"] = path.details;
+  if (!path.found) {
+    result.message = path.reason;
+    return result;
+  }
+  const control::MotionReport report =
+      MoveJoints(arm, X_B_from, X_BT, path.goal, std::nullopt, path.waypoints);
   result.details["move"] = MotionJson(report);
   if (report.outcome == control::MotionOutcome::kObstructed) {
     result.message = fmt::format("the {} arm was obstructed ({})", actions::ArmName(arm),

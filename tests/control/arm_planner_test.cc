@@ -32,10 +32,10 @@ class ArmPlannerTest : public fixtures::Pr2Test {
   void SetUpWithPost(double top) {
     std::string post;
     if (top > 0.0) {
-      post = "<body name=\"post\" pos=\"" + std::to_string(post_xy_.x()) + " " + std::to_string(post_xy_.y()) +
-             " " + std::to_string(0.5 * top) + "\"><geom name=\"post_geom\" type=\"box\" size=\"" +
-             std::to_string(kPostHalfWidth) + " " + std::to_string(kPostHalfWidth) + " " +
-             std::to_string(0.5 * top) + "\"/></body>";
+      post = "<body name=\"post\" pos=\"" + std::to_string(post_xy_.x()) + " " +
+             std::to_string(post_xy_.y()) + " " + std::to_string(0.5 * top) +
+             "\"><geom name=\"post_geom\" type=\"box\" size=\"" + std::to_string(kPostHalfWidth) + " " +
+             std::to_string(kPostHalfWidth) + " " + std::to_string(0.5 * top) + "\"/></body>";
     }
     SetUpScene(post, 0.1);
     SetArm(kSweepStart);

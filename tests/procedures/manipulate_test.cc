@@ -5,6 +5,9 @@
 
 #include "roboflow/procedures/manipulate.h"
 
+#include <cmath>
+#include <numbers>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -240,6 +243,76 @@ TEST_F(ManipulateTest, ManipulateStopsAtTheFirstPhaseThatFails) {
   EXPECT_EQ(details["failed_check"], "landmarks_present");
   EXPECT_FALSE(details.contains("ik"));
   EXPECT_FALSE(details.contains("moves"));
+}
+
+TEST_F(ManipulateTest, AGoalInsideTheTableHasNoCollisionFreePath) {
+  // One step: the tool 3 cm into the table top under the block, pointing
+  // down. IK solves it (it knows no furniture); no configuration that holds
+  // the tool there keeps the hand out of the table.
+  const std::optional<world::ObjectPose> b1 = world::GetObjectPose(*scene_.world, robot_->data(), "b1");
+  ASSERT_TRUE(b1);
+  actions::Action into_table;
+  into_table.name = "into_table";
+  actions::Step step;
+  step.frame = std::string(actions::kBaseFrame);
+  // The block is 5 cm tall: its centre is 2.5 cm above the table top.
+  step.position = {b1->p_W[0] - 0.08, b1->p_W[1], b1->p_W[2] - 0.025 - 0.03};
+  const Eigen::Quaterniond down(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()));
+  step.orientation = {down.w(), down.x(), down.y(), down.z()};
+  step.gripper = actions::Gripper::kOpen;
+  into_table.steps.push_back(step);
+  json details = json::object();
+  const ReachPlan plan = SolveReach(*robot_, into_table, {}, details);
+  ASSERT_TRUE(plan.all_reachable) << details["ik"].dump(2);
+  const control::ArmJoints before = robot_->ArmJoints(actions::Arm::kRight);
+  EXPECT_EQ(RunSteps(*robot_, into_table, plan, details), "unreachable") << details.dump(2);
+  EXPECT_EQ(details["failed_check"], "collision_free");
+  EXPECT_THAT(
+      details["reason"].get<std::string>(),
+      ::testing::MatchesRegex("step 1: no collision-free path for the right arm: the goal collides: "
+                              "r_gripper_[a-z_]+ penetrates table_1 by 0\.0[0-9]+ m, and none of 8 other "
+                              "IK solutions is free"));
+  ASSERT_EQ(details["moves"].size(), 1u);
+  EXPECT_EQ(details["moves"][0]["path"]["status"], "goal_in_collision");
+  EXPECT_EQ(details["moves"][0]["path"]["goal_alternative"], 0);
+  // Nothing moved.
+  EXPECT_EQ(robot_->ArmJoints(actions::Arm::kRight), before);
+}
+
+// The default suite's three_blocks: the straight approach to the first block
+// pressed the right elbow onto table_1's near edge (docs/batch.md); planned
+// around it, the block is grasped and put into the box.
+TEST(ManipulatePlanned, TheFirstBlockOfThreeBlocksIsGraspedAroundTheTablesEdge) {
+  testing::Scene scene;
+  scene.Load(testing::kBlocksInBox / "three_blocks.scenario.yaml");
+  SimRobot robot(*scene.world);
+  robot.head().LookAt(robot.data(), 0.0, 0.9);
+  ASSERT_TRUE(robot.Advance([&] { return robot.head().Settled(robot.data()); }, 3.0));
+  json details = json::object();
+  EXPECT_EQ(Manipulate(robot, testing::BlockToBox(), 0.075, details), "success") << details.dump(2);
+  ASSERT_TRUE(details.contains("moves")) << details.dump(2);
+  const json& moves = details["moves"];
+  ASSERT_GE(moves.size(), 2u);
+  // The approach collided with the table's edge on the straight path and
+  // was planned around it.
+  ASSERT_TRUE(moves[0].contains("path")) << moves[0].dump(2);
+  EXPECT_EQ(moves[0]["path"]["status"], "planned");
+  EXPECT_EQ(moves[0]["path"]["collision"]["other"], "table_1");
+  EXPECT_EQ(moves[0]["outcome"], "reached");
+  EXPECT_EQ(moves[1]["grasp"]["outcome"], "object");
+  // Ground truth: one block ended inside the box (between its walls, below
+  // their top), none on the floor.
+  const std::optional<world::ObjectPose> bin = world::GetObjectPose(*scene.world, robot.data(), "bin");
+  ASSERT_TRUE(bin);
+  int inside = 0;
+  for (const char* name : {"b1", "b2", "b3"}) {
+    const std::optional<world::ObjectPose> block = world::GetObjectPose(*scene.world, robot.data(), name);
+    ASSERT_TRUE(block);
+    EXPECT_GT(block->p_W[2], 0.5) << name << " fell";
+    const double dx = std::abs(block->p_W[0] - bin->p_W[0]), dy = std::abs(block->p_W[1] - bin->p_W[1]);
+    if (dx < 0.11 && dy < 0.15 && block->p_W[2] < bin->p_W[2] + 0.06) ++inside;
+  }
+  EXPECT_EQ(inside, 1);
 }
 
 }  // namespace

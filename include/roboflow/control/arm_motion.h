@@ -140,9 +140,10 @@ class ArmController : public Controller {
   // A move through `waypoints` (the last is the goal; the arm's current
   // joints are the start), one straight joint-space segment after the other,
   // each eased from rest to rest so the arm stays on the segment the planner
-  // checked (ArmPlanner). `duration` is shared among the segments in
-  // proportion to their largest joint change, each lengthened to what the
-  // arm can follow. One waypoint is MoveTo. Judged like MoveTo, once, at the
+  // checked (ArmPlanner). Each segment lasts `duration` times its largest
+  // joint change over the straight path's (start to last waypoint): a detour
+  // goes at the pace the straight move would have had, and each segment is
+  // lengthened to what the arm can follow. One waypoint is MoveTo. Judged like MoveTo, once, at the
   // end (the stall and contact checks run throughout). Throws
   // std::invalid_argument for no waypoints or a non-finite value.
   double MoveAlong(const mjData* data, std::span<const ArmJoints> waypoints, double duration,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -9,6 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "roboflow/control/pose.h"
 #include "roboflow/control/robot.h"
 #include "roboflow/core/mujoco.h"
 
@@ -22,21 +24,27 @@ namespace roboflow::control {
 // - furniture: every collidable geom of a body welded to the world (tables,
 //   walls, shelves, the floor) or of an articulated body that is not the
 //   robot (a drawer, at the joint positions the reference state holds);
-// - the robot's own body other than this arm (trunk, head, the other arm),
-//   from its joint encoders and odometry.
-// Movable objects (free bodies) are NOT part of it: their geometry is known
-// to the simulation only, and perception's boxes are not turned into
-// collision shapes yet. A path that sweeps through an object on the table is
-// therefore not seen here; the arm's contact sensing (ArmController) still
-// stops such a move as obstructed.
+// - the robot's own rigid body (trunk, head, base), from its joint encoders
+//   and odometry; not the other arm, whose servos give way.
+// - movable objects only as the robot perceived them: boxes given with
+//   SetObstacles (the procedures pass perception's boxes of the last frame).
+//   The simulation's own shapes and poses of free bodies are never used:
+//   they are ground truth the robot does not have.
+// What perception missed (an object hidden behind another, a box that
+// under-estimates an object seen from one side) is not avoided; the arm's
+// contact sensing (ArmController) still stops such a move as obstructed.
 struct PlannerOptions {
   // An arm link (shoulder to wrist) must stay this far from furniture: the
   // servos lag their command by up to a few millimetres and the links sag
   // under load, so a path planned to graze the table edge presses on it.
   double link_clearance = 0.015;  // m
   // The hand (palm, fingers) works close to surfaces by design (a grasp a
-  // centimetre above the table top): it only must not penetrate furniture.
-  double hand_clearance = 0.0;  // m
+  // centimetre above the table top, fingertips a few millimetres above it):
+  // it must not press into furniture, and a graze of at most 2 mm is not a
+  // collision (negative: allowed penetration). A joint-space lift from a
+  // grasp dips the fingertips by about a millimetre before they rise; the
+  // arm's contact sensing feels such a brush as less than its 1 N / 0.2 s.
+  double hand_clearance = -0.002;  // m, >= -0.005
   // Against the robot's own body: no penetration.
   double self_clearance = 0.0;  // m
   // Configurations along a straight joint-space segment are checked every
@@ -57,6 +65,16 @@ struct ArmCollision {
   std::string link;
   std::string other;
   double distance = 0.0;  // m
+};
+
+// A perceived object as an obstacle: a box in world.
+struct BoxObstacle {
+  std::string name;                                        // for reports: "object 2"
+  Pose X_WO;                                               // the box centre and axes
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // m, along the box's axes
+  // What the action handles (grasps, releases into, pushes): the hand may
+  // touch it, the arm's links may not.
+  bool hand_may_touch = false;
 };
 
 enum class PlanStatus {
@@ -82,6 +100,11 @@ struct ArmPlan {
   int iterations = 0;         // RRTConnect iterations spent (0 unless it ran)
   size_t raw_waypoints = 0;   // the planner's path before shortcutting
   int checked_configurations = 0;
+  // Obstacles left out because the arm already touched them (or broke its
+  // clearance to them) at the start: the object the hand holds or is
+  // handling, or one it rests against. Nothing can be planned from inside
+  // an obstacle, and the arm's contact sensing judges such contacts.
+  std::vector<std::string> ignored_obstacles;
 
   bool found() const { return status == PlanStatus::kStraight || status == PlanStatus::kPlanned; }
 };
@@ -118,6 +141,12 @@ class ArmPlanner {
   // arm's contact sensing judges the move.
   ArmPlan Plan(const mjData* reference, const ArmJoints& start, const ArmJoints& goal);
 
+  // The perceived objects to avoid from now on (replacing the previous
+  // ones). At most max_obstacles() are modelled (the copy's spare geoms of
+  // movable bodies stand in for them); returns how many were.
+  size_t SetObstacles(std::span<const BoxObstacle> obstacles);
+  size_t max_obstacles() const { return proxy_geoms_.size(); }
+
   // The goal ArmController::MoveTo would drive to: limited joints clamped,
   // continuous joints the short way round from `start`.
   ArmJoints Unwrap(const ArmJoints& start, const ArmJoints& goal) const;
@@ -136,9 +165,24 @@ class ArmPlanner {
   PlannerOptions options_;
   core::ModelPtr model_;  // the private copy
   core::DataPtr scratch_;
-  std::vector<int> copied_qpos_;        // hinge and slide joints: what the robot knows
-  std::vector<unsigned char> kind_;     // per geom: 0 none, 1 arm link, 2 hand, 3 furniture, 4 robot body
+  std::vector<int> copied_qpos_;     // hinge and slide joints: what the robot knows
+  std::vector<unsigned char> kind_;  // per geom: 0 none, 1 arm link, 2 hand, 3 furniture, 4 robot body
   int checked_ = 0;
+  // Perceived boxes: each drawn in a geom of a movable body of the copy
+  // (never collided by MuJoCo there: their affinity is 0), its pose written
+  // after the kinematics and collided with the arm's geoms directly.
+  struct Proxy {
+    int geom = -1;
+    std::string name;
+    bool hand_may_touch = false;
+    std::array<mjtNum, 3> xpos{};
+    std::array<mjtNum, 9> xmat{};
+    bool active = true;  // false: left out for this plan (touched at the start)
+  };
+  std::vector<int> proxy_geoms_;  // candidates
+  std::vector<Proxy> proxies_;    // assigned, in SetObstacles' order
+  std::vector<int> arm_geoms_;    // this arm's collidable geoms (links and hand)
+  bool proxies_only_ = false;     // CollisionAtLoaded: only the active proxies
 };
 
 }  // namespace roboflow::control

@@ -22,6 +22,9 @@ namespace failed_check {
 inline constexpr std::string_view kLandmarksPresent = "landmarks_present";
 // manipulate: IK found no solution for a step (before any motion).
 inline constexpr std::string_view kReachable = "reachable";
+// manipulate: no collision-free goal configuration or joint path for a
+// step (SimRobot::PlanArmMove); the output is `unreachable`.
+inline constexpr std::string_view kCollisionFree = "collision_free";
 // manipulate: the arm did not reach a step's pose.
 inline constexpr std::string_view kObstructed = "obstructed";
 // manipulate: a close from open ended on nothing.

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -16,6 +17,7 @@
 
 #include "roboflow/actions/action.h"
 #include "roboflow/control/arm_motion.h"
+#include "roboflow/control/arm_planner.h"
 #include "roboflow/control/controller.h"
 #include "roboflow/control/gripper.h"
 #include "roboflow/control/head.h"
@@ -87,6 +89,18 @@ struct SkillResult {
   bool ok = false;
   std::string message;  // why not, when !ok
   nlohmann::json details = nlohmann::json::object();
+};
+
+// A collision-checked way for an arm to a step's goal (SimRobot::PlanArmMove).
+struct ArmMovePlan {
+  bool found = false;
+  control::ArmJoints goal{};  // the IK solution driven to (another one when the first collides)
+  // After the start, the goal last: the joint path the arm drives.
+  std::vector<control::ArmJoints> waypoints;
+  control::ArmPlan plan;
+  // For the move's trace entry: empty when the straight path was free.
+  nlohmann::json details = nlohmann::json::object();
+  std::string reason;  // why not, when !found
 };
 
 // Holds the base where it stands while the arms work: a position loop
@@ -166,9 +180,28 @@ class SimRobot {
   // planned (odometry; the current one when not given): a base shoved
   // during the move leaves the tool off its target.
   // Throws RunEndedError (status error) when its controller never finishes.
+  // With `path` (from PlanArmMove: the waypoints after the start, `goal`
+  // last) the arm drives it segment by segment instead of straight.
   control::MotionReport MoveJoints(actions::Arm arm, const control::Pose& X_B_from,
                                    const control::Pose& X_B_to, const control::ArmJoints& goal,
-                                   const std::optional<control::Pose>& X_WB = std::nullopt);
+                                   const std::optional<control::Pose>& X_WB = std::nullopt,
+                                   std::span<const control::ArmJoints> path = {});
+  // Before a move (docs/procedures.md "manipulate", step 3): checks the
+  // straight joint path from the arm's joints to `goal` (an IK solution for
+  // the tool pose X_BT, base frame) against the furniture and the robot's
+  // own body (control::ArmPlanner, docs/control.md "Planned moves"). A goal
+  // that collides is replaced by another IK solution of X_BT that does not
+  // (up to kGoalAlternatives: IK seeded with the goal's upper-arm roll
+  // turned by ±kSwivelStep, ±2 kSwivelStep, ...); a straight path that
+  // collides is planned around. Not found: no collision-free goal or path.
+  // With `avoid_perceived_objects`, also the boxes of the last perception
+  // other than the ones matched to the current action's landmarks (what the
+  // steps handle).
+  ArmMovePlan PlanArmMove(actions::Arm arm, const control::Pose& X_BT, const control::ArmJoints& goal,
+                          bool avoid_perceived_objects = true);
+  static constexpr int kGoalAlternatives = 8;
+  static constexpr double kSwivelStep = 0.15;  // rad
+  control::ArmPlanner& Planner(actions::Arm arm);
   // Opens or closes the gripper and waits until it settles; for a close, the
   // grasp report.
   std::optional<control::GraspReport> Grip(actions::Arm arm, actions::Gripper state);
@@ -217,6 +250,7 @@ class SimRobot {
   std::array<std::unique_ptr<control::ArmController>, 2> arms_;
   std::array<std::unique_ptr<control::GripperController>, 2> grippers_;
   std::array<std::unique_ptr<control::IkSolver>, 2> ik_;
+  std::array<std::unique_ptr<control::ArmPlanner>, 2> planners_;  // made on first use
   std::array<actions::Gripper, 2> gripper_state_ = {actions::Gripper::kOpen, actions::Gripper::kOpen};
   std::unique_ptr<control::HeadController> head_;
   std::unique_ptr<BaseHold> base_hold_;  // null for a fixed base
