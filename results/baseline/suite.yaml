@@ -24,7 +24,7 @@ entries:
       - blocks_in_box/from_afar.scenario.yaml
     seeds: [0, 1, 2]
 batch:
-  suite_file: /work/main/scenarios/default.suite.yaml
+  suite_file: /work/wt-plan/scenarios/default.suite.yaml
   shard: 1/1
   jobs:
     - {job: "2639df70312c", index: 0, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/big_block.scenario.yaml, seed: 0, sweep: {}, expect: true}

@@ -193,13 +193,30 @@ TEST_P(BlocksInBoxScenario, EndsAsItsExpectSays) {
   } else {
     EXPECT_EQ((*last)["details"]["failed_check"], c.failed_check) << (*last)["details"].dump(2);
   }
-  // three_blocks: the joint-space approach to the first block presses the
-  // right elbow on the table's edge (collision-aware motion is issue 12
-  // item 6); the arm's contact sensing says so.
+  // three_blocks: the straight joint-space approach to the first block
+  // would press the right elbow on the table's edge; it is planned around
+  // (docs/control.md "Planned moves") and the first block goes into the box.
+  // The second put's detour swings the held block out of the fingers: the
+  // planner does not carry the held object along (docs/batch.md).
   if (std::string(c.scenario) == "three_blocks.scenario.yaml") {
+    EXPECT_EQ(run.result["edges"]["main/put_block.success"], 1) << run.result.dump(2);
+    const json* first = nullptr;
+    for (const json& line : trace)
+      if (line["node"] == "put_block" && first == nullptr) first = &line;
+    ASSERT_NE(first, nullptr);
+    const json& approach = (*first)["details"]["moves"][0];
+    EXPECT_EQ(approach["path"]["status"], "planned") << approach.dump(2);
+    EXPECT_EQ(approach["path"]["collision"]["other"], "table_1") << approach.dump(2);
+    EXPECT_THAT((*last)["details"]["reason"].get<std::string>(),
+                ::testing::StartsWith("step 4: the grasped object slipped ("));
+  }
+  // The grasp taught for a 5 cm block would bring the forearm within the
+  // planner's clearance of the 15 cm one: known before any motion.
+  if (std::string(c.scenario) == "raised_similarity/big_block.scenario.yaml") {
     EXPECT_THAT(
         (*last)["details"]["reason"].get<std::string>(),
-        ::testing::StartsWith("step 1: the right arm was obstructed (r_elbow_flex_link touches table_1 ("));
+        ::testing::MatchesRegex("step 2: no collision-free path for the right arm: the goal collides: "
+                                "r_forearm_link is 0\\.0[0-9]+ m from perceived object [0-9]+ \\(b1\\).*"));
   }
   // A navigation drives with the arms tucked and brings them back before
   // the manipulation: every untucking stage reached its pose.
@@ -231,17 +248,17 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(ScenarioCase{"blocks_in_box.flow.yaml", "zero_blocks.scenario.yaml", "success", "pass",
                                    "not_found", "landmarks_present"},
                       ScenarioCase{"blocks_in_box.flow.yaml", "three_blocks.scenario.yaml", "failure", "fail",
-                                   "failure", "obstructed", false},
+                                   "failure", "slip", false},
                       ScenarioCase{"blocks_in_box.flow.yaml", "five_blocks.scenario.yaml", "success", "pass",
                                    "not_found", "landmarks_present"},
                       // The 15 cm block is no match for the 5 cm landmark: left on the table.
                       ScenarioCase{"blocks_in_box.flow.yaml", "big_block.scenario.yaml", "success", "fail",
                                    "not_found", "landmarks_present"},
-                      // Matched with the raised threshold, it is too big to grasp: the hand
-                      // runs into it.
+                      // Matched with the raised threshold, it is too big to grasp: the arm
+                      // cannot get there without touching it.
                       ScenarioCase{"blocks_in_box_similar.flow.yaml",
-                                   "raised_similarity/big_block.scenario.yaml", "failure", "fail", "failure",
-                                   "obstructed"},
+                                   "raised_similarity/big_block.scenario.yaml", "failure", "fail",
+                                   "unreachable", "collision_free"},
                       ScenarioCase{"blocks_in_box.flow.yaml", "bin_out_of_reach.scenario.yaml", "failure",
                                    "fail", "unreachable", "reachable"},
                       ScenarioCase{"blocks_in_box.flow.yaml", "block_out_of_view.scenario.yaml", "success",
