@@ -270,7 +270,7 @@ TEST_F(ManipulateTest, AGoalInsideTheTableHasNoCollisionFreePath) {
   EXPECT_THAT(
       details["reason"].get<std::string>(),
       ::testing::MatchesRegex("step 1: no collision-free path for the right arm: the goal collides: "
-                              "r_gripper_[a-z_]+ penetrates table_1 by 0\.0[0-9]+ m, and none of 8 other "
+                              "r_gripper_[a-z_]+ penetrates table_1 by 0\\.0[0-9]+ m, and none of 8 other "
                               "IK solutions is free"));
   ASSERT_EQ(details["moves"].size(), 1u);
   EXPECT_EQ(details["moves"][0]["path"]["status"], "goal_in_collision");
