@@ -53,7 +53,19 @@ class Parser {
         }
       }
     }
+    std::optional<YAML::Node> verify = top.Optional("verify");
+    if (verify) {
+      if (auto value = yaml::ReadBool(*verify, context_, "verify")) action_.verify = *value;
+    }
+    std::optional<YAML::Node> effect = top.Optional("effect");
     if (auto node = top.Optional("landmarks")) ReadLandmarks(*node);
+    // After the landmarks: the effect names two of them.
+    if (effect) ReadEffect(*effect);
+    if (action_.verify && !action_.effect && verify) {
+      context_.Error(*verify,
+                     "verify: true needs the demonstration's end relation 'effect: {object, relative_to, "
+                     "position}' (record the action again with roboflow demo, which writes it)");
+    }
     if (auto node = top.Required("steps")) {
       if (!node->IsSequence() || node->size() == 0) {
         context_.Error(node->IsNull() ? *top.KeyNode("steps") : *node,
@@ -218,6 +230,52 @@ class Parser {
       landmark.marker = static_cast<int>(*id);
     }
     action_.landmarks.push_back(std::move(landmark));
+  }
+
+  void ReadEffect(const YAML::Node& node) {
+    MapReader reader(node, context_, "effect");
+    if (!reader.ok()) return;
+    Effect effect;
+    effect.location = context_.Where(node);
+    bool ok = true;
+    auto read_landmark = [&](std::string_view key, std::string& out) {
+      std::optional<YAML::Node> value = reader.Required(key);
+      if (!value) return false;
+      std::optional<std::string> name = yaml::ReadString(*value, context_, key);
+      if (!name) return false;
+      const Landmark* landmark = action_.FindLandmark(*name);
+      if (landmark == nullptr) {
+        if (seen_landmarks_.count(*name) == 0) {
+          context_.Error(*value, fmt::format("effect {}: '{}' is not a landmark of this action ({})", key,
+                                             *name, LandmarkList()));
+        }
+        return false;
+      }
+      if (key == "object" && landmark->is_marker()) {
+        context_.Error(*value, fmt::format("effect object: '{}' is a marker; the moved object must be a "
+                                           "perceived object (a dims landmark)",
+                                           *name));
+        return false;
+      }
+      out = *name;
+      return true;
+    };
+    ok = read_landmark("object", effect.object) && ok;
+    ok = read_landmark("relative_to", effect.relative_to) && ok;
+    if (ok && effect.object == effect.relative_to) {
+      context_.Error(*reader.KeyNode("relative_to"),
+                     fmt::format("effect: the object '{}' cannot be relative to itself", effect.object));
+      ok = false;
+    }
+    if (auto value = reader.Required("position")) {
+      auto position = yaml::ReadArray<3>(*value, context_, "effect position");
+      ok = ok && position.has_value();
+      if (position) effect.position = *position;
+    } else {
+      ok = false;
+    }
+    reader.Finish();
+    if (ok) action_.effect = effect;
   }
 
   void ReadStep(const YAML::Node& node, int index) {

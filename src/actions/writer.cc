@@ -33,6 +33,13 @@ std::string WriteActionYaml(const Action& action) {
   out += fmt::format("name: {}\n", action.name);
   out += fmt::format("arm: {}\n", ArmName(action.arm));
   out += fmt::format("similarity: {}\n", Number(action.similarity));
+  // Only when set, so that files recorded before the keys existed write back
+  // as they were.
+  if (action.verify) out += "verify: true\n";
+  if (action.effect) {
+    out += fmt::format("effect: {{object: {}, relative_to: {}, position: {}}}\n", action.effect->object,
+                       action.effect->relative_to, List(action.effect->position));
+  }
   if (action.landmarks.empty()) {
     out += "landmarks: {}\n";
   } else {

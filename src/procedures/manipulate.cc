@@ -296,6 +296,117 @@ std::string RunSteps(SimRobot& robot, const actions::Action& action, const Reach
   return std::string(output::kSuccess);
 }
 
+std::optional<size_t> NearestAlike(const std::vector<perception::PerceivedObject>& objects,
+                                   const std::array<double, 3>& dims, double threshold,
+                                   const Eigen::Vector3d& p_B, std::optional<size_t> skip) {
+  std::optional<size_t> best;
+  double best_distance = 0.0;
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (skip && i == *skip) continue;
+    if (perception::Dissimilarity(objects[i].dims, dims) > threshold) continue;
+    const double distance = (objects[i].X_BL.translation() - p_B).norm();
+    if (!best || distance < best_distance) {
+      best = i;
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+EffectSighting SightEffect(const perception::Perception& p, const actions::Action& action,
+                           const actions::Effect& effect, double threshold,
+                           const Eigen::Isometry3d& X_BL_before,
+                           const std::optional<Eigen::Vector3d>& near_B) {
+  EffectSighting seen;
+  const actions::Landmark* target = action.FindLandmark(effect.relative_to);
+  const actions::Landmark* object = action.FindLandmark(effect.object);
+  if (target == nullptr || object == nullptr || !object->dims) return seen;
+  std::optional<size_t> skip;
+  if (target->marker) {
+    double best = 0.0;
+    for (size_t i = 0; i < p.markers.size(); ++i) {
+      if (p.markers[i].id != *target->marker) continue;
+      const double distance = (p.markers[i].X_BM.translation() - X_BL_before.translation()).norm();
+      if (!seen.target_found || distance < best) {
+        seen.target_found = true;
+        seen.target = i;
+        best = distance;
+      }
+    }
+    if (seen.target_found) {
+      seen.target_is_marker = true;
+      seen.X_BL = p.markers[seen.target].X_BM;
+    }
+  } else if (std::optional<size_t> found =
+                 NearestAlike(p.objects, *target->dims, threshold, X_BL_before.translation())) {
+    seen.target_found = true;
+    seen.target = *found;
+    seen.X_BL = p.objects[*found].X_BL;
+    skip = found;
+  }
+  if (!seen.target_found) return seen;
+  const Eigen::Vector3d p_LO_expected(effect.position[0], effect.position[1], effect.position[2]);
+  const Eigen::Vector3d near = near_B ? *near_B : Eigen::Vector3d(seen.X_BL * p_LO_expected);
+  seen.object = NearestAlike(p.objects, *object->dims, threshold, near, skip);
+  if (seen.object) {
+    seen.p_LO = seen.X_BL.inverse() * p.objects[*seen.object].X_BL.translation();
+    seen.distance = (seen.p_LO - p_LO_expected).norm();
+  }
+  return seen;
+}
+
+std::string CheckEffect(SimRobot& robot, const actions::Action& action, double threshold,
+                        const LandmarkFrames& X_BL_before, json& d) {
+  const actions::Effect& effect = *action.effect;
+  json e = {{"object", effect.object},
+            {"relative_to", effect.relative_to},
+            {"expected_position", Rounded(effect.position, 4)},
+            {"tolerance", actions::kEffectTolerance}};
+  auto fail = [&](std::string message) {
+    d["effect"] = e;
+    d["failed_check"] = failed_check::kEffect;
+    d["reason"] = std::move(message);
+    return std::string(output::kFailure);
+  };
+  // A fresh frame: what the steps left, as the camera sees it now.
+  const PerceptionResult fresh = robot.Perceive();
+  e["perception"] = fresh.details;
+  const perception::Perception& p = fresh.perception;
+  if (p.status == perception::PerceptionStatus::kInvalidInput ||
+      p.status == perception::PerceptionStatus::kRenderFailed) {
+    throw RunEndedError({RunStatus::kError, "perception failed: " + p.message});
+  }
+  auto before = X_BL_before.find(effect.relative_to);
+  const Eigen::Isometry3d X_BL = before == X_BL_before.end() ? Eigen::Isometry3d::Identity() : before->second;
+  const EffectSighting seen = SightEffect(p, action, effect, threshold, X_BL);
+  if (!seen.target_found) {
+    return fail(
+        fmt::format("effect: the target landmark '{}' is not in view after the steps", effect.relative_to));
+  }
+  e[seen.target_is_marker ? "target_marker" : "target_object"] = seen.target;
+  if (!seen.target_is_marker) robot.LabelPerceivedObject(seen.target, effect.relative_to);
+  if (!seen.object) {
+    return fail(fmt::format("effect: no perceived object is like '{}' (dims within {} m) after the steps",
+                            effect.object, threshold));
+  }
+  robot.LabelPerceivedObject(*seen.object, effect.object);
+  e["moved_object"] = *seen.object;
+  e["perceived_position"] = Rounded(seen.p_LO, 4);
+  e["distance"] = Round(seen.distance, 4);
+  e["dissimilarity"] = Round(
+      perception::Dissimilarity(p.objects[*seen.object].dims, *action.FindLandmark(effect.object)->dims), 4);
+  if (seen.distance > actions::kEffectTolerance) {
+    return fail(fmt::format(
+        "effect: '{}' is {:.3f} m from where the demonstration left it relative to '{}' (tolerance {} m): "
+        "perceived at [{:.3f}, {:.3f}, {:.3f}], demonstrated [{:.3f}, {:.3f}, {:.3f}] in {}'s frame",
+        effect.object, seen.distance, effect.relative_to, actions::kEffectTolerance, seen.p_LO.x(),
+        seen.p_LO.y(), seen.p_LO.z(), effect.position[0], effect.position[1], effect.position[2],
+        effect.relative_to));
+  }
+  d["effect"] = e;
+  return std::string(output::kSuccess);
+}
+
 std::string Manipulate(SimRobot& robot, const actions::Action& action, double threshold, json& d) {
   d["action"] = action.name;
   d["threshold"] = threshold;
@@ -304,7 +415,14 @@ std::string Manipulate(SimRobot& robot, const actions::Action& action, double th
   if (!X_BL) return std::string(output::kNotFound);
   const ReachPlan plan = SolveReach(robot, action, *X_BL, d);
   if (!plan.all_reachable) return std::string(output::kUnreachable);
-  return RunSteps(robot, action, plan, d);
+  const std::string outcome = RunSteps(robot, action, plan, d);
+  if (outcome != output::kSuccess || !action.verify) return outcome;
+  // The loader refuses verify without an effect; only an action built in
+  // code can lack it, and a check with nothing to check against must not pass.
+  if (!action.effect)
+    throw RunEndedError(
+        {RunStatus::kError, fmt::format("action '{}' has verify but no effect", action.name)});
+  return CheckEffect(robot, action, threshold, *X_BL, d);
 }
 
 }  // namespace roboflow::procedures

@@ -92,6 +92,30 @@ TEST(ActionLoader, ReadsWhatADemonstratedCloseGrasped) {
   EXPECT_EQ(result.action->steps[1].grasp, Grasp::kObject);
 }
 
+TEST(ActionLoader, ReadsVerifyAndTheEffect) {
+  ActionLoadResult result = Parse(Edit("similarity: 0.075 ",
+                                       "verify: true\neffect: {object: block, relative_to: box, position: "
+                                       "[0.01, -0.02, -0.03]}\nsimilarity: 0.075 "));
+  ASSERT_TRUE(result.action.has_value()) << result.diagnostics.FormatAll();
+  EXPECT_TRUE(result.action->verify);
+  ASSERT_TRUE(result.action->effect);
+  EXPECT_EQ(result.action->effect->object, "block");
+  EXPECT_EQ(result.action->effect->relative_to, "box");
+  EXPECT_EQ(result.action->effect->position, (std::array<double, 3>{0.01, -0.02, -0.03}));
+  EXPECT_EQ(result.action->effect->location.line, 5);
+  // Files without the keys (written before them) do not verify.
+  result = Parse(kSpecExample);
+  ASSERT_TRUE(result.action.has_value());
+  EXPECT_FALSE(result.action->verify);
+  EXPECT_FALSE(result.action->effect);
+  // An effect alone is recorded knowledge, not a check.
+  result = Parse(
+      Edit("similarity: 0.075 ", "effect: {object: block, relative_to: handle, position: [0, 0, 0]}\n#"));
+  ASSERT_TRUE(result.action.has_value()) << result.diagnostics.FormatAll();
+  EXPECT_FALSE(result.action->verify);
+  EXPECT_EQ(result.action->effect->relative_to, "handle");
+}
+
 TEST(ActionLoader, SimilarityDefaultsTo75Millimetres) {
   ActionLoadResult result = Parse(Edit("similarity: 0.075 ", "#"));
   ASSERT_TRUE(result.action.has_value()) << result.diagnostics.FormatAll();
@@ -199,6 +223,34 @@ INSTANTIATE_TEST_SUITE_P(
             "BaseIsNotALandmarkName", Edit("handle: {marker: 7}", "base: {marker: 7}"), kFile.c_str(),
             "a/block_to_box.action.yaml:8:3: error[action]: 'base' is the robot base frame and cannot name a "
             "landmark"},
+        BadCase{"VerifyWithoutEffect", Edit("arm: right", "arm: right\nverify: true"), kFile.c_str(),
+                "a/block_to_box.action.yaml:4:9: error[action]: verify: true needs the demonstration's end "
+                "relation 'effect: {object, relative_to, position}' (record the action again with roboflow "
+                "demo, which writes it)"},
+        BadCase{"VerifyNotABoolean", Edit("arm: right", "arm: right\nverify: sometimes"), kFile.c_str(),
+                "a/block_to_box.action.yaml:4:9: error[action]: verify must be true or false, not "
+                "'sometimes'"},
+        BadCase{
+            "EffectOfAnUnknownLandmark",
+            Edit("arm: right", "arm: right\neffect: {object: cup, relative_to: box, position: [0, 0, 0]}"),
+            kFile.c_str(),
+            "a/block_to_box.action.yaml:4:18: error[action]: effect object: 'cup' is not a landmark of "
+            "this action (its landmarks: block, box, handle)"},
+        BadCase{
+            "EffectOfAMarker",
+            Edit("arm: right", "arm: right\neffect: {object: handle, relative_to: box, position: [0, 0, 0]}"),
+            kFile.c_str(),
+            "a/block_to_box.action.yaml:4:18: error[action]: effect object: 'handle' is a marker; the "
+            "moved object must be a perceived object (a dims landmark)"},
+        BadCase{
+            "EffectRelativeToItself",
+            Edit("arm: right", "arm: right\neffect: {object: box, relative_to: box, position: [0, 0, 0]}"),
+            kFile.c_str(),
+            "a/block_to_box.action.yaml:4:23: error[action]: effect: the object 'box' cannot be relative "
+            "to itself"},
+        BadCase{"EffectWithoutPosition",
+                Edit("arm: right", "arm: right\neffect: {object: block, relative_to: box}"), kFile.c_str(),
+                "a/block_to_box.action.yaml:4:9: error[action]: missing key 'position' in effect"},
         BadCase{"ZeroSimilarity", Edit("similarity: 0.075", "similarity: 0"), kFile.c_str(),
                 "a/block_to_box.action.yaml:4:13: error[action]: similarity must be a positive distance in "
                 "m, not "

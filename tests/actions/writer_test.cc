@@ -12,6 +12,13 @@ void ExpectEqual(const Action& a, const Action& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.arm, b.arm);
   EXPECT_EQ(a.similarity, b.similarity);
+  EXPECT_EQ(a.verify, b.verify);
+  ASSERT_EQ(a.effect.has_value(), b.effect.has_value());
+  if (a.effect) {
+    EXPECT_EQ(a.effect->object, b.effect->object);
+    EXPECT_EQ(a.effect->relative_to, b.effect->relative_to);
+    EXPECT_EQ(a.effect->position, b.effect->position);
+  }
   ASSERT_EQ(a.landmarks.size(), b.landmarks.size());
   for (size_t i = 0; i < a.landmarks.size(); ++i) {
     EXPECT_EQ(a.landmarks[i].name, b.landmarks[i].name);
@@ -70,6 +77,15 @@ TEST(ActionWriter, RandomActionsRoundTripExactly) {
       step.arm_given = coin(rng) == 1;
       step.arm = step.arm_given ? (coin(rng) ? Arm::kLeft : Arm::kRight) : action.arm;
       action.steps.push_back(step);
+    }
+    // An effect moves a dims landmark (l0) relative to another (l1).
+    if (landmarks == 2 && action.landmarks[0].dims && coin(rng)) {
+      Effect effect;
+      effect.object = "l0";
+      effect.relative_to = "l1";
+      effect.position = {any(rng), any(rng) * 1e-5, any(rng)};
+      action.effect = effect;
+      action.verify = coin(rng) == 1;
     }
     const std::string text = WriteActionYaml(action);
     ActionLoadResult loaded = ParseAction(text, action.name + ".action.yaml");

@@ -31,6 +31,14 @@ inline constexpr int kMaxMarkerId = 49;
 // A quaternion is accepted when its norm is within this of 1 (four-digit
 // values such as 0.7071 are normal in hand-written files) and normalised.
 inline constexpr double kQuaternionNormTolerance = 0.01;
+// The effect postcondition's position tolerance (docs/actions.md `verify`),
+// m: how far the moved object's perceived box centre may be from where the
+// demonstration left it, relative to the target landmark. Perception puts a
+// resting block's centre within ~1 cm of the truth (docs/procedures.md
+// "Effect" has the measurement), so 3 cm leaves room for the replay's own
+// scatter (a released block lands a little differently) while a block that
+// fell beside a 22 cm box is many tolerances off.
+inline constexpr double kEffectTolerance = 0.03;
 
 // The PR2's arms and gripper states (core/pr2.h), as in the files.
 using core::pr2::Arm;
@@ -66,11 +74,25 @@ struct Step {
   core::SourceLocation location;
 };
 
+// The demonstration's end relation (docs/actions.md `effect`): where the
+// demonstration left the object it moved, relative to the landmark it moved
+// it to, as `roboflow demo` perceived it after the last step.
+struct Effect {
+  std::string object;                // a dims landmark: the moved object
+  std::string relative_to;           // a landmark: the target
+  std::array<double, 3> position{};  // p_LO: the object's box centre in the target's frame L, m
+  core::SourceLocation location;
+};
+
 struct Action {
   std::filesystem::path file;
   std::string name;
   Arm arm = Arm::kRight;
   double similarity = kDefaultSimilarity;  // m
+  // After the last step, check the effect (docs/actions.md `verify`); needs
+  // `effect`. Default false: files without the key run as before.
+  bool verify = false;
+  std::optional<Effect> effect;
   std::vector<Landmark> landmarks;
   std::vector<Step> steps;
 

@@ -63,8 +63,47 @@ ReachPlan SolveReach(SimRobot& robot, const actions::Action& action, const Landm
 std::string RunSteps(SimRobot& robot, const actions::Action& action, const ReachPlan& plan,
                      nlohmann::json& details);
 
-// The three phases: output::kNotFound, kUnreachable, kFailure or kSuccess.
-// Details start with action, threshold and failed_check null.
+// --- The effect postcondition (docs/procedures.md "Effect") --------------
+
+// The perceived object most like `dims` (Dissimilarity within `threshold`)
+// nearest to p_B, leaving out `skip`; nullopt when none is alike.
+std::optional<size_t> NearestAlike(const std::vector<perception::PerceivedObject>& objects,
+                                   const std::array<double, 3>& dims, double threshold,
+                                   const Eigen::Vector3d& p_B, std::optional<size_t> skip = std::nullopt);
+
+// Where a fresh perceived frame puts an action's effect target and moved
+// object. The target is the landmark effect.relative_to found again: a
+// marker by id, a dims landmark as the alike object nearest to X_BL_before
+// (its frame when the action began). The moved object is the alike object
+// (effect.object's dims) nearest to where the effect says it should be.
+struct EffectSighting {
+  bool target_found = false;
+  bool target_is_marker = false;
+  size_t target = 0;  // index into objects or markers
+  Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
+  std::optional<size_t> object;                    // index into objects
+  Eigen::Vector3d p_LO = Eigen::Vector3d::Zero();  // the moved object's centre in the target's frame
+  double distance = 0.0;                           // m, from the effect's position (when object)
+};
+// `near_B` given (the recorder measuring the effect, which has no position
+// yet): the moved object is the alike object nearest to that point instead.
+EffectSighting SightEffect(const perception::Perception& perception, const actions::Action& action,
+                           const actions::Effect& effect, double threshold,
+                           const Eigen::Isometry3d& X_BL_before,
+                           const std::optional<Eigen::Vector3d>& near_B = std::nullopt);
+
+// Phase 5, effect, for actions with `verify: true` after their steps
+// succeeded: one fresh frame; the moved object must be within
+// actions::kEffectTolerance of the effect's position relative to the target,
+// and alike in dims within `threshold`. Else output::kFailure with
+// failed_check::kEffect. `X_BL_before`: the landmarks as phase 1 found them.
+// Details: effect.
+std::string CheckEffect(SimRobot& robot, const actions::Action& action, double threshold,
+                        const LandmarkFrames& X_BL_before, nlohmann::json& details);
+
+// The three phases (four with verify): output::kNotFound, kUnreachable,
+// kFailure or kSuccess. Details start with action, threshold and
+// failed_check null.
 std::string Manipulate(SimRobot& robot, const actions::Action& action, double threshold,
                        nlohmann::json& details);
 

@@ -28,6 +28,9 @@ inline constexpr std::string_view kObstructed = "obstructed";
 inline constexpr std::string_view kGrasp = "grasp";
 // manipulate: the held object slipped.
 inline constexpr std::string_view kSlip = "slip";
+// manipulate with verify: after the steps, the moved object is not where
+// the demonstration left it relative to its target landmark.
+inline constexpr std::string_view kEffect = "effect";
 // navigate: an arm was obstructed going back to its pose after the drive.
 inline constexpr std::string_view kUntuck = "untuck";
 }  // namespace failed_check

@@ -2,6 +2,7 @@ roboflow_action: 1
 name: block_to_box
 arm: right
 similarity: 0.075
+effect: {object: b1, relative_to: bin, position: [-0.0103, 0.021, -0.0327]}
 landmarks:
   b1: {dims: [0.0496, 0.05, 0.0497]}
   bin: {dims: [0.2194, 0.3002, 0.1191]}

@@ -1,0 +1,195 @@
+// manipulate's effect postcondition (verify: true) on the one-block scene
+// with the head looking down: the check on rendered perception after the
+// world put the block somewhere (MoveObject, no arm motion), each outcome
+// confirmed against the ground truth of the scenario's goal `inside [b1,
+// bin]`; and one replay of the demonstrated put with verify.
+
+#include <algorithm>
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "roboflow/perception/matching.h"
+#include "roboflow/procedures/goal.h"
+#include "roboflow/procedures/manipulate.h"
+#include "roboflow/world/changes.h"
+#include "sim_scene.h"
+
+namespace roboflow::procedures {
+namespace {
+
+using nlohmann::json;
+using ::testing::MatchesRegex;
+using ::testing::StartsWith;
+
+// The box's centre on table_1 (one_block.scenario.yaml: at [0.0, -0.35]).
+const std::array<double, 2> kBinAt = {0.0, -0.35};
+
+class EffectTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scene_.Load(testing::kBlocksInBox / "one_block.scenario.yaml");
+    robot_.emplace(*scene_.world);
+    robot_->head().LookAt(robot_->data(), 0.0, 0.9);
+    ASSERT_TRUE(robot_->Advance([&] { return robot_->head().Settled(robot_->data()); }, 3.0));
+    // The landmarks as phase 1 finds them, before anything moved.
+    json details = json::object();
+    std::optional<LandmarkFrames> frames = FindLandmarks(*robot_, action_, action_.similarity, details);
+    ASSERT_TRUE(frames) << details.dump(2);
+    before_ = *frames;
+    ASSERT_TRUE(action_.effect) << "block_to_box.action.yaml has the recorded effect";
+  }
+
+  // The world (not the robot) puts b1 at `at` on table_1, into the box when
+  // the box stands there; then it settles.
+  void PutBlock(std::array<double, 2> at, double yaw = 0.3) {
+    const world::ChangeResult moved =
+        world::MoveObject(*scene_.world, robot_->data(), "b1", scenario::OnSurface{"table_1", at, {}}, yaw);
+    ASSERT_TRUE(moved.ok()) << moved.message;
+    mj_forward(robot_->model(), robot_->data());
+    const double until = robot_->time() + 0.5;
+    robot_->Advance([&] { return robot_->time() >= until; }, 1.0);
+  }
+
+  // Where on table_1 the world must put b1 for it to rest where the
+  // demonstration left it relative to the box (the box's frame as phase 1
+  // perceived it), moved by offset_W in world x-y.
+  std::array<double, 2> DemonstratedAt(std::array<double, 2> offset_W = {0.0, 0.0}) const {
+    const Eigen::Vector3d p_LO(action_.effect->position[0], action_.effect->position[1],
+                               action_.effect->position[2]);
+    const Eigen::Vector3d p_W = robot_->BasePose().p + robot_->BasePose().q * (before_.at("bin") * p_LO);
+    const auto bin = world::GetObjectPose(*scene_.world, robot_->data(), "bin");
+    return {kBinAt[0] + (p_W.x() - bin->p_W[0]) + offset_W[0],
+            kBinAt[1] + (p_W.y() - bin->p_W[1]) + offset_W[1]};
+  }
+
+  // Ground truth: the scenario's goal, inside [b1, bin].
+  bool BlockInBox() const { return EvaluateGoal(*scene_.world, robot_->data(), scene_.scenario).pass; }
+  // Ground truth: b1's centre in the box's frame (the box stands unturned).
+  Eigen::Vector3d TrueBlockInBin() const {
+    const auto b1 = world::GetObjectPose(*scene_.world, robot_->data(), "b1");
+    const auto bin = world::GetObjectPose(*scene_.world, robot_->data(), "bin");
+    return Eigen::Vector3d(b1->p_W[0] - bin->p_W[0], b1->p_W[1] - bin->p_W[1], b1->p_W[2] - bin->p_W[2]);
+  }
+
+  testing::Scene scene_;
+  std::optional<SimRobot> robot_;
+  actions::Action action_ = [] {
+    actions::Action action = testing::BlockToBox();
+    action.verify = true;
+    return action;
+  }();
+  LandmarkFrames before_;
+};
+
+// Perception's accuracy for a block in the box, which the 3 cm tolerance
+// is measured against: at the box's centre and near its four corners (where
+// the walls hide part of the block from the head camera), the perceived
+// centre relative to the perceived box is within 1.5 cm of the truth
+// (measured: 3 mm at the centre and the far corners, 11 and 13 mm at the two
+// corners nearest the robot, whose wall hides the block's near side).
+TEST_F(EffectTest, PerceptionPutsABlockInTheBoxWithinOneAndAHalfCentimetres) {
+  double worst = 0.0;
+  for (const std::array<double, 2>& offset :
+       {std::array<double, 2>{0.0, 0.0}, {0.06, 0.09}, {-0.06, -0.09}, {0.06, -0.09}, {-0.06, 0.09}}) {
+    PutBlock({kBinAt[0] + offset[0], kBinAt[1] + offset[1]});
+    ASSERT_TRUE(BlockInBox());
+    const PerceptionResult seen = robot_->Perceive();
+    const EffectSighting sighting =
+        SightEffect(seen.perception, action_, *action_.effect, action_.similarity, before_.at("bin"));
+    ASSERT_TRUE(sighting.target_found);
+    ASSERT_TRUE(sighting.object) << seen.details.dump(2);
+    // The truth in the perceived box's axes (x along its longer side, away
+    // from the robot): the block's offset from the box's true centre.
+    const Eigen::Vector3d p_LO_true = sighting.X_BL.linear().transpose() * TrueBlockInBin();
+    const double error = (sighting.p_LO - p_LO_true).norm();
+    EXPECT_LT(error, 0.015) << "at offset [" << offset[0] << ", " << offset[1] << "]: perceived "
+                            << sighting.p_LO.transpose() << ", true " << p_LO_true.transpose();
+    // The moved object is also alike in dims, well within the threshold.
+    EXPECT_LT(
+        perception::Dissimilarity(seen.perception.objects[*sighting.object].dims, *action_.landmarks[0].dims),
+        0.04);
+    worst = std::max(worst, error);
+  }
+  RecordProperty("worst_error_mm", static_cast<int>(std::lround(worst * 1000)));
+}
+
+TEST_F(EffectTest, ABlockWhereTheDemonstrationLeftItPasses) {
+  PutBlock(DemonstratedAt());
+  ASSERT_TRUE(BlockInBox());
+  json details = json::object();
+  EXPECT_EQ(CheckEffect(*robot_, action_, action_.similarity, before_, details), "success")
+      << details.dump(2);
+  EXPECT_FALSE(details.contains("failed_check"));
+  EXPECT_LT(details["effect"]["distance"].get<double>(), 0.012);
+  EXPECT_EQ(details["effect"]["object"], "b1");
+  EXPECT_EQ(details["effect"]["relative_to"], "bin");
+  EXPECT_EQ(robot_->last_perception_labels()[details["effect"]["moved_object"].get<size_t>()], "b1");
+}
+
+TEST_F(EffectTest, ANearMissInTheBoxWithinTheToleranceStillPasses) {
+  // 2.5 cm off the demonstrated spot, towards the box's far wall: in the box.
+  PutBlock(DemonstratedAt({0.025, 0.0}));
+  ASSERT_TRUE(BlockInBox());
+  json details = json::object();
+  EXPECT_EQ(CheckEffect(*robot_, action_, action_.similarity, before_, details), "success")
+      << details.dump(2);
+  EXPECT_GT(details["effect"]["distance"].get<double>(), 0.015);
+  EXPECT_LE(details["effect"]["distance"].get<double>(), actions::kEffectTolerance);
+}
+
+TEST_F(EffectTest, ABlockInTheBoxBeyondTheToleranceFails) {
+  // In the box, but 4.5 cm off the demonstrated spot. Inside is the goal's
+  // business; the effect is where the demonstration put it.
+  PutBlock(DemonstratedAt({-0.045, 0.0}));
+  ASSERT_TRUE(BlockInBox());
+  json details = json::object();
+  EXPECT_EQ(CheckEffect(*robot_, action_, action_.similarity, before_, details), "failure");
+  EXPECT_EQ(details["failed_check"], "effect");
+  EXPECT_GT(details["effect"]["distance"].get<double>(), actions::kEffectTolerance);
+}
+
+TEST_F(EffectTest, ABlockBesideTheBoxFailsTheEffectCheck) {
+  // Fell beside the box, on the table: 23 cm from the box's centre.
+  PutBlock({kBinAt[0], kBinAt[1] + 0.23});
+  ASSERT_LT(TrueBlockInBin().head<2>().norm(), 0.25);
+  ASSERT_FALSE(BlockInBox());
+  json details = json::object();
+  EXPECT_EQ(CheckEffect(*robot_, action_, action_.similarity, before_, details), "failure");
+  EXPECT_EQ(details["failed_check"], "effect");
+  EXPECT_THAT(details["reason"].get<std::string>(),
+              MatchesRegex("effect: 'b1' is 0\\.2[0-9]+ m from where the demonstration left it relative to "
+                           "'bin' \\(tolerance 0\\.03 m\\): perceived at \\[.*\\], demonstrated \\[.*\\] in "
+                           "bin's frame"));
+  EXPECT_GT(details["effect"]["distance"].get<double>(), 0.15);
+}
+
+TEST_F(EffectTest, AMissingMovedObjectFailsTheEffectCheck) {
+  // Nothing like b1 anywhere: the action's b1 is 10 cm, the block 5 cm.
+  actions::Action big = action_;
+  big.landmarks[0].dims = std::array<double, 3>{0.1, 0.1, 0.1};
+  PutBlock({kBinAt[0], kBinAt[1]});
+  json details = json::object();
+  EXPECT_EQ(CheckEffect(*robot_, big, big.similarity, before_, details), "failure");
+  EXPECT_EQ(details["failed_check"], "effect");
+  EXPECT_EQ(details["reason"],
+            "effect: no perceived object is like 'b1' (dims within 0.075 m) after the steps");
+}
+
+// One replay of the demonstrated put (block_to_box with verify) on the
+// one-block scene: the block lands in the box where the demonstration's
+// did, and the truth agrees.
+TEST_F(EffectTest, TheDemonstratedPutPassesVerify) {
+  json details = json::object();
+  EXPECT_EQ(Manipulate(*robot_, action_, action_.similarity, details), "success") << details.dump(2);
+  EXPECT_TRUE(details["failed_check"].is_null());
+  ASSERT_TRUE(details.contains("effect"));
+  EXPECT_LE(details["effect"]["distance"].get<double>(), actions::kEffectTolerance);
+  EXPECT_TRUE(BlockInBox());
+  RecordProperty("replay_distance_mm",
+                 static_cast<int>(std::lround(details["effect"]["distance"].get<double>() * 1000)));
+}
+
+}  // namespace
+}  // namespace roboflow::procedures
