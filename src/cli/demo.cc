@@ -17,16 +17,22 @@ namespace {
 struct Options {
   std::string demo;
   std::string out;
+  bool images = false;
 };
 
 int Run(const Options& options) {
   run::DemoRequest request;
   request.demo = options.demo;
   if (!options.out.empty()) request.out = options.out;
+  request.images = options.images;
   const run::DemoReport report = run::RecordDemo(request);
   std::cerr << report.diagnostics.FormatAll();
   if (report.exit_code != 0) return report.exit_code;
   for (const auto& file : report.written) std::cerr << "wrote " << file.string() << '\n';
+  if (report.trace) {
+    std::cerr << "wrote " << report.trace->string() << " and "
+              << (report.trace->parent_path() / "images").string() << "/\n";
+  }
   std::cout << fmt::format("recorded {} action{} and {} ({:.1f} s simulated)\n", report.actions.size(),
                            report.actions.size() == 1 ? "" : "s", report.program_file.string(),
                            report.sim_time);
@@ -44,6 +50,9 @@ void AddDemoCommand(CLI::App& app, CommandContext& context) {
   // spelling, stays so that existing command lines keep working.
   command->add_option("-o,--out,--output", options->out,
                       "folder for the program and its actions/ (default: the demonstration's folder)");
+  command->add_flag(
+      "--images", options->images,
+      "also write trace.jsonl and the pictures of `run --images` (images/) into the out folder");
   command->callback([options, &context] { context.exit_code = Run(*options); });
 }
 

@@ -16,9 +16,11 @@
 #include "roboflow/core/exit_codes.h"
 #include "roboflow/interpreter/interpreter.h"
 #include "roboflow/lang/parser.h"
+#include "roboflow/procedures/manipulate.h"
 #include "roboflow/procedures/sim_world.h"
 #include "roboflow/procedures/trace_json.h"
 #include "roboflow/run/inputs.h"
+#include "roboflow/run/media.h"
 #include "roboflow/scenario/demo.h"
 #include "roboflow/world/compose.h"
 
@@ -59,8 +61,8 @@ struct Candidate {
 
 class Recorder {
  public:
-  Recorder(const scenario::Demo& demo, const fs::path& out, DemoReport& report)
-      : demo_(demo), out_(out), report_(report) {}
+  Recorder(const scenario::Demo& demo, const fs::path& out, bool images, DemoReport& report)
+      : demo_(demo), out_(out), images_(images), report_(report) {}
 
   void Run() {
     scenario::ScenarioLoadResult loaded = scenario::LoadScenario(demo_.scenario_path);
@@ -76,19 +78,66 @@ class Recorder {
     options.robot.sim_time_limit = scenario_.limits.sim_time;
     options.robot.seed = scenario_.seed;
     sim_ = std::make_unique<procedures::SimWorld>(*world_, scenario_, procedures::ActionLibrary{}, options);
+    if (images_) StartPictures();
 
     for (const scenario::DemoStep& step : demo_.steps) {
       authoring::ProcedureInstance instance;
       instance.name = step.node;
       instance.location = step.location;
-      std::visit([&](const auto& spec) { Do(spec, step, instance); }, step.spec);
+      const double sim_start = sim_->SimTime().value_or(0.0);
+      const size_t log_size = report_.log.size();
+      try {
+        std::visit([&](const auto& spec) { Do(spec, step, instance); }, step.spec);
+      } catch (const DemoError& error) {
+        // The step the demonstration is refused at is the one to look at.
+        if (images_) Picture(instance, sim_start, log_size, error.message);
+        throw;
+      }
+      if (images_) Picture(instance, sim_start, log_size);
       steps_.push_back(std::move(instance));
     }
+    if (media_) media_->Finish();
     report_.sim_time = sim_->SimTime().value_or(0.0);
     WriteOutputs();
   }
 
  private:
+  // `--images`: the trace and pictures of `roboflow run --images`, one
+  // transition per step, named as the recorded program's nodes will be.
+  void StartPictures() {
+    fs::create_directories(out_);
+    const fs::path file = out_ / "trace.jsonl";
+    trace_.emplace(file, std::ios::binary | std::ios::trunc);
+    if (!*trace_) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
+    report_.trace = file;
+    MediaOptions options;
+    options.images = true;
+    options.program = demo_.name;
+    media_.emplace(*sim_, out_, options);
+    media_->Start();
+  }
+
+  void Picture(const authoring::ProcedureInstance& instance, double sim_start, size_t log_size,
+               const std::optional<std::string>& error = std::nullopt) {
+    interpreter::TraceRecord record;
+    record.step = static_cast<int>(steps_.size()) + 1;
+    record.graph = "main";
+    // The default program's rule (authoring/default_program.h).
+    record.node = instance.name.empty() ? fmt::format("step_{}", record.step) : instance.name;
+    record.kind = instance.kind;
+    if (instance.kind != lang::NodeKind::kCall && !error) record.output = "success";
+    record.depth = record.next_depth = 1;
+    record.sim_start = sim_start;
+    record.sim_end = sim_->SimTime().value_or(0.0);
+    // What the step did, as the report's log has it.
+    record.details = report_.log.size() > log_size ? report_.log.back() : json::object();
+    if (error) record.details["error"] = *error;
+    json line = interpreter::ToJson(record);
+    line["images"] = media_->Transition(record);
+    *trace_ << line.dump() << '\n';
+    trace_->flush();
+  }
+
   void Check(const interpreter::OperationResult& result, const core::SourceLocation& where,
              std::string_view what) {
     if (result.ends_run())
@@ -209,8 +258,9 @@ class Recorder {
 
     actions::Action action;
     action.name = show.action;
-    action.arm = show.arm;  // one Arm type (core/pr2.h)
-    std::vector<int> used;  // candidate indices, in order of first use
+    action.arm = show.arm;               // one Arm type (core/pr2.h)
+    std::vector<int> used;               // candidate indices, in order of first use
+    std::vector<control::Pose> reached;  // per pose: X_BT as measured
     const control::Pose X_WB = sim_->robot().BasePose();
     for (const scenario::DemoPose& pose : show.poses) {
       // Where the object was when the demonstration began: a pose relative to
@@ -231,7 +281,11 @@ class Recorder {
 
       const procedures::SkillResult moved = sim_->robot().MoveArm(action.arm, X_BT_goal, std::nullopt);
       json entry = {{"relative_to", pose.relative_to}, {"move", moved.details}};
-      if (!moved.ok) {
+      // An arm that moved but stalled on the way (obstructed) has an IK
+      // solution and a move report: with allow_offset, where it stopped is
+      // what the teacher shows. No IK solution is never recordable.
+      const bool stalled = !moved.ok && moved.details.contains("move");
+      if (!moved.ok && !(stalled && pose.allow_offset)) {
         throw DemoError{fmt::format("the teacher's pose relative to '{}' cannot be reached: {}",
                                     pose.relative_to, moved.message),
                         pose.location};
@@ -239,6 +293,15 @@ class Recorder {
       // The pose as the robot measured it: forward kinematics of its joints.
       const control::ArmJoints joints = sim_->robot().ArmJoints(action.arm);
       const control::Pose X_BT = sim_->robot().ToolPoseInBase(action.arm);
+      // Recorded is what the arm reached; it must be what the teacher showed.
+      const double offset_m = (X_BT.p - X_BT_goal.p).norm();
+      const double offset_rad = X_BT.q.angularDistance(X_BT_goal.q);
+      entry["offset"] = {{"position", Round(offset_m, 4)}, {"orientation", Round(offset_rad, 4)}};
+      if (pose.allow_offset) entry["allow_offset"] = true;
+      if (!pose.allow_offset) {
+        if (std::optional<std::string> why = TeacherPoseOffset(X_BT_goal, X_BT, pose.relative_to))
+          throw DemoError{*why, pose.location};
+      }
       const actions::Gripper gripper = pose.gripper;
       // A close is a step from open to closed; what it did (object or
       // nothing) goes into the action, for the replay to check against.
@@ -246,6 +309,23 @@ class Recorder {
                           sim_->robot().gripper_state(action.arm) == actions::Gripper::kOpen;
       const std::optional<control::GraspReport> grasp = sim_->robot().Grip(action.arm, gripper);
       if (grasp) entry["grasp"] = procedures::GraspJson(*grasp);
+      if (closes && grasp && !pose.allow_offset) {
+        const bool on_object = grasp->outcome == control::GraspOutcome::kObject;
+        if (!on_object && !pose.empty_close) {
+          throw DemoError{fmt::format("the close at the teacher's pose relative to '{}' grasped nothing (gap "
+                                      "{:.4f} m); say grasp: none for a close on nothing on purpose (a "
+                                      "closed hand to push with)",
+                                      pose.relative_to, grasp->gap),
+                          pose.location};
+        }
+        if (on_object && pose.empty_close) {
+          throw DemoError{
+              fmt::format("the close at the teacher's pose relative to '{}' grasped an object (gap "
+                          "{:.4f} m), but the pose says grasp: none",
+                          pose.relative_to, grasp->gap),
+              pose.location};
+        }
+      }
 
       // The nearest perceived landmark by x-y distance from the tool frame.
       int best = -1;
@@ -290,6 +370,7 @@ class Recorder {
       entry["frame"] = recorded.frame;
       log["poses"].push_back(entry);
       action.steps.push_back(std::move(recorded));
+      reached.push_back(X_BT);
     }
     for (int c : used) {
       const Candidate& candidate = candidates[c];
@@ -303,12 +384,73 @@ class Recorder {
       }
       action.landmarks.push_back(landmark);
     }
+    RecordEffect(action, candidates, reached, show, log);
     report_.log.push_back(log);
     instance.kind = lang::NodeKind::kManipulate;
     lang::ManipulateParams params;
     params.action = action.name;
     instance.params = params;
     report_.actions.push_back(std::move(action));
+  }
+
+  // The demonstration's end relation (docs/actions.md `effect`), for a
+  // pick and place: the object of the first close that grasped, the target
+  // the landmark of the first open step after it (the release). Measured as
+  // the replay's check will see it: one fresh frame after the last pose, the
+  // target found again near where it was perceived at the start, the moved
+  // object the one of its dims nearest to where the hand let go.
+  void RecordEffect(actions::Action& action, const std::vector<Candidate>& candidates,
+                    const std::vector<control::Pose>& reached, const scenario::DemoDemonstrate& show,
+                    json& log) {
+    std::optional<size_t> grasp_step, release_step;
+    for (size_t i = 0; i < action.steps.size(); ++i) {
+      const actions::Step& step = action.steps[i];
+      if (!grasp_step && step.grasp == actions::Grasp::kObject) grasp_step = i;
+      if (grasp_step && !release_step && i > *grasp_step && step.gripper == actions::Gripper::kOpen)
+        release_step = i;
+    }
+    if (!grasp_step || !release_step) return;  // no pick and place: nothing to record
+    actions::Effect effect;
+    effect.object = action.steps[*grasp_step].frame;
+    effect.relative_to = action.steps[*release_step].frame;
+    const actions::Landmark* object = action.FindLandmark(effect.object);
+    const actions::Landmark* target = action.FindLandmark(effect.relative_to);
+    const core::SourceLocation& where = show.poses[*release_step].location;
+    auto warn = [&](const std::string& why) {
+      report_.diagnostics.Warning("demo",
+                                  fmt::format("no effect recorded for action '{}' (verify cannot be "
+                                              "used with it): {}",
+                                              action.name, why),
+                                  where);
+    };
+    if (object == nullptr || !object->dims || target == nullptr || effect.object == effect.relative_to) {
+      warn(
+          fmt::format("the grasp is relative to '{}' and the release to '{}': both must be landmarks, the "
+                      "grasped one a perceived object",
+                      effect.object, effect.relative_to));
+      return;
+    }
+    Eigen::Isometry3d X_BL_start = Eigen::Isometry3d::Identity();
+    for (const Candidate& candidate : candidates) {
+      if (candidate.name == effect.relative_to) X_BL_start = candidate.X_BL;
+    }
+    const procedures::PerceptionResult after = sim_->robot().Perceive();
+    const procedures::EffectSighting seen = procedures::SightEffect(
+        after.perception, action, effect, action.similarity, X_BL_start, reached[*release_step].p);
+    json entry = {
+        {"object", effect.object}, {"relative_to", effect.relative_to}, {"perception", after.details}};
+    if (!seen.target_found || !seen.object) {
+      log["effect"] = entry;
+      warn(seen.target_found
+               ? fmt::format("after the last pose no perceived object is like '{}'", effect.object)
+               : fmt::format("after the last pose '{}' is not in view", effect.relative_to));
+      return;
+    }
+    effect.position = Rounded3(seen.p_LO, 4);
+    effect.location = where;
+    entry["position"] = effect.position;
+    log["effect"] = entry;
+    action.effect = effect;
   }
 
   // The teacher's name for a landmark: the scenario item (object or marker)
@@ -390,6 +532,7 @@ class Recorder {
  private:
   const scenario::Demo& demo_;
   fs::path out_;
+  bool images_ = false;
   DemoReport& report_;
   scenario::Scenario scenario_;
   std::optional<world::ComposedWorld> world_;
@@ -398,9 +541,27 @@ class Recorder {
   std::vector<authoring::ProgramImport> imports_;
   std::set<std::string> names_;
   std::map<std::string, world::ObjectPose> initial_poses_;
+  // Last: the pictures refer to the simulation.
+  std::optional<std::ofstream> trace_;
+  std::optional<TraceMedia> media_;
 };
 
 }  // namespace
+
+std::optional<std::string> TeacherPoseOffset(const control::Pose& X_BT_asked,
+                                             const control::Pose& X_BT_reached,
+                                             std::string_view relative_to) {
+  const double offset_m = (X_BT_reached.p - X_BT_asked.p).norm();
+  const double offset_rad = X_BT_reached.q.angularDistance(X_BT_asked.q);
+  if (offset_m <= kTeacherPositionTolerance && offset_rad <= kTeacherOrientationTolerance)
+    return std::nullopt;
+  return fmt::format(
+      "the arm reached the teacher's pose relative to '{}' only to within {:.3f} m / {:.3f} rad (at most {} "
+      "m "
+      "/ {} rad): the recorded pose would not be the one shown (did the arm stall?); move the pose, or say "
+      "allow_offset: true to record where the arm got to",
+      relative_to, offset_m, offset_rad, kTeacherPositionTolerance, kTeacherOrientationTolerance);
+}
 
 DemoReport RecordDemo(const DemoRequest& request) {
   DemoReport report;
@@ -414,7 +575,7 @@ DemoReport RecordDemo(const DemoRequest& request) {
     fs::path folder = request.out.value_or(loaded.demo->file.parent_path());
     if (folder.empty()) folder = ".";  // a demonstration file named without a folder
     const fs::path out = fs::absolute(folder).lexically_normal();
-    Recorder recorder(*loaded.demo, out, report);
+    Recorder recorder(*loaded.demo, out, request.images, report);
     recorder.Run();
   } catch (const DemoError& error) {
     report.diagnostics.Error("demo", error.message, error.location);

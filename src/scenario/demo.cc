@@ -270,6 +270,20 @@ class DemoParser {
     } else {
       ok = false;
     }
+    if (auto value = reader.Optional("allow_offset")) {
+      auto allow = yaml::ReadBool(*value, context_, "allow_offset");
+      ok = ok && allow.has_value();
+      pose.allow_offset = allow.value_or(false);
+    }
+    if (auto value = reader.Optional("grasp")) {
+      auto grasp = detail::ReadChoice(*value, context_, "grasp", {"object", "none"});
+      ok = ok && grasp.has_value();
+      pose.empty_close = grasp && *grasp == "none";
+      if (grasp && pose.gripper != GripperState::kClosed) {
+        context_.Error(*value, "grasp says what a close is meant to grasp; this pose's gripper is open");
+        ok = false;
+      }
+    }
     reader.Finish();
     if (!ok) return std::nullopt;
     return pose;

@@ -5,7 +5,9 @@
 
 #include "roboflow/run/demo_recorder.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -85,7 +87,8 @@ TEST_F(DemoRecorderTest, StoresEachPoseRelativeToTheNearestPerceivedLandmarkOrTh
 // stays closed is no close.
 TEST_F(DemoRecorderTest, StoresWhetherEachCloseGraspedSomething) {
   const DemoReport report = Record(
-      "        - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: [0, 1.0, 0], gripper: closed}\n"
+      "        - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: [0, 1.0, 0], gripper: closed, "
+      "grasp: none}\n"
       "        - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: [0, 1.0, 0], gripper: open}\n"
       "        - {relative_to: b1, position: [0.0, 0.0, 0.015], rpy: [0, 1.0, 0], gripper: closed}\n"
       "        - {relative_to: b1, position: [0.0, 0.0, 0.15], rpy: [0, 1.0, 0], gripper: closed}\n");
@@ -123,6 +126,111 @@ TEST_F(DemoRecorderTest, APoseOutOfReachIsReportedAtThePose) {
                                                         "'b1' cannot be reached: no IK "
                                                         "solution for the right arm: "));
   EXPECT_TRUE(report.written.empty());
+}
+
+// The teacher pushes the hand down into the table beside the block: the arm
+// stalls short of the pose, and what it would record is not what was shown.
+const std::string kIntoTheTable =
+    "        - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: [0, 1.0, 0], gripper: open}\n"
+    "        - {relative_to: b1, position: [0.0, 0.12, -0.06], rpy: [0, 1.0, 0], gripper: open";
+
+TEST_F(DemoRecorderTest, APoseTheArmStalledShortOfIsRefusedAtThePose) {
+  const DemoReport report = Record(kIntoTheTable + "}\n");
+  EXPECT_EQ(report.exit_code, core::kExitBadInput);
+  EXPECT_THAT(
+      report.diagnostics.FormatAll(),
+      ::testing::MatchesRegex((dir_ / "hover.demo.yaml").string() +
+                              ":11:11: error\\[demo\\]: the teacher's pose relative to 'b1' cannot be "
+                              "reached: the right arm was obstructed \\(r_gripper_r_finger_link touches "
+                              "table_1 \\([0-9.]+ N\\)\\)\n"));
+  EXPECT_TRUE(report.written.empty());
+}
+
+// The check of every recorded pose against the teacher's, on poses: the
+// arm's own reached check (control.md) judges against the IK target, this
+// one against the pose the teacher asked for.
+TEST(TeacherPoseOffset, MoreThanACentimetreOrFiveHundredthsOfARadianIsRefused) {
+  control::Pose asked;
+  asked.p = Eigen::Vector3d(0.6, -0.2, 0.9);
+  control::Pose reached = asked;
+  EXPECT_EQ(TeacherPoseOffset(asked, reached, "b1"), std::nullopt);
+  reached.p.z() += 0.009;
+  reached.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.049, Eigen::Vector3d::UnitY()));
+  EXPECT_EQ(TeacherPoseOffset(asked, reached, "b1"), std::nullopt);
+  reached.p.z() += 0.017;
+  EXPECT_EQ(TeacherPoseOffset(asked, reached, "b1"),
+            "the arm reached the teacher's pose relative to 'b1' only to within 0.026 m / 0.049 rad (at most "
+            "0.01 m / 0.05 rad): the recorded pose would not be the one shown (did the arm stall?); move the "
+            "pose, or say allow_offset: true to record where the arm got to");
+  reached.p = asked.p;
+  reached.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.06, Eigen::Vector3d::UnitX()));
+  EXPECT_THAT(
+      TeacherPoseOffset(asked, reached, "bin").value_or(""),
+      StartsWith("the arm reached the teacher's pose relative to 'bin' only to within 0.000 m / 0.060 rad"));
+}
+
+TEST_F(DemoRecorderTest, AllowOffsetRecordsWhereTheArmGotTo) {
+  const DemoReport report = Record(kIntoTheTable + ", allow_offset: true}\n");
+  ASSERT_EQ(report.exit_code, core::kExitOk) << report.diagnostics.FormatAll();
+  ASSERT_EQ(report.actions.size(), 1u);
+  const actions::Step& stalled = report.actions[0].steps[1];
+  EXPECT_EQ(stalled.frame, "b1");
+  // Recorded where the arm stopped, above the table: more than 1 cm above
+  // the teacher's pose 6 cm below the block's centre (the table's top is
+  // 2.5 cm below it).
+  EXPECT_GT(stalled.position[2], -0.05);
+  ASSERT_EQ(report.log.size(), 2u);
+  EXPECT_GT(report.log[1]["poses"][1]["offset"]["position"].get<double>(), kTeacherPositionTolerance);
+  EXPECT_EQ(report.log[1]["poses"][1]["allow_offset"], true);
+}
+
+TEST_F(DemoRecorderTest, ACloseOnNothingIsRefusedUnlessThePoseSaysGraspNone) {
+  const std::string pose =
+      "        - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: [0, 1.0, 0], gripper: closed";
+  const DemoReport refused = Record(pose + "}\n");
+  EXPECT_EQ(refused.exit_code, core::kExitBadInput);
+  EXPECT_THAT(refused.diagnostics.FormatAll(),
+              ::testing::MatchesRegex((dir_ / "hover.demo.yaml").string() +
+                                      ":10:11: error\\[demo\\]: the close at the teacher's pose relative to "
+                                      "'b1' grasped nothing \\(gap 0\\.0[0-9]+ m\\); say grasp: none for a "
+                                      "close on nothing on purpose \\(a closed hand to push with\\)\n"));
+  EXPECT_TRUE(refused.written.empty());
+  EXPECT_EQ(Record(pose + ", grasp: none}\n").exit_code, core::kExitOk);
+  EXPECT_EQ(Record(pose + ", allow_offset: true}\n").exit_code, core::kExitOk);
+}
+
+// `--images`: the trace and the pictures of `run --images`, one transition
+// per step, so that a demonstration can be looked at.
+TEST_F(DemoRecorderTest, ImagesWriteATraceAndThePicturesOfRun) {
+  DemoRequest request{
+      dir_.Write("hover.demo.yaml", Demo("        - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: "
+                                         "[0, 1.0, 0], gripper: open}\n")),
+      std::nullopt};
+  request.images = true;
+  const DemoReport report = RecordDemo(request);
+  ASSERT_EQ(report.exit_code, core::kExitOk) << report.diagnostics.FormatAll();
+  ASSERT_EQ(report.trace, dir_ / "trace.jsonl");
+  std::ifstream trace(dir_ / "trace.jsonl");
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(trace, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["node"], "step_1");
+  EXPECT_EQ(lines[0]["kind"], "look_at");
+  EXPECT_EQ(lines[1]["node"], "step_2");
+  EXPECT_EQ(lines[1]["kind"], "manipulate");
+  EXPECT_EQ(lines[1]["output"], "success");
+  EXPECT_EQ(lines[1]["details"]["action"], "hover");
+  std::vector<std::string> images;
+  for (const auto& entry : fs::directory_iterator(dir_ / "images")) images.push_back(entry.path().filename());
+  std::sort(images.begin(), images.end());
+  EXPECT_EQ(images, (std::vector<std::string>{"0000_run_start_head.png", "0000_run_start_overview.png",
+                                              "0001_main_step_1_head.png", "0001_main_step_1_overview.png",
+                                              "0002_main_step_2_head.png", "0002_main_step_2_overview.png",
+                                              "contact_sheet.png"}));
+  for (const nlohmann::json& line : lines) {
+    for (const nlohmann::json& image : line["images"])
+      EXPECT_TRUE(fs::is_regular_file(dir_ / image.get<std::string>())) << image;
+  }
 }
 
 TEST(DemoRecorder, AMissingDemonstrationIsBadInput) {

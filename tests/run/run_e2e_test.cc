@@ -295,19 +295,46 @@ TEST(RunEndToEnd, ARecordedDemonstrationValidatesAndRuns) {
   // The grasp pose, measured: 15 mm above the block's centre as taught, to
   // within what the arm's tracking and the perceived frame allow.
   EXPECT_NEAR(action.action->steps[1].position[2], 0.015, 0.005);
+  // The end relation, for verify: the block b1 in the box bin, as perceived
+  // after the last pose (in the box: within its footprint, below its rim).
+  ASSERT_TRUE(action.action->effect);
+  EXPECT_EQ(action.action->effect->object, "b1");
+  EXPECT_EQ(action.action->effect->relative_to, "bin");
+  EXPECT_LT(std::abs(action.action->effect->position[0]), 0.15 - 0.025);
+  EXPECT_LT(std::abs(action.action->effect->position[1]), 0.11 - 0.025);
+  EXPECT_LT(action.action->effect->position[2], 0.0);
 
   const lang::LoadResult program =
       lang::LoadProgram(folder / "put_block_in_box.flow.yaml", ProgramLoadOptions());
   ASSERT_TRUE(program.program) << program.diagnostics.FormatAll();
   EXPECT_EQ(program.diagnostics.diagnostics().size(), 0u) << program.diagnostics.FormatAll();
 
+  // Replayed with the effect check on: the block lands where the
+  // demonstration's did, and the goal (ground truth) agrees.
+  actions::Action verified = *action.action;
+  verified.verify = true;
+  {
+    std::ofstream out(folder / "actions" / "block_to_box.action.yaml", std::ios::trunc);
+    out << actions::WriteActionYaml(verified);
+  }
   RunRequest request;
   request.program = folder / "put_block_in_box.flow.yaml";
   request.scenario = folder / "demo.scenario.yaml";
+  request.out = folder / "run";
   const RunReport run = RunJob(request);
   ASSERT_EQ(run.exit_code, core::kExitOk) << run.result.dump(2);
   EXPECT_EQ(run.result["result"], "success");
   EXPECT_EQ(run.result["goal"], "pass");
+  std::ifstream trace(folder / "run" / "trace.jsonl");
+  bool checked = false;
+  for (std::string line; std::getline(trace, line);) {
+    const nlohmann::json record = nlohmann::json::parse(line);
+    if (record["kind"] != "manipulate") continue;
+    ASSERT_TRUE(record["details"].contains("effect")) << line;
+    EXPECT_LE(record["details"]["effect"]["distance"].get<double>(), actions::kEffectTolerance);
+    checked = true;
+  }
+  EXPECT_TRUE(checked);
 }
 
 }  // namespace

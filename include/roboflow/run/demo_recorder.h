@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "roboflow/actions/action.h"
+#include "roboflow/control/pose.h"
 #include "roboflow/core/diagnostics.h"
 
 // `roboflow demo DEMO [-o DIR]` (docs/scenarios.md "2. Demonstration",
@@ -27,12 +28,22 @@
 namespace roboflow::run {
 
 inline constexpr double kLandmarkRadius = 0.3;  // m
+// How far the pose the arm reached (forward kinematics of its joints) may be
+// from the teacher's pose before the recorder refuses the pose: what the
+// replay's reached check allows (docs/procedures.md), so that a recorded
+// pose is one the teacher showed. A pose with allow_offset is kept anyway.
+inline constexpr double kTeacherPositionTolerance = 0.01;     // m
+inline constexpr double kTeacherOrientationTolerance = 0.05;  // rad
 
 struct DemoRequest {
   std::filesystem::path demo;
   // Where the program (<demo name>.flow.yaml) and actions/ are written;
   // default: the demonstration file's folder.
   std::optional<std::filesystem::path> out;
+  // `--images`: trace.jsonl and the pictures `roboflow run --images` writes
+  // (run/media.h), one transition per demonstration step, into the out
+  // folder (images/).
+  bool images = false;
 };
 
 struct DemoReport {
@@ -40,10 +51,17 @@ struct DemoReport {
   core::DiagnosticSink diagnostics;
   std::vector<actions::Action> actions;          // as written
   std::filesystem::path program_file;            // written program
-  std::vector<std::filesystem::path> written;    // every file written
+  std::optional<std::filesystem::path> trace;    // with images: trace.jsonl
+  std::vector<std::filesystem::path> written;    // every program and action file written
   nlohmann::json log = nlohmann::json::array();  // what each step did (perception, IK, moves)
   double sim_time = 0.0;
 };
+
+// Why a pose the arm reached (X_BT by forward kinematics) is not the one the
+// teacher asked for (more than kTeacherPositionTolerance /
+// kTeacherOrientationTolerance off), both in the base frame; nullopt when it is.
+std::optional<std::string> TeacherPoseOffset(const control::Pose& X_BT_asked,
+                                             const control::Pose& X_BT_reached, std::string_view relative_to);
 
 // Never throws; problems are diagnostics (rule `demo`, located at the step or
 // pose that could not be carried out).

@@ -42,6 +42,13 @@ struct DemoPose {
   std::array<double, 3> position{};
   std::array<double, 3> rpy{};
   GripperState gripper = GripperState::kOpen;
+  // The recorder refuses a pose the arm reached more than 1 cm / 0.05 rad
+  // from the teacher's, and a close that grasped nothing, unless the pose
+  // says allow_offset (docs/scenarios.md §2).
+  bool allow_offset = false;
+  // `grasp: none`: the teacher closes an empty hand on purpose (a push): the
+  // close must then grasp nothing. nullopt: a close must grasp an object.
+  bool empty_close = false;
   core::SourceLocation location;
 };
 
