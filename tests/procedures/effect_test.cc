@@ -191,5 +191,73 @@ TEST_F(EffectTest, TheDemonstratedPutPassesVerify) {
                  static_cast<int>(std::lround(details["effect"]["distance"].get<double>() * 1000)));
 }
 
+// A tall block (4 x 4 x 12 cm) put upright into the box passes at the spot
+// where it stood; tipped over at the same spot it fails: lying, its dims
+// [0.04, 0.12, 0.04] are not alike [0.04, 0.04, 0.12] within the threshold
+// (dissimilarity 0.11 m). The truth: its own z axis is horizontal.
+TEST(EffectTipped, ATippedObjectIsNotAlikeAndFailsTheEffectCheck) {
+  testing::Scene scene;
+  scene.Parse(R"(roboflow_scenario: 1
+name: tall_block
+robot: {base: [0.0, 0.0, 0.0], torso: 0.2, arms: untucked}
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
+  objects:
+    - {type: block, name: p1, surface: table_1, at: [-0.1, 0.05], size: [0.04, 0.04, 0.12], color: red}
+    - {type: box, name: bin, surface: table_1, at: [0.0, -0.35], size: [0.22, 0.30, 0.12], color: blue}
+)");
+  SimRobot robot(*scene.world);
+  robot.head().LookAt(robot.data(), 0.0, 0.9);
+  ASSERT_TRUE(robot.Advance([&] { return robot.head().Settled(robot.data()); }, 3.0));
+  actions::Action action;
+  action.name = "pillar_to_box";
+  action.verify = true;
+  action.landmarks = {{"p1", std::array<double, 3>{0.04, 0.04, 0.12}, std::nullopt, {}},
+                      {"bin", std::array<double, 3>{0.22, 0.30, 0.12}, std::nullopt, {}}};
+  json details = json::object();
+  const std::optional<LandmarkFrames> before = FindLandmarks(robot, action, action.similarity, details);
+  ASSERT_TRUE(before) << details.dump(2);
+  auto settle = [&] {
+    mj_forward(robot.model(), robot.data());
+    const double until = robot.time() + 0.5;
+    robot.Advance([&] { return robot.time() >= until; }, 1.0);
+  };
+  ASSERT_TRUE(
+      world::MoveObject(*scene.world, robot.data(), "p1", scenario::OnSurface{"table_1", kBinAt, {}}, 0.0)
+          .ok());
+  settle();
+  // Where it stands upright in the box is where "the demonstration" left it.
+  actions::Effect effect;
+  effect.object = "p1";
+  effect.relative_to = "bin";
+  const PerceptionResult upright = robot.Perceive();
+  const EffectSighting seen = SightEffect(upright.perception, action, effect, action.similarity,
+                                          before->at("bin"), before->at("bin").translation());
+  ASSERT_TRUE(seen.object) << upright.details.dump(2);
+  effect.position = {seen.p_LO.x(), seen.p_LO.y(), seen.p_LO.z()};
+  action.effect = effect;
+  json passed = json::object();
+  EXPECT_EQ(CheckEffect(robot, action, action.similarity, *before, passed), "success") << passed.dump(2);
+
+  // Tipped over about the world's x axis, lying on the box's floor.
+  const world::ObjectEntry* p1 = scene.world->index.FindObject("p1");
+  ASSERT_NE(p1, nullptr);
+  double* qpos = robot.data()->qpos + p1->qpos_adr;
+  qpos[2] -= 0.04 - 0.002;
+  qpos[3] = std::sqrt(0.5);
+  qpos[4] = std::sqrt(0.5);
+  qpos[5] = qpos[6] = 0.0;
+  settle();
+  const auto truth = world::GetObjectPose(*scene.world, robot.data(), "p1");
+  const Eigen::Quaterniond q_W(truth->q_W[0], truth->q_W[1], truth->q_W[2], truth->q_W[3]);
+  ASSERT_LT(std::abs((q_W * Eigen::Vector3d::UnitZ()).z()), 0.2);  // lying
+  json failed = json::object();
+  EXPECT_EQ(CheckEffect(robot, action, action.similarity, *before, failed), "failure");
+  EXPECT_EQ(failed["failed_check"], "effect");
+  EXPECT_EQ(failed["reason"],
+            "effect: no perceived object is like 'p1' (dims within 0.075 m) after the steps");
+}
+
 }  // namespace
 }  // namespace roboflow::procedures
