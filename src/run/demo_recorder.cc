@@ -90,7 +90,10 @@ class Recorder {
         std::visit([&](const auto& spec) { Do(spec, step, instance); }, step.spec);
       } catch (const DemoError& error) {
         // The step the demonstration is refused at is the one to look at.
-        if (images_) Picture(instance, sim_start, log_size, error.message);
+        if (images_) {
+          Picture(instance, sim_start, log_size, error.message);
+          media_->Finish();  // the contact sheet, up to here
+        }
         throw;
       }
       if (images_) Picture(instance, sim_start, log_size);

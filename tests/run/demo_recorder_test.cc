@@ -135,7 +135,10 @@ const std::string kIntoTheTable =
     "        - {relative_to: b1, position: [0.0, 0.12, -0.06], rpy: [0, 1.0, 0], gripper: open";
 
 TEST_F(DemoRecorderTest, APoseTheArmStalledShortOfIsRefusedAtThePose) {
-  const DemoReport report = Record(kIntoTheTable + "}\n");
+  // With --images: the refused demonstration can be looked at.
+  DemoRequest request{dir_.Write("hover.demo.yaml", Demo(kIntoTheTable + "}\n")), std::nullopt};
+  request.images = true;
+  const DemoReport report = RecordDemo(request);
   EXPECT_EQ(report.exit_code, core::kExitBadInput);
   EXPECT_THAT(
       report.diagnostics.FormatAll(),
@@ -144,6 +147,15 @@ TEST_F(DemoRecorderTest, APoseTheArmStalledShortOfIsRefusedAtThePose) {
                               "reached: the right arm was obstructed \\(r_gripper_r_finger_link touches "
                               "table_1 \\([0-9.]+ N\\)\\)\n"));
   EXPECT_TRUE(report.written.empty());
+  std::ifstream trace(dir_ / "trace.jsonl");
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(trace, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_TRUE(lines[1]["output"].is_null());
+  EXPECT_THAT(lines[1]["details"]["error"].get<std::string>(),
+              StartsWith("the teacher's pose relative to 'b1' cannot be reached"));
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "images" / "0002_main_step_2_overview.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "images" / "contact_sheet.png"));
 }
 
 // The check of every recorded pose against the teacher's, on poses: the
