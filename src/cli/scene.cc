@@ -19,6 +19,7 @@
 #include "roboflow/core/exit_codes.h"
 #include "roboflow/render/offscreen_renderer.h"
 #include "roboflow/scenario/scenario.h"
+#include "roboflow/world/changes.h"
 #include "roboflow/world/compose.h"
 #include "roboflow/world/marker.h"
 
@@ -106,14 +107,15 @@ ordered_json Describe(const scenario::Scenario& scenario, const world::ComposedW
   ordered_json objects = ordered_json::array();
   ordered_json reserved = ordered_json::array();
   for (const world::ObjectEntry& entry : world.index.objects) {
-    const mjtNum* q = data->qpos + entry.qpos_adr;
+    const world::ObjectPose pose = world::CurrentPose(data.get(), entry);
     ordered_json item = {
         {"name", entry.name},
         {"type", std::string(scenario::ObjectTypeName(entry.type))},
-        {"position", Vector({q[0], q[1], q[2]})},
-        {"yaw", std::round(YawOf(q + 3) * 1e4) / 1e4},
+        {"position", Vector({pose.p_W[0], pose.p_W[1], pose.p_W[2]})},
+        {"yaw", std::round(YawOf(pose.q_W.data()) * 1e4) / 1e4},
         {"size", Vector({entry.geometry.size[0], entry.geometry.size[1], entry.geometry.size[2]})},
         {"mass", std::round(m->body_mass[entry.body_id] * 1e4) / 1e4}};
+    if (entry.fixed) item["fixed"] = true;
     if (entry.reserved) {
       reserved.push_back(item);
     } else {
@@ -195,10 +197,12 @@ void PrintText(const ordered_json& scene) {
   }
   auto print_objects = [](const ordered_json& objects, bool reserved) {
     for (const auto& item : objects) {
-      std::cout << fmt::format("  {:<16} {:<7} at {} yaw {} size {} mass {} kg{}\n",
-                               item["name"].get<std::string>(), item["type"].get<std::string>(),
-                               Numbers(item["position"]), item["yaw"].get<double>(), Numbers(item["size"]),
-                               item["mass"].get<double>(),
+      // A fixed object's mass moves nothing: say that it is fixed instead.
+      const std::string weight =
+          item.contains("fixed") ? "fixed" : fmt::format("mass {} kg", item["mass"].get<double>());
+      std::cout << fmt::format("  {:<16} {:<7} at {} yaw {} size {} {}{}\n", item["name"].get<std::string>(),
+                               item["type"].get<std::string>(), Numbers(item["position"]),
+                               item["yaw"].get<double>(), Numbers(item["size"]), weight,
                                reserved ? "" : fmt::format(" on {}", item["on"].get<std::string>()));
     }
   };

@@ -110,6 +110,8 @@ class ScenarioParser {
                                           const std::string& name);
   std::optional<Object> ParseObject(const YAML::Node& node, MapReader& reader, ObjectType type,
                                     const std::string& name);
+  // fixed, mass, density (false when one is wrong, with the error reported).
+  bool ParseDynamics(MapReader& reader, ObjectType type, bool attached, Object& object);
   std::optional<Placement> ParsePlacement(const YAML::Node& node, MapReader& reader, const std::string& label,
                                           bool attach_allowed);
   std::optional<Rgb> ParseColor(const YAML::Node& node);
@@ -597,8 +599,81 @@ std::optional<Object> ScenarioParser::ParseObject(const YAML::Node& node, MapRea
       if (auto color = need(ParseColor(*value))) object.color = *color;
     }
   }
+  if (!ParseDynamics(reader, type, placement && std::holds_alternative<Attached>(*placement), object))
+    ok = false;
   if (!ok) return std::nullopt;
   return object;
+}
+
+bool ScenarioParser::ParseDynamics(MapReader& reader, ObjectType type, bool attached, Object& object) {
+  bool ok = true;
+  const std::optional<YAML::Node> fixed = reader.Optional("fixed");
+  const std::optional<YAML::Node> mass = reader.Optional("mass");
+  const std::optional<YAML::Node> density = reader.Optional("density");
+  // A bound on what the solver is asked to carry: from a gram (lighter
+  // bodies fall under MuJoCo's smallest mass) to a tonne; densities from
+  // foam to the densest metals.
+  constexpr double kMinMass = 0.001, kMaxMass = 1000.0;
+  constexpr double kMinDensity = 1.0, kMaxDensity = 25000.0;
+  if (attached) {
+    for (const char* key : {"fixed", "mass", "density"}) {
+      if (std::optional<YAML::Node> node = reader.KeyNode(key)) {
+        context_.Error(*node,
+                       fmt::format("{} does not apply to a marker attached to a furniture part (it moves "
+                                   "with the part)",
+                                   key));
+        ok = false;
+      }
+    }
+    return ok;
+  }
+  if (fixed) {
+    if (std::optional<bool> flag = yaml::ReadBool(*fixed, context_, "fixed")) {
+      object.fixed = *flag;
+    } else {
+      ok = false;
+    }
+  }
+  auto read_range = [&](const YAML::Node& node, const char* key, double low, double high,
+                        const char* unit) -> std::optional<double> {
+    std::optional<double> value = detail::ReadPositive(node, context_, key);
+    if (!value) return std::nullopt;
+    if (*value < low || *value > high) {
+      context_.Error(node,
+                     fmt::format("{} must be within {:g}..{:g} {}, not {:g}", key, low, high, unit, *value));
+      return std::nullopt;
+    }
+    return value;
+  };
+  if (mass) {
+    object.mass = read_range(*mass, "mass", kMinMass, kMaxMass, "kg");
+    if (!object.mass) ok = false;
+  }
+  if (density) {
+    if (type != ObjectType::kBlock && type != ObjectType::kMesh) {
+      context_.Error(
+          *reader.KeyNode("density"),
+          fmt::format("density applies to solid objects (block, mesh); a {} is hollow or filled: give "
+                      "it a mass",
+                      ObjectTypeName(type)));
+      ok = false;
+    } else {
+      object.density = read_range(*density, "density", kMinDensity, kMaxDensity, "kg/m^3");
+      if (!object.density) ok = false;
+    }
+  }
+  if (mass && density) {
+    context_.Error(*reader.KeyNode("density"), "give either mass or density, not both");
+    ok = false;
+  }
+  if (object.fixed && (mass || density)) {
+    const char* key = mass ? "mass" : "density";
+    context_.Error(
+        *reader.KeyNode(key),
+        fmt::format("a fixed object does not move, so its {} would have no effect; remove one", key));
+    ok = false;
+  }
+  return ok;
 }
 
 std::optional<Placement> ScenarioParser::ParsePlacement(const YAML::Node& node, MapReader& reader,

@@ -77,6 +77,9 @@ Json ObjectJson(const Object& object) {
   PlacementJson(object.placement, json);
   if (!std::holds_alternative<Attached>(object.placement)) json["yaw"] = object.yaw;
   if (object.type() != ObjectType::kMarker) json["color"] = object.color;
+  if (!std::holds_alternative<Attached>(object.placement)) json["fixed"] = object.fixed;
+  if (object.mass) json["mass"] = *object.mass;
+  if (object.density) json["density"] = *object.density;
   return json;
 }
 

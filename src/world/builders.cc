@@ -1,6 +1,7 @@
 #include "roboflow/world/builders.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -468,6 +469,63 @@ void BuildTrashCan(Element& body, const Furniture& can, const std::string& rgba)
   BuildOpenBox(body, can.size, 0.01, Role::kSolid, kFurnitureFriction, 0.0, rgba, can.name, can.size[2] / 2);
 }
 
+// An attribute this file wrote with FormatNumber (shortest exact text; not
+// through the locale, as std::stod would).
+double ParseNumber(const std::string& text) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) {
+    throw std::logic_error("not a number attribute: '" + text + "'");
+  }
+  return value;
+}
+
+// Scales every part's mass so that the object weighs `mass` kg in all: the
+// parts keep their shares, so the centre of mass and the way it stands stay
+// the type's. A mesh's mass comes from its volume and a density: the mesh
+// geom takes the whole mass (its feet weigh nothing).
+void SetMass(Element& body, const Object& object, double mass) {
+  double total = 0.0;
+  Element* density_geom = nullptr;
+  for (Element& child : body.children()) {
+    if (child.tag() != "geom") continue;
+    if (const std::string* value = child.Get("mass")) {
+      total += ParseNumber(*value);
+    } else if (child.Get("density") != nullptr) {
+      density_geom = &child;
+    }
+  }
+  if (density_geom != nullptr) {
+    if (total > 0.0) throw std::logic_error("SetMass: '" + object.name + "' mixes masses and densities");
+    density_geom->Set("mass", mass);  // MuJoCo's `mass` overrides `density`
+    return;
+  }
+  if (!(total > 0.0)) throw std::logic_error("SetMass: '" + object.name + "' has no massive part");
+  const double scale = mass / total;
+  for (Element& child : body.children()) {
+    if (child.tag() != "geom") continue;
+    if (const std::string* value = child.Get("mass")) child.Set("mass", ParseNumber(*value) * scale);
+  }
+}
+
+// A solid object of another material: a block's one geom, a mesh's volume.
+void SetDensity(Element& body, const Object& object, double density) {
+  if (const auto* block = std::get_if<scenario::BlockSpec>(&object.spec)) {
+    for (Element& child : body.children()) {
+      if (child.tag() == "geom" && child.Get("mass") != nullptr) {
+        child.Set("mass", density * block->size[0] * block->size[1] * block->size[2]);
+      }
+    }
+    return;
+  }
+  if (!std::holds_alternative<scenario::MeshSpec>(object.spec)) {
+    throw std::logic_error("SetDensity: '" + object.name + "' is not a solid object");
+  }
+  for (Element& child : body.children()) {
+    if (child.tag() == "geom" && child.Get("density") != nullptr) child.Set("density", density);
+  }
+}
+
 }  // namespace
 
 std::array<double, 2> Transform(const PlanarPose& X_WF, const std::array<double, 2>& p_F) {
@@ -514,7 +572,13 @@ Element BuildObjectBody(const Object& object, const TriangleMesh* mesh, const st
                         double yaw, BuildAssets& assets) {
   Element body("body");
   body.Set("name", object.name).Set("pos", p_W).Set("quat", Quat(yaw));
-  body.Add("freejoint").Set("name", object.name);
+  // A fixed object is a mocap body: the solver never moves it (contacts and
+  // gravity act on it as on the world), an event still can (mocap_pos/quat).
+  if (object.fixed) {
+    body.Set("mocap", "true");
+  } else {
+    body.Add("freejoint").Set("name", object.name);
+  }
   const std::string rgba = Rgba(object.color);
   std::visit(
       [&](const auto& spec) {
@@ -536,6 +600,8 @@ Element BuildObjectBody(const Object& object, const TriangleMesh* mesh, const st
         }
       },
       object.spec);
+  if (object.density) SetDensity(body, object, *object.density);
+  if (object.mass) SetMass(body, object, *object.mass);
   return body;
 }
 

@@ -35,9 +35,10 @@ PlanarPose CurrentFrame(const ComposedWorld& world, const mjData* data, const Su
 // that is its bounding box, as the composer saw it; for a tipped one a box
 // that still contains it).
 Occupant OccupantNow(const mjData* data, const ObjectEntry& object) {
-  const mjtNum* q = data->qpos + object.qpos_adr;
+  const ObjectPose pose = CurrentPose(data, object);
+  const std::array<double, 3>& p = pose.p_W;
   mjtNum R_WB[9];
-  mju_quat2Mat(R_WB, q + 3);
+  mju_quat2Mat(R_WB, pose.q_W.data());
   const double heading = std::atan2(R_WB[3], R_WB[0]);
   const double c = std::cos(heading), s = std::sin(heading);
   // Rows of the body's rotation in the heading frame H: R_HB = Rz(-heading) R_WB.
@@ -52,7 +53,7 @@ Occupant OccupantNow(const mjData* data, const ObjectEntry& object) {
   }
   Occupant occupant;
   occupant.name = object.name;
-  occupant.box = {{q[0], q[1]}, heading, {half[0], half[1]}, q[2] - half[2], q[2] + half[2]};
+  occupant.box = {{p[0], p[1]}, heading, {half[0], half[1]}, p[2] - half[2], p[2] + half[2]};
   occupant.container = object.geometry.container;
   occupant.interior = object.geometry.interior;
   occupant.inner_floor = object.geometry.inner_floor;
@@ -124,11 +125,7 @@ ChangeResult MoveObject(const ComposedWorld& world, mjData* data, std::string_vi
       return Fail(ChangeStatus::kOccupied,
                   fmt::format("the spot for '{}' is taken by '{}'", name, outcome.blocker));
   }
-  mjtNum* q = data->qpos + object->qpos_adr;
-  const auto quat = YawQuat(outcome.yaw_W);
-  for (int i = 0; i < 3; ++i) q[i] = outcome.p_W[static_cast<size_t>(i)];
-  for (int i = 0; i < 4; ++i) q[3 + i] = quat[static_cast<size_t>(i)];
-  for (int i = 0; i < 6; ++i) data->qvel[object->dof_adr + i] = 0;
+  SetPose(data, *object, outcome.p_W, YawQuat(outcome.yaw_W));
   return {};
 }
 
@@ -161,15 +158,37 @@ std::optional<ObjectPose> GetObjectPose(const ComposedWorld& world, const mjData
                                         std::string_view name) {
   const ObjectEntry* object = world.index.FindObject(name);
   if (object == nullptr) return std::nullopt;
-  const mjtNum* q = data->qpos + object->qpos_adr;
+  return CurrentPose(data, *object);
+}
+
+ObjectPose CurrentPose(const mjData* data, const ObjectEntry& object) {
+  if (object.fixed) {
+    const mjtNum* p = data->mocap_pos + 3 * object.mocap_id;
+    const mjtNum* q = data->mocap_quat + 4 * object.mocap_id;
+    return ObjectPose{{p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}};
+  }
+  const mjtNum* q = data->qpos + object.qpos_adr;
   return ObjectPose{{q[0], q[1], q[2]}, {q[3], q[4], q[5], q[6]}};
+}
+
+void SetPose(mjData* data, const ObjectEntry& object, const std::array<double, 3>& p_W,
+             const std::array<double, 4>& q_W) {
+  if (object.fixed) {
+    for (int i = 0; i < 3; ++i) data->mocap_pos[3 * object.mocap_id + i] = p_W[static_cast<size_t>(i)];
+    for (int i = 0; i < 4; ++i) data->mocap_quat[4 * object.mocap_id + i] = q_W[static_cast<size_t>(i)];
+    return;
+  }
+  mjtNum* q = data->qpos + object.qpos_adr;
+  for (int i = 0; i < 3; ++i) q[i] = p_W[static_cast<size_t>(i)];
+  for (int i = 0; i < 4; ++i) q[3 + i] = q_W[static_cast<size_t>(i)];
+  for (int i = 0; i < 6; ++i) data->qvel[object.dof_adr + i] = 0;
 }
 
 bool IsOffStage(const ComposedWorld& world, const mjData* data, std::string_view name) {
   const ObjectEntry* object = world.index.FindObject(name);
   if (object == nullptr) return false;
-  const mjtNum* q = data->qpos + object->qpos_adr;
-  return q[0] > kParkingX / 2 && q[1] > kParkingY / 2;
+  const ObjectPose pose = CurrentPose(data, *object);
+  return pose.p_W[0] > kParkingX / 2 && pose.p_W[1] > kParkingY / 2;
 }
 
 void WriteStandalone(const ComposedWorld& world, const std::filesystem::path& path) {

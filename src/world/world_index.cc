@@ -69,9 +69,14 @@ ObjectEntry IndexObject(const mjModel* m, const scenario::Object& object, const 
   entry.type = object.type();
   entry.geometry = geometry;
   entry.body_id = mj_name2id(m, mjOBJ_BODY, entry.name.c_str());
-  entry.joint_id = mj_name2id(m, mjOBJ_JOINT, entry.name.c_str());
-  entry.qpos_adr = m->jnt_qposadr[entry.joint_id];
-  entry.dof_adr = m->jnt_dofadr[entry.joint_id];
+  entry.fixed = object.fixed;
+  if (object.fixed) {
+    entry.mocap_id = m->body_mocapid[entry.body_id];
+  } else {
+    entry.joint_id = mj_name2id(m, mjOBJ_JOINT, entry.name.c_str());
+    entry.qpos_adr = m->jnt_qposadr[entry.joint_id];
+    entry.dof_adr = m->jnt_dofadr[entry.joint_id];
+  }
   entry.color = object.color;
   return entry;
 }

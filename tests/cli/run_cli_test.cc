@@ -1,7 +1,7 @@
 // Runs the built `roboflow run` / `roboflow demo` on bad input and with the
 // batch's test faults: exit codes, stderr and the stdout verdict. Also what
 // every command shares (docs/cli.md): the -o/--out spellings, an unknown
-// command, errors on stderr only.
+// command, errors on stderr only; and what `scene` reports of objects.
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -170,6 +170,40 @@ TEST(RoboflowCommand, SceneHelpShowsTheSizeFormat) {
   const Outcome run = Roboflow("scene --help");
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_THAT(run.out, ::testing::ContainsRegex("--size WxH +image size for --render"));
+}
+
+}  // namespace
+
+namespace {
+
+// `scene` says which objects are fixed and what the others weigh, in text
+// and in JSON (a fixed object's mass moves nothing).
+TEST(SceneCommand, ReportsFixedObjectsAndGivenMasses) {
+  std::ofstream(Scratch() / "fixed.scenario.yaml")
+      << "roboflow_scenario: 1\n"
+         "name: fixed\n"
+         "world:\n"
+         "  furniture:\n"
+         "    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}\n"
+         "  objects:\n"
+         "    - {type: block, name: post, surface: table_1, at: [0.0, -0.3], size: [0.05, 0.05, 0.10], "
+         "fixed: "
+         "true}\n"
+         "    - {type: bottle, name: heavy, surface: table_1, at: [0.0, 0.3], radius: 0.03, height: 0.2, "
+         "mass: "
+         "1.5}\n";
+  const Outcome text = Roboflow("scene fixed.scenario.yaml");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_THAT(text.out,
+              HasSubstr("  post             block   at (0.75, -0.3, 0.79) yaw 0 size (0.05, 0.05, 0.1) "
+                        "fixed on table_1\n"));
+  EXPECT_THAT(text.out, HasSubstr(" mass 1.5 kg on table_1\n"));
+  const Outcome json = Roboflow("scene fixed.scenario.yaml --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json scene = nlohmann::json::parse(json.out);
+  EXPECT_EQ(scene["objects"][0]["fixed"], true);
+  EXPECT_FALSE(scene["objects"][1].contains("fixed"));
+  EXPECT_EQ(scene["objects"][1]["mass"], 1.5);
 }
 
 }  // namespace

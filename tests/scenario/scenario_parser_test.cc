@@ -130,7 +130,7 @@ TEST(InvalidScenarioTest, UnknownKey) {
       Diagnose(WithBase(
           "    - {type: cup, name: c1, surface: table_1, radius: 0.04, height: 0.1, colour: red}\n")),
       "bad.scenario.yaml:9:74: error[scenario]: unknown key 'colour' in object 'c1' (expected one of: at, "
-      "color, height, name, pos, radius, surface, type, yaw)\n");
+      "color, density, fixed, height, mass, name, pos, radius, surface, type, yaw)\n");
   EXPECT_EQ(Diagnose(WithBase("robots: {}\n")),
             "bad.scenario.yaml:9:1: error[scenario]: unknown key 'robots' in the scenario (expected one of: "
             "cameras, "
@@ -386,6 +386,60 @@ TEST(InvalidScenarioTest, ItemTypesAndSizes) {
             "bad.scenario.yaml:9:7: error[scenario]: missing key 'height' in object 's'\n");
   EXPECT_EQ(Diagnose(WithBase("    - {type: block, name: B2, surface: table_1, size: [0.05, 0.05, 0.05]}\n")),
             "bad.scenario.yaml:9:27: error[scenario]: name 'B2' must match [a-z][a-z0-9_]*\n");
+}
+
+TEST(LoadScenarioTest, FixedHeavyAndDenseObjects) {
+  ScenarioLoadResult result = ParseScenario(
+      WithBase("    - {type: block, name: b2, surface: table_1, at: [0.2, 0], size: [0.05, 0.05, 0.05], "
+               "fixed: true}\n"
+               "    - {type: cup, name: c1, surface: table_1, at: [-0.2, 0], radius: 0.04, height: 0.1, "
+               "mass: 0.5}\n"
+               "    - {type: block, name: b3, surface: table_1, at: [0, 0.3], size: [0.05, 0.05, 0.05], "
+               "density: 2700}\n"),
+      "ok.scenario.yaml");
+  ASSERT_TRUE(result.scenario.has_value()) << result.diagnostics.FormatAll();
+  const Scenario& s = *result.scenario;
+  ASSERT_EQ(s.objects.size(), 4u);
+  EXPECT_FALSE(s.objects[0].fixed);  // the default: free, the type's own mass
+  EXPECT_FALSE(s.objects[0].mass.has_value());
+  EXPECT_FALSE(s.objects[0].density.has_value());
+  EXPECT_TRUE(s.objects[1].fixed);
+  EXPECT_EQ(s.objects[2].mass, 0.5);
+  EXPECT_EQ(s.objects[3].density, 2700.0);
+}
+
+TEST(InvalidScenarioTest, FixedMassAndDensity) {
+  EXPECT_EQ(
+      Diagnose(WithBase("    - {type: block, name: b2, surface: table_1, size: [0.05, 0.05, 0.05], mass: 2, "
+                        "density: 900}\n")),
+      "bad.scenario.yaml:9:84: error[scenario]: give either mass or density, not both\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("    - {type: cup, name: c2, surface: table_1, radius: 0.04, height: 0.1, density: "
+                        "900}\n")),
+      "bad.scenario.yaml:9:74: error[scenario]: density applies to solid objects (block, mesh); a cup is "
+      "hollow or filled: give it a mass\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("    - {type: block, name: b2, surface: table_1, size: [0.05, 0.05, 0.05], fixed: "
+                        "true, mass: 2}\n")),
+      "bad.scenario.yaml:9:88: error[scenario]: a fixed object does not move, so its mass would have no "
+      "effect; remove one\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("    - {type: block, name: b2, surface: table_1, size: [0.05, 0.05, 0.05], mass: "
+                        "2000}\n")),
+      "bad.scenario.yaml:9:81: error[scenario]: mass must be within 0.001..1000 kg, not 2000\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("    - {type: block, name: b2, surface: table_1, size: [0.05, 0.05, 0.05], density: "
+                        "-3}\n")),
+      "bad.scenario.yaml:9:84: error[scenario]: density must be positive, not -3\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("    - {type: block, name: b2, surface: table_1, size: [0.05, 0.05, 0.05], fixed: "
+                        "yes please}\n")),
+      "bad.scenario.yaml:9:82: error[scenario]: fixed must be true or false, not 'yes please'\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("    - {type: marker, name: m1, id: 3, size: 0.04, attach: cab.drawer_1, fixed: "
+                        "true}\n")),
+      "bad.scenario.yaml:9:73: error[scenario]: fixed does not apply to a marker attached to a furniture "
+      "part (it moves with the part)\n");
 }
 
 TEST(InvalidScenarioTest, Cameras) {

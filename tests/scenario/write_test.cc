@@ -29,6 +29,9 @@ constexpr std::string_view kExtras =
     "    - {type: marker, name: m1, id: 3, size: 0.08, surface: yes_table, at: [0.1, 0.1], yaw: 1.0}\n"
     "    - {type: marker, name: m2, id: 4, size: 0.05, attach: cab.drawer_3}\n"
     "    - {type: mesh, name: sponge, file: meshes/sponge.ply, scale: 2.0, surface: yes_table}\n"
+    "    - {type: block, name: post, pos: [2, 1, 0.1], size: [0.04, 0.05, 0.06], fixed: true}\n"
+    "    - {type: block, name: steel, pos: [2, 0, 0.1], size: [0.04, 0.05, 0.06], density: 7850}\n"
+    "    - {type: cup, name: full, pos: [2, -1, 0.1], radius: 0.04, height: 0.1, mass: 0.3}\n"
     "locations:\n"
     "  start: [0.1, 0.2, 0.3]\n"
     "randomize:\n"
@@ -108,6 +111,11 @@ TEST(WriteTest, JsonHasTypedValues) {
   EXPECT_EQ(json["world"]["objects"][2]["attach"], "cab.drawer_3");
   EXPECT_FALSE(json["world"]["objects"][2].contains("yaw"));
   EXPECT_EQ(json["world"]["objects"][3]["file"], (kData / "meshes" / "sponge.ply").string());
+  EXPECT_EQ(json["world"]["objects"][0]["fixed"], false);
+  EXPECT_FALSE(json["world"]["objects"][0].contains("mass"));
+  EXPECT_EQ(json["world"]["objects"][4]["fixed"], true);
+  EXPECT_EQ(json["world"]["objects"][5]["density"], 7850.0);
+  EXPECT_EQ(json["world"]["objects"][6]["mass"], 0.3);
   EXPECT_EQ(json["events"][0]["after_node"]["count"], 1);
   EXPECT_EQ(json["expect"], nlohmann::json({{"goal", "fail"}}));
   EXPECT_EQ(json["limits"]["transitions"], 1000);

@@ -83,10 +83,10 @@ TEST(BoxTest, BlockDroppedIntoTheBoxStaysInside) {
   const double dx = block.p_W[0] - bin.p_W[0], dy = block.p_W[1] - bin.p_W[1];
   const double local_x = std::cos(yaw) * dx + std::sin(yaw) * dy;
   const double local_y = -std::sin(yaw) * dx + std::cos(yaw) * dy;
-  const double floor =
-      bin.p_W[2] - 0.06 +
-      DescribeObject(scenario::Object{"bin", scenario::BoxSpec{{0.22, 0.30, 0.12}}, {}, 0, {}, {}}, nullptr)
-          .inner_floor;
+  scenario::Object bin_spec;
+  bin_spec.name = "bin";
+  bin_spec.spec = scenario::BoxSpec{{0.22, 0.30, 0.12}};
+  const double floor = bin.p_W[2] - 0.06 + DescribeObject(bin_spec, nullptr).inner_floor;
   EXPECT_LT(std::abs(local_x), 0.11 - 0.025);
   EXPECT_LT(std::abs(local_y), 0.15 - 0.025);
   EXPECT_NEAR(block.p_W[2], floor + 0.025, 0.002);

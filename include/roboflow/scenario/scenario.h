@@ -150,6 +150,14 @@ struct Object {
   Placement placement;
   double yaw = 0.0;  // rad, about +z (relative to the surface's frame for OnSurface)
   Rgb color{0.5, 0.5, 0.5};
+  // How it answers forces (docs/scenarios.md "Heavy and fixed objects"):
+  // a fixed object stays where it was put whatever pushes it (events can
+  // still move it); `mass` (kg, the whole object, its parts keeping their
+  // shares) or `density` (kg/m^3, solid objects only: block, mesh) replaces
+  // the type's default. At most one of the three.
+  bool fixed = false;
+  std::optional<double> mass;
+  std::optional<double> density;
   SourceLocation location;
 
   ObjectType type() const { return static_cast<ObjectType>(spec.index()); }

@@ -64,6 +64,13 @@ struct ObjectPose {
 };
 std::optional<ObjectPose> GetObjectPose(const ComposedWorld& world, const mjData* data,
                                         std::string_view object);
+// The same for an entry of the index: its free joint's qpos, or a fixed
+// object's mocap pose.
+ObjectPose CurrentPose(const mjData* data, const ObjectEntry& object);
+// Puts the object at `p_W` (its bounding-box centre) turned by `q_W` at
+// rest: qpos and zero velocity, or a fixed object's mocap pose.
+void SetPose(mjData* data, const ObjectEntry& object, const std::array<double, 3>& p_W,
+             const std::array<double, 4>& q_W);
 // True when the object sits at the parking lot (reserved and not yet placed).
 bool IsOffStage(const ComposedWorld& world, const mjData* data, std::string_view object);
 

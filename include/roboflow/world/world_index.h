@@ -30,9 +30,11 @@ struct ObjectEntry {
   scenario::ObjectType type = scenario::ObjectType::kBlock;
   ObjectGeometry geometry;
   int body_id = -1;
-  int joint_id = -1;            // the free joint, named like the object
+  int joint_id = -1;            // the free joint, named like the object (-1 when fixed)
   int qpos_adr = -1;            // 7 numbers: position of the bounding-box centre, quaternion (w x y z)
   int dof_adr = -1;             // 6 velocities
+  bool fixed = false;           // a mocap body instead: its pose is mocap_pos/quat, the solver never moves it
+  int mocap_id = -1;            // fixed objects only
   bool reserved = false;        // waits off-stage for a `place` event
   std::array<double, 3> p_W{};  // initial bounding-box centre (the parking spot if reserved)
   double yaw = 0.0;             // initial yaw about +z
