@@ -9,10 +9,12 @@
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <ctime>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -30,6 +32,14 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr std::string_view kTempPrefix = ".tmp-";
+
+// The batch was asked to stop (ProcessPool::interrupted) and did.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(int signal_number, const std::string& message)
+      : std::runtime_error(message), signal(signal_number) {}
+  int signal;
+};
 constexpr int kLogTailLines = 20;
 constexpr std::size_t kLogTailBytes = 4096;
 // How often a live progress line is redrawn while no job ends.
@@ -134,7 +144,14 @@ class Coordinator {
     jobs_ = ScopeJobs(manifest_);
     summary_.total = static_cast<int>(jobs_.size());
 
-    fs::create_directories(out_ / "jobs");
+    // A folder it may not write into (read-only, another user's) is said
+    // so, in those words, before anything runs.
+    std::error_code cannot;
+    fs::create_directories(out_ / "jobs", cannot);
+    if (cannot) {
+      throw std::runtime_error(fmt::format("cannot write into the output folder {}: {}", out_.string(),
+                                           std::generic_category().message(cannot.value())));
+    }
     FolderLock lock(out_);
     if (!lock.held()) {
       summary_.exit_code = core::kExitBadCommandLine;
@@ -206,7 +223,7 @@ class Coordinator {
   static bool Broken(const Record& record) {
     const record::RunStatus status = record::FromJson(record).record.status;
     return status == record::RunStatus::kCrash || status == record::RunStatus::kTimeout ||
-           status == record::RunStatus::kError;
+           status == record::RunStatus::kError || status == record::RunStatus::kOutOfMemory;
   }
 
   // --retry-failed: the lines of `ids` leave results.jsonl, every other
@@ -290,7 +307,8 @@ class Coordinator {
         const fs::path folder = TemporaryFolder(job);
         fs::remove_all(folder);
         fs::create_directories(folder);
-        ProcessSpec spec{WorkerArguments(job, folder), folder, folder / "worker.log"};
+        ProcessSpec spec{WorkerArguments(job, folder), folder, folder / "worker.log",
+                         options_.memory_limit_mb};
         started_[pending[next]->id] = UtcNow();
         if (std::optional<std::string> error = pool.Start(static_cast<int>(next), spec, options_.worker_main))
           throw std::runtime_error(*error);
@@ -298,8 +316,29 @@ class Coordinator {
       }
       const std::vector<ProcessExit> ended = pool.Wait(kTick);
       for (const ProcessExit& exit : ended) Finish(*pending[static_cast<size_t>(exit.tag)], exit);
+      if (pool.interrupted()) Stop(pool, pending);
       if (ended.empty()) Report(nullptr, nullptr);
     }
+  }
+
+  // A SIGTERM, SIGINT or SIGHUP: the workers still running are killed and
+  // their folders removed (they had not finished: a rerun runs them), what
+  // finished stays recorded.
+  [[noreturn]] void Stop(ProcessPool& pool, const std::vector<const Job*>& pending) {
+    const std::vector<int> running = pool.running_tags();
+    pool.KillAll();
+    for (int tag : running) {
+      const Job& job = *pending[static_cast<size_t>(tag)];
+      fs::remove_all(TemporaryFolder(job));
+      started_.erase(job.id);
+    }
+    const int signal_number = *pool.interrupted();
+    const char* name = sigabbrev_np(signal_number);
+    throw Interrupted(signal_number,
+                      fmt::format("interrupted by SIG{}: {} of {} jobs recorded in {}, {} stopped; run the "
+                                  "same command again to run the rest",
+                                  name != nullptr ? std::string(name) : std::to_string(signal_number),
+                                  records_.size(), jobs_.size(), ResultsPath().string(), running.size()));
   }
 
   void Finish(const Job& job, const ProcessExit& exit) {
@@ -308,6 +347,7 @@ class Coordinator {
     outcome.started = started_[job.id];
     started_.erase(job.id);
     outcome.host = host_;
+    outcome.memory_limit_mb = options_.memory_limit_mb;
     Record record = MakeRecord(job, manifest_.plan.suite, outcome);
     if (options_.video == VideoJobs::kFailed && !RecordFailed(record)) {
       std::error_code ignored;
@@ -371,6 +411,11 @@ class Coordinator {
 BatchSummary RunBatch(const BatchOptions& options, const ProgressCallback& progress) {
   try {
     return Coordinator(options, progress).Run();
+  } catch (const Interrupted& interrupted) {
+    BatchSummary summary;
+    summary.exit_code = 128 + interrupted.signal;  // the shell's convention for a death by that signal
+    summary.error = interrupted.what();
+    return summary;
   } catch (const std::exception& exception) {
     BatchSummary summary;
     summary.exit_code = core::kExitInternalError;

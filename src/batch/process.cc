@@ -44,23 +44,42 @@ void WriteAll(int fd, const char* text) {
   ::_exit(127);
 }
 
+constexpr int kTerminationSignals[] = {SIGTERM, SIGINT, SIGHUP};
+
+sigset_t WaitedSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGCHLD);
+  for (int signal : kTerminationSignals) sigaddset(&set, signal);
+  return set;
+}
+
 }  // namespace
 
 ProcessPool::ProcessPool(std::optional<double> timeout_s) : timeout_s_(timeout_s) {
-  sigset_t block;
-  sigemptyset(&block);
-  sigaddset(&block, SIGCHLD);
+  const sigset_t block = WaitedSignals();
   pthread_sigmask(SIG_BLOCK, &block, &old_mask_);
 }
 
 ProcessPool::~ProcessPool() {
+  KillAll();
+  pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr);
+}
+
+void ProcessPool::KillAll() {
   for (const Child& child : children_) ::kill(-child.pid, SIGKILL);
   for (const Child& child : children_) {
     int status = 0;
     while (::waitpid(child.pid, &status, 0) < 0 && errno == EINTR) {
     }
   }
-  pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr);
+  children_.clear();
+}
+
+std::vector<int> ProcessPool::running_tags() const {
+  std::vector<int> tags;
+  for (const Child& child : children_) tags.push_back(child.tag);
+  return tags;
 }
 
 std::optional<std::string> ProcessPool::Start(int tag, const ProcessSpec& spec, const ChildMain& child_main) {
@@ -71,6 +90,8 @@ std::optional<std::string> ProcessPool::Start(int tag, const ProcessSpec& spec, 
   argv.push_back(nullptr);
   const std::string cwd = spec.cwd.string();
   const std::string log = spec.log.string();
+  std::optional<double> memory_limit;  // bytes
+  if (spec.memory_limit_mb) memory_limit = *spec.memory_limit_mb * 1024.0 * 1024.0;
   const pid_t parent = ::getpid();
 
   const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -96,6 +117,10 @@ std::optional<std::string> ProcessPool::Start(int tag, const ProcessSpec& spec, 
     if (null_fd < 0) ChildFail(STDERR_FILENO, "open", "/dev/null");
     ::dup2(null_fd, STDIN_FILENO);
     if (::chdir(cwd.c_str()) != 0) ChildFail(STDERR_FILENO, "chdir", cwd.c_str());
+    if (memory_limit) {
+      const rlimit limit{static_cast<rlim_t>(*memory_limit), static_cast<rlim_t>(*memory_limit)};
+      if (::setrlimit(RLIMIT_AS, &limit) != 0) ChildFail(STDERR_FILENO, "setrlimit", "RLIMIT_AS");
+    }
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
@@ -172,6 +197,19 @@ std::vector<ProcessExit> ProcessPool::Reap() {
 }
 
 std::vector<ProcessExit> ProcessPool::Wait(std::chrono::milliseconds max_wait) {
+  // A termination signal that came while the caller was busy is pending:
+  // take it now, even when children ended and there is no wait below.
+  sigset_t pending;
+  if (::sigpending(&pending) == 0) {
+    for (int signal : kTerminationSignals) {
+      if (sigismember(&pending, signal) != 1) continue;
+      sigset_t one;
+      sigemptyset(&one);
+      sigaddset(&one, signal);
+      const timespec now{0, 0};
+      if (::sigtimedwait(&one, nullptr, &now) == signal) interrupted_ = signal;
+    }
+  }
   std::vector<ProcessExit> ended = Reap();
   if (!ended.empty() || children_.empty()) return ended;
   auto wait = std::chrono::duration<double>(max_wait);
@@ -186,10 +224,9 @@ std::vector<ProcessExit> ProcessPool::Wait(std::chrono::milliseconds max_wait) {
   const auto nanoseconds = std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count();
   timespec timeout{static_cast<time_t>(nanoseconds / 1000000000),
                    static_cast<long>(nanoseconds % 1000000000)};
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGCHLD);
-  ::sigtimedwait(&set, nullptr, &timeout);
+  const sigset_t set = WaitedSignals();
+  const int signal = ::sigtimedwait(&set, nullptr, &timeout);
+  if (signal > 0 && signal != SIGCHLD) interrupted_ = signal;
   KillOverdue();
   return Reap();
 }

@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
@@ -15,6 +16,7 @@
 #include <fmt/ranges.h>
 
 #include "durable.h"
+#include "roboflow/core/exit_codes.h"
 #include "roboflow/core/version.h"
 #include "roboflow/record/run_record.h"
 
@@ -69,6 +71,13 @@ Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& o
     override_error = WithLogTail(
         fmt::format("worker died from {} ({})", SignalName(*outcome.signal), strsignal(*outcome.signal)),
         outcome.log_tail);
+  } else if (!outcome.result && outcome.exit_code == core::kExitOutOfMemory) {
+    override_status = record::RunStatus::kOutOfMemory;
+    override_error = WithLogTail(outcome.memory_limit_mb
+                                     ? fmt::format("worker ran out of memory under --memory-limit {} MB",
+                                                   record::FormatNumber(*outcome.memory_limit_mb))
+                                     : std::string("worker ran out of memory"),
+                                 outcome.log_tail);
   } else if (!outcome.result) {
     const int code = outcome.exit_code.value_or(-1);
     // Codes 2..4 are the command's own verdicts on its input (cli.md): an
@@ -154,12 +163,23 @@ void AppendRecord(const fs::path& file, const Record& record) {
   const bool existed = fs::exists(file, error);
   const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) Fail("cannot open", file);
+  struct stat before {};
+  if (::fstat(fd, &before) != 0) {
+    const int saved = errno;
+    ::close(fd);
+    errno = saved;
+    Fail("cannot stat", file);
+  }
   size_t written = 0;
   while (written < line.size()) {
     const ssize_t n = ::write(fd, line.data() + written, line.size() - written);
     if (n < 0) {
       if (errno == EINTR) continue;
       const int saved = errno;
+      // A full disk (ENOSPC) or a file size limit (EFBIG) can take part of
+      // the line: cut it off, so the file keeps only whole records and the
+      // rerun finds the job's folder to adopt.
+      if (written > 0 && ::ftruncate(fd, before.st_size) == 0) ::fsync(fd);
       ::close(fd);
       errno = saved;
       Fail("cannot append to", file);

@@ -1,7 +1,7 @@
 // `roboflow batch SUITE [--jobs N] [--out DIR] [--shard K/N|slurm]
-// [--timeout S] [--no-images] [--video failed|all] [--retry-failed]`: every job of the suite, each in its own
-// worker process (`roboflow run`), resumable; writes results.jsonl,
-// summary.csv and report.html into DIR (docs/batch.md). Inside a Slurm job
+// [--timeout S] [--no-images] [--video failed|all] [--retry-failed] [--memory-limit MB]`: every job of the
+// suite, each in its own worker process (`roboflow run`), resumable; writes results.jsonl, summary.csv and
+// report.html into DIR (docs/batch.md). Inside a Slurm job
 // `--shard slurm` takes the share of the array task and `--jobs` defaults to
 // the task's CPUs. Exit 0 when every job ended with
 // status ok and met its expectation, 1 when any did not, 2 for a bad command
@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -44,6 +45,7 @@ struct Options {
   bool no_images = false;
   std::string video;  // "", "failed" or "all"
   bool retry_failed = false;
+  double memory_limit = 0.0;  // MB, 0: none
 };
 
 // The worker command: this very executable's `run`. ROBOFLOW_BATCH_WORKER
@@ -102,6 +104,10 @@ std::string DefaultOut(const std::string& suite) {
 const char* Getenv(const char* name) { return std::getenv(name); }
 
 int Run(const Options& options) {
+  // A file past the file-size limit (RLIMIT_FSIZE) must be a write error
+  // the batch reports (EFBIG), as a full disk is (ENOSPC), not a silent
+  // death by SIGXFSZ halfway through a record.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::string error;
   const std::optional<batch::Shard> shard = options.shard == "slurm"
                                                 ? batch::ShardOfSlurmArrayTask(Getenv, error)
@@ -135,6 +141,7 @@ int Run(const Options& options) {
                         : options.video == "failed" ? batch::VideoJobs::kFailed
                                                     : batch::VideoJobs::kNone;
   batch_options.retry_failed = options.retry_failed;
+  if (options.memory_limit > 0.0) batch_options.memory_limit_mb = options.memory_limit;
   batch_options.worker = WorkerCommand();
   batch_options.worker_main = WorkerMain();
 
@@ -186,9 +193,15 @@ void AddBatchCommand(CLI::App& app, CommandContext& context) {
                    "ask workers for video.mp4: 'all' keeps every job's, 'failed' only those of jobs that "
                    "failed (status not ok or expected false)")
       ->check(CLI::IsMember({"failed", "all"}));
-  command->add_flag("--retry-failed", options->retry_failed,
-                    "run again the jobs whose record has status crash, timeout or error, instead of "
-                    "counting them as done");
+  command->add_flag(
+      "--retry-failed", options->retry_failed,
+      "run again the jobs whose record has status crash, timeout, error or out_of_memory, instead of "
+      "counting them as done");
+  command
+      ->add_option("--memory-limit", options->memory_limit,
+                   "address-space limit per worker in MB (RLIMIT_AS); a worker that runs out of memory "
+                   "ends with status out_of_memory and the others go on (0: no limit, the default)")
+      ->check(CLI::NonNegativeNumber);
   command->callback([options, jobs, &context] {
     options->jobs_given = jobs->count() > 0;
     context.exit_code = Run(*options);

@@ -57,6 +57,7 @@ std::optional<std::string> UnknownCommand(CLI::App& app) {
 int roboflow::cli::Main(int argc, char** argv) {
   using namespace roboflow;
   core::InstallMujocoHandlers();
+  core::ExitOnOutOfMemory();
 
   CLI::App app{"RoboFlow Sim: run RoboFlow programs on a simulated PR2 in MuJoCo", "roboflow"};
   app.set_version_flag("--version",

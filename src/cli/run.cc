@@ -3,19 +3,23 @@
 // messages go to stderr (so does the verdict of a run that did not simulate: an error), the one-line
 // verdict of a simulated run to stdout. Exit 0 when the job's status is ok (whatever the
 // program's result), 1 for timeout / sim_error, 3 for bad input, 4 for an internal error (cli.md).
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "command.h"
+#include "roboflow/core/exit_codes.h"
 #include "roboflow/run/job.h"
 
 namespace roboflow::cli {
@@ -35,9 +39,25 @@ struct Options {
 
 // The fault contract shared with the batch runner's tests (docs/batch.md):
 // ROBOFLOW_TEST_FAULT=KIND[@PATTERN][,KIND[@PATTERN]...] with KIND crash
-// (abort once the job has started), hang (never finish) or exit (exit 4
-// without a result); with @PATTERN only for jobs whose
+// (abort once the job has started), hang (never finish), exit (exit 4
+// without a result) or oom (allocate until the allocator refuses; only under
+// an address-space limit such as batch --memory-limit, else exit 4); with
+// @PATTERN only for jobs whose
 // "<scenario path>#<seed>" contains PATTERN. Never set outside those tests.
+// The `oom` fault: 64 MiB blocks, never touched (an address-space limit
+// counts them all the same), until new fails and ExitOnOutOfMemory ends
+// the process. Without such a limit it would only eat the machine.
+void AllocateUntilRefused() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) {
+    std::fputs("roboflow run: the oom test fault needs an address-space limit (batch --memory-limit)\n",
+               stderr);
+    std::_Exit(core::kExitInternalError);
+  }
+  std::vector<std::unique_ptr<char[]>> blocks;
+  for (;;) blocks.emplace_back(new char[std::size_t{64} << 20]);
+}
+
 void InjectTestFault(const Options& options) {
   const char* faults = std::getenv("ROBOFLOW_TEST_FAULT");
   if (faults == nullptr) return;
@@ -57,6 +77,7 @@ void InjectTestFault(const Options& options) {
     if (kind == "hang") {
       for (;;) pause();
     }
+    if (kind == "oom") AllocateUntilRefused();
   }
 }
 

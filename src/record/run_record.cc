@@ -11,12 +11,13 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr std::array<std::pair<RunStatus, std::string_view>, 5> kStatusNames = {{
+constexpr std::array<std::pair<RunStatus, std::string_view>, 6> kStatusNames = {{
     {RunStatus::kOk, "ok"},
     {RunStatus::kTimeout, "timeout"},
     {RunStatus::kSimError, "sim_error"},
     {RunStatus::kError, "error"},
     {RunStatus::kCrash, "crash"},
+    {RunStatus::kOutOfMemory, "out_of_memory"},
 }};
 
 template <typename T>

@@ -2,7 +2,7 @@
 # (ROBOFLOW_BATCH_WORKER): same arguments, spec-shaped result.json,
 # faults on request.
 add_executable(batch_test_worker test_worker.cc)
-target_link_libraries(batch_test_worker PRIVATE roboflow::lang roboflow::interpreter yaml-cpp
+target_link_libraries(batch_test_worker PRIVATE roboflow::core roboflow::lang roboflow::interpreter yaml-cpp
   nlohmann_json::nlohmann_json roboflow_warnings)
 
 # The library's parts, in process.

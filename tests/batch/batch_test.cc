@@ -44,8 +44,10 @@ struct Ran {
 };
 
 // Starts `roboflow ARGS...` in `dir` with stdout/stderr to files there, the
-// test worker as its worker and `extra` added to the environment.
-pid_t Spawn(const Scratch& dir, const std::vector<std::string>& args, const Environment& extra) {
+// test worker as its worker and `extra` added to the environment; under
+// `wrapper` (a command that execs the rest, e.g. prlimit) when given.
+pid_t Spawn(const Scratch& dir, const std::vector<std::string>& args, const Environment& extra,
+            const std::vector<std::string>& wrapper = {}) {
   Environment environment;
   for (char** entry = environ; *entry != nullptr; ++entry) {
     const std::string text = *entry;
@@ -62,7 +64,8 @@ pid_t Spawn(const Scratch& dir, const std::vector<std::string>& args, const Envi
   std::vector<char*> envp;
   for (std::string& text : env_strings) envp.push_back(text.data());
   envp.push_back(nullptr);
-  std::vector<std::string> argv_strings{ROBOFLOW_BIN};
+  std::vector<std::string> argv_strings = wrapper;
+  argv_strings.push_back(ROBOFLOW_BIN);
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& text : argv_strings) argv.push_back(text.data());
@@ -79,7 +82,7 @@ pid_t Spawn(const Scratch& dir, const std::vector<std::string>& args, const Envi
   pid_t pid = 0;
   const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
-  EXPECT_EQ(error, 0) << "cannot spawn " << ROBOFLOW_BIN;
+  EXPECT_EQ(error, 0) << "cannot spawn " << argv_strings[0];
   return pid;
 }
 
@@ -346,6 +349,127 @@ TEST(BatchCommandTest, KilledCoordinatorLosesNoFinishedJobAndRecordsEachOnce) {
   EXPECT_EQ(last.exit_code, 0) << last.err;
   ExpectCompleteOnce(dir / "out", jobs);
   EXPECT_THAT(last.err, HasSubstr("batch small: 8 jobs, 8 ok, 0 failed ("));
+}
+
+// SIGTERM, then SIGINT (a Ctrl-C), to the coordinator mid-way: it stops its
+// workers, keeps what finished, says how to go on and exits 128 + signal;
+// the rerun records the rest, each job once.
+TEST(BatchCommandTest, TerminatedCoordinatorStopsItsWorkersAndARerunResumes) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  std::filesystem::create_directories(dir / "pids");
+  const Environment environment = {{"ROBOFLOW_TEST_WORKER_SLEEP_MS", "300"},
+                                   {"ROBOFLOW_TEST_WORKER_PID_DIR", (dir / "pids").string()}};
+  const std::vector<std::string> command = {"batch", "suite.suite.yaml", "--out", "out", "--jobs", "2"};
+  std::filesystem::create_directories(dir / "out");
+  size_t recorded = 0;
+  for (const auto& [signal_number, name] : {std::pair{SIGTERM, "SIGTERM"}, std::pair{SIGINT, "SIGINT"}}) {
+    SCOPED_TRACE(name);
+    const pid_t pid = Spawn(dir, command, environment);
+    ASSERT_TRUE(testing::WaitForChange(
+        dir / "out", [&] { return Lines(ReadText(dir / "out/results.jsonl")).size() >= recorded + 2; }, pid));
+    ::kill(pid, signal_number);
+    const Ran stopped = Finish(dir, pid);
+    EXPECT_EQ(stopped.exit_code, 128 + signal_number) << stopped.err;
+    EXPECT_THAT(stopped.err, HasSubstr(std::string("roboflow batch: interrupted by ") + name + ": "));
+    EXPECT_THAT(stopped.err,
+                HasSubstr(" of 8 jobs recorded in " + (dir / "out/results.jsonl").string() + ", "));
+    EXPECT_THAT(stopped.err, HasSubstr("run the same command again to run the rest\n"));
+    ExpectAllDead(dir / "pids");
+    EXPECT_THAT(TemporaryFolders(dir / "out"), ::testing::IsEmpty());
+    std::set<std::string> ids;
+    for (const Record& record : Records(dir / "out"))
+      EXPECT_TRUE(ids.insert(record["job"].get<std::string>()).second) << "recorded twice";
+    EXPECT_GE(ids.size(), recorded + 2);
+    EXPECT_LT(ids.size(), jobs.size());
+    recorded = ids.size();
+  }
+  const Ran last = Roboflow(dir, command, environment);
+  EXPECT_EQ(last.exit_code, 0) << last.err;
+  ExpectCompleteOnce(dir / "out", jobs);
+}
+
+// results.jsonl cannot grow past 3000 bytes (RLIMIT_FSIZE, as a disk that
+// fills up): the batch stops with the error, the file holds only whole
+// records, and a rerun with room completes every job once (the job whose
+// line did not fit is adopted from its folder).
+TEST(BatchCommandTest, AFullDiskStopsTheBatchWithWholeRecordsAndARerunCompletes) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  const std::vector<std::string> command = {"batch", "suite.suite.yaml", "--out", "out", "--no-images"};
+  const Ran full = Finish(dir, Spawn(dir, command, kQuick, {"/usr/bin/prlimit", "--fsize=3000", "--"}));
+  EXPECT_EQ(full.exit_code, 4) << full.err;
+  EXPECT_THAT(full.err, HasSubstr("roboflow batch: cannot append to " + (dir / "out/results.jsonl").string() +
+                                  ": File too large\n"));
+  const std::string text = ReadText(dir / "out/results.jsonl");
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  EXPECT_LE(text.size(), 3000u);
+  const std::vector<std::string> lines = Lines(text);
+  EXPECT_LT(lines.size(), jobs.size());
+  for (const std::string& line : lines)
+    EXPECT_FALSE(Record::parse(line, nullptr, false).is_discarded()) << line;
+  const Ran rerun = Roboflow(dir, command, kQuick);
+  EXPECT_EQ(rerun.exit_code, 0) << rerun.err;
+  ExpectCompleteOnce(dir / "out", jobs);
+}
+
+// An output folder the batch may not write into: a clear error, exit 4,
+// nothing run. (As root, permissions do not stop writes: the batch then
+// runs as nobody.)
+TEST(BatchCommandTest, AnOutputFolderItCannotWriteIsAClearError) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  std::filesystem::create_directories(dir / "out");
+  std::filesystem::permissions(dir / "out",
+                               std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec |
+                                   std::filesystem::perms::group_read | std::filesystem::perms::group_exec |
+                                   std::filesystem::perms::others_read | std::filesystem::perms::others_exec);
+  // The scratch folder itself is root's 0755: stdout and stderr are opened
+  // by the test before the wrapper drops its rights.
+  std::vector<std::string> wrapper;
+  if (::geteuid() == 0)
+    wrapper = {"/usr/bin/setpriv", "--reuid=65534", "--regid=65534", "--clear-groups", "--"};
+  const Ran ran = Finish(dir, Spawn(dir, {"batch", "suite.suite.yaml", "--out", "out"}, kQuick, wrapper));
+  EXPECT_EQ(ran.exit_code, 4) << ran.err;
+  EXPECT_THAT(ran.err, HasSubstr("roboflow batch: cannot write into the output folder " +
+                                 (dir / "out").string() + ": Permission denied\n"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/results.jsonl"));
+}
+
+// --memory-limit: the job whose worker runs out of memory gets status
+// out_of_memory with the reason, the others finish; --retry-failed runs it
+// again.
+TEST(BatchCommandTest, AWorkerPastTheMemoryLimitIsRecordedAsOutOfMemory) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  const Ran ran = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out", "--memory-limit", "512"},
+                           With(kQuick, "ROBOFLOW_TEST_FAULT", "oom@b.scenario.yaml#1"));
+  EXPECT_EQ(ran.exit_code, 1) << ran.err;
+  std::map<std::string, Record> by_id = ById(dir / "out");
+  ASSERT_EQ(by_id.size(), jobs.size());
+  int out_of_memory = 0;
+  for (const Job& job : jobs) {
+    const Record& record = by_id[job.id];
+    if (job.scenario == "scenarios/b.scenario.yaml" && job.seed == 1) {
+      ++out_of_memory;
+      EXPECT_EQ(record["status"], "out_of_memory");
+      EXPECT_EQ(record["worker"]["exit_code"], 5);
+      EXPECT_THAT(record["error"].get<std::string>(),
+                  HasSubstr("worker ran out of memory under --memory-limit 512 MB"));
+      EXPECT_THAT(record["error"].get<std::string>(), HasSubstr("roboflow: out of memory"));
+    } else {
+      EXPECT_EQ(record["status"], "ok") << job.scenario;
+    }
+  }
+  EXPECT_EQ(out_of_memory, 1);
+  const Ran retried = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out", "--retry-failed"}, kQuick);
+  EXPECT_EQ(retried.exit_code, 0) << retried.err;
+  EXPECT_THAT(retried.err, HasSubstr("1 crash/timeout/error jobs run again (--retry-failed)"));
+  ExpectCompleteOnce(dir / "out", jobs);
 }
 
 TEST(BatchCommandTest, TornLastLineIsRepairedAndItsJobRecoveredFromItsFolder) {
@@ -734,6 +858,37 @@ TEST(BatchCommandTest, RealRunWorkerEndToEnd) {
   ASSERT_EQ(crash_records.size(), 1u);
   EXPECT_EQ(crash_records[0]["status"], "crash");
   EXPECT_EQ(crash_records[0]["worker"]["signal"], SIGABRT);
+
+  // A real worker that never ends (the program looks around for ever, so the
+  // worker is stepping MuJoCo when its time is up) is killed at --timeout.
+  dir.Write("programs/forever.flow.yaml",
+            "roboflow: 1\nname: forever\nmain: main\ngraphs:\n  main:\n    start: left\n"
+            "    nodes:\n      left:\n        look_at: {pan: 0.4, tilt: 0.8}\n        next: right\n"
+            "      right:\n        look_at: {pan: -0.4, tilt: 0.8}\n        next: stay\n"
+            "      stay:\n        navigate: {to: table_1}\n        outputs: {success: left, failure: done}\n"
+            "      done: success\n");
+  dir.Write("forever.suite.yaml",
+            "roboflow_suite: 1\nname: forever\nentries:\n  - program: programs/forever.flow.yaml\n"
+            "    scenarios: [scenarios/c.scenario.yaml]\n");
+  const Ran timed_out = Roboflow(
+      dir, {"batch", "forever.suite.yaml", "--out", "forever", "--timeout", "3", "--no-images"}, real);
+  EXPECT_EQ(timed_out.exit_code, 1) << timed_out.err;
+  const std::vector<Record> forever = Records(dir / "forever");
+  ASSERT_EQ(forever.size(), 1u);
+  EXPECT_EQ(forever[0]["status"], "timeout");
+  EXPECT_GE(forever[0]["wall_time"].get<double>(), 3.0);
+  EXPECT_THAT(forever[0]["error"].get<std::string>(),
+              HasSubstr("wall-clock limit of 3 s (--timeout) exceeded"));
+
+  // A real worker given too little address space (it needs about 1.2 GB)
+  // fails in an allocation of its own, which ends it as out of memory.
+  const Ran starved =
+      Roboflow(dir, {"batch", "real.suite.yaml", "--out", "starved", "--memory-limit", "400"}, real);
+  EXPECT_EQ(starved.exit_code, 1) << starved.err;
+  const std::vector<Record> starved_records = Records(dir / "starved");
+  ASSERT_EQ(starved_records.size(), 1u);
+  EXPECT_EQ(starved_records[0]["status"], "out_of_memory");
+  EXPECT_EQ(starved_records[0]["worker"]["exit_code"], 5);
 }
 
 TEST(ProgressPrinterTest, WithoutATerminalPrintsOneLinePerFinishedJob) {

@@ -10,7 +10,8 @@
 //   ROBOFLOW_TEST_FAULT=KIND[@PATTERN][,...]   the contract shared with the
 //       real `roboflow run` (docs/batch.md): KIND crash (abort), hang (sleep
 //       until killed, with a child process in the same group), exit (exit 4
-//       without a result); PATTERN, when given, must occur in
+//       without a result), oom (allocate until refused: exit 5, as the real
+//       one under a memory limit); PATTERN, when given, must occur in
 //       "SCENARIO#SEED" for the fault to apply.
 //   ROBOFLOW_TEST_WORKER_GOAL_FAIL=PATTERN     result failure, goal fail.
 //   ROBOFLOW_TEST_WORKER_SLEEP_MS=N            sleep before writing.
@@ -26,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -35,6 +37,7 @@
 #include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
+#include "roboflow/core/exit_codes.h"
 #include "roboflow/interpreter/trace.h"
 #include "roboflow/lang/parser.h"
 
@@ -175,6 +178,12 @@ int main(int argc, char** argv) {
     if (fault == "exit") {
       std::cerr << "test_worker: injected exit without a result" << std::endl;
       return 4;
+    }
+    if (fault == "oom") {
+      std::cerr << "test_worker: injected allocation until refused" << std::endl;
+      roboflow::core::ExitOnOutOfMemory();
+      std::vector<std::unique_ptr<char[]>> blocks;
+      for (;;) blocks.emplace_back(new char[std::size_t{64} << 20]);
     }
     if (fault == "hang") {
       std::cerr << "test_worker: injected hang" << std::endl;

@@ -34,6 +34,10 @@ struct BatchOptions {
   // lines leave results.jsonl (rewritten whole, temp file + rename) and
   // their folders go, before the run.
   bool retry_failed = false;
+  // Each worker's address-space limit (RLIMIT_AS), MB; none when empty. A
+  // worker that runs out of memory exits with code 5 and its job gets status
+  // out_of_memory.
+  std::optional<double> memory_limit_mb;
   // The worker's executable and leading arguments; the batch appends
   // PROGRAM SCENARIO --seed N --out DIR [--similarity M] [--images].
   std::vector<std::string> worker;

@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 // Worker processes of a batch: fork + exec (or fork + a function of this
@@ -22,9 +23,22 @@ namespace roboflow::batch {
 using ChildMain = std::function<int(const std::vector<std::string>& argv)>;
 
 struct ProcessSpec {
+  // A constructor, not an aggregate, so that {argv, cwd, log} keeps meaning
+  // "no memory limit" without warnings about the field it leaves out.
+  ProcessSpec(std::vector<std::string> argv_, std::filesystem::path cwd_, std::filesystem::path log_,
+              std::optional<double> memory_limit_mb_ = std::nullopt)
+      : argv(std::move(argv_)),
+        cwd(std::move(cwd_)),
+        log(std::move(log_)),
+        memory_limit_mb(memory_limit_mb_) {}
+
   std::vector<std::string> argv;  // argv[0] is the executable's path
   std::filesystem::path cwd;      // must exist
   std::filesystem::path log;      // stdout and stderr, created or truncated
+  // The child's address space limit (RLIMIT_AS), MB; none when empty. An
+  // allocation past it fails in the child (std::bad_alloc, or NULL from
+  // malloc), which the child reports in its own way.
+  std::optional<double> memory_limit_mb;
 };
 
 struct ProcessExit {
@@ -43,6 +57,10 @@ struct ProcessExit {
 //
 // SIGCHLD is blocked on the calling thread while the pool exists and waited
 // for with sigtimedwait; use one pool per thread, from the thread that made it.
+// So are SIGTERM, SIGINT and SIGHUP: one that arrives ends the current Wait
+// and is kept in interrupted(), so the caller can stop its workers and keep
+// what they finished instead of dying in the middle of writing a record.
+// Children start with an empty signal mask and default dispositions.
 class ProcessPool {
  public:
   // `timeout_s`: wall-clock limit per process; none when empty.
@@ -64,6 +82,13 @@ class ProcessPool {
   std::vector<ProcessExit> Wait(std::chrono::milliseconds max_wait);
 
   std::size_t running() const { return children_.size(); }
+  // The tags of the children still running.
+  std::vector<int> running_tags() const;
+  // The termination signal that arrived during a Wait, if one did.
+  std::optional<int> interrupted() const { return interrupted_; }
+  // Kills every child's process group and reaps them (nothing is returned
+  // for them: they did not finish).
+  void KillAll();
 
  private:
   struct Child {
@@ -78,6 +103,7 @@ class ProcessPool {
   std::optional<double> timeout_s_;
   std::vector<Child> children_;
   sigset_t old_mask_{};
+  std::optional<int> interrupted_;
 };
 
 }  // namespace roboflow::batch

@@ -35,7 +35,8 @@ struct WorkerOutcome {
   bool has_trace = false;  // trace.jsonl exists in the job's folder
   std::string started;     // when the batch started the worker (record::RunRecord::started); empty: unknown
   std::string host;        // where it ran; empty: unknown
-  std::optional<double> max_rss_mb;  // the worker process's peak resident memory, MB
+  std::optional<double> max_rss_mb;       // the worker process's peak resident memory, MB
+  std::optional<double> memory_limit_mb;  // the worker's address-space limit (batch --memory-limit), MB
 };
 
 // The record the batch keeps for `job`: the worker's fields in the

@@ -9,6 +9,13 @@ enum ExitCode : int {
   kExitBadCommandLine = 2,
   kExitBadInput = 3,  // an input file is invalid
   kExitInternalError = 4,
+  kExitOutOfMemory = 5,  // an allocation failed (e.g. past batch --memory-limit)
 };
+
+// Makes every failed allocation of this process (C++ new, MuJoCo's
+// allocator) end it at once with a line on stderr and kExitOutOfMemory,
+// instead of an exception some catch-all reports as an internal error or a
+// NULL that crashes later. Call once, early in main.
+void ExitOnOutOfMemory();
 
 }  // namespace roboflow::core

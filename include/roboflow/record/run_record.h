@@ -20,14 +20,15 @@ namespace roboflow::record {
 // How a job ended. `crash` is only the batch's to give: it sees a worker
 // process die; a run that ends reports one of the others.
 enum class RunStatus {
-  kOk,        // the program reached a terminal
-  kTimeout,   // a budget ran out (transitions, simulated time, the batch's
-              // wall-clock limit)
-  kSimError,  // the physics became unstable
-  kError,     // bad input or an internal error; `error` says which
-  kCrash,     // the worker process died
+  kOk,           // the program reached a terminal
+  kTimeout,      // a budget ran out (transitions, simulated time, the batch's
+                 // wall-clock limit)
+  kSimError,     // the physics became unstable
+  kError,        // bad input or an internal error; `error` says which
+  kCrash,        // the worker process died
+  kOutOfMemory,  // the worker ran out of memory (exit code 5), e.g. past batch --memory-limit
 };
-// "ok", "timeout", "sim_error", "error", "crash".
+// "ok", "timeout", "sim_error", "error", "crash", "out_of_memory".
 std::string_view RunStatusName(RunStatus status);
 std::optional<RunStatus> ParseRunStatus(std::string_view name);
 
