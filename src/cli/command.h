@@ -25,6 +25,7 @@ void AddRunCommand(CLI::App& app, CommandContext& context);       // run.cc
 void AddBatchCommand(CLI::App& app, CommandContext& context);     // batch.cc
 void AddMergeCommand(CLI::App& app, CommandContext& context);     // merge.cc
 void AddCompareCommand(CLI::App& app, CommandContext& context);   // compare.cc
+void AddReachCommand(CLI::App& app, CommandContext& context);     // reach.cc
 
 // The whole `roboflow` command line (main.cc): what main() runs, and what a
 // batch worker forked without exec runs with its `run ...` arguments.

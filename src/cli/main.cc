@@ -28,6 +28,7 @@ constexpr roboflow::cli::AddCommand kCommands[] = {
     roboflow::cli::AddBatchCommand,
     roboflow::cli::AddMergeCommand,
     roboflow::cli::AddCompareCommand,
+    roboflow::cli::AddReachCommand,
 };
 // clang-format on
 

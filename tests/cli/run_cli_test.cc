@@ -124,8 +124,8 @@ TEST(RoboflowCommand, UnknownCommandIsNamedWithTheKnownOnes) {
   const Outcome run = Roboflow("bogus missing.flow.yaml");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.err,
-            "roboflow: unknown command 'bogus' (commands: batch, compare, demo, dot, merge, run, scene, "
-            "validate)\n");
+            "roboflow: unknown command 'bogus' (commands: batch, compare, demo, dot, merge, reach, run, "
+            "scene, validate)\n");
   EXPECT_EQ(run.out, "");
 }
 
@@ -151,6 +151,7 @@ TEST(RoboflowCommand, FailingCommandsPrintTheirErrorsOnStderrOnly) {
       {"dot missing.flow.yaml", 3, "missing.flow.yaml: error[io]: cannot read file"},
       {"scene missing.scenario.yaml", 3, "missing.scenario.yaml: error[scenario]: cannot read file"},
       {"scene missing.scenario.yaml --size 0x10", 2, "--size"},
+      {"reach missing.scenario.yaml", 3, "missing.scenario.yaml: error[scenario]: cannot read file"},
       {"demo missing.demo.yaml -o out", 3, "missing.demo.yaml"},
       {"run missing.flow.yaml missing.scenario.yaml", 3, "error: the program is not valid"},
       {"batch missing.suite.yaml -o out", 3, "missing.suite.yaml"},
