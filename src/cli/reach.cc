@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -207,6 +208,25 @@ int RunReach(const ReachCommandOptions& options) {
   return core::kExitOk;
 }
 
+// A check for a length option: in [low, high] metres, said so with the unit.
+CLI::Validator MetresIn(double low, double high, const std::string& what) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double value = 0.0;
+        size_t used = 0;
+        try {
+          value = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || !(value >= low && value <= high)) {
+          return fmt::format("{} must be in [{}, {}] m, got {}", what, low, high, text);
+        }
+        return "";
+      },
+      fmt::format("in [{}, {}] m", low, high));
+}
+
 }  // namespace
 
 void AddReachCommand(CLI::App& app, CommandContext& context) {
@@ -219,9 +239,9 @@ void AddReachCommand(CLI::App& app, CommandContext& context) {
   command
       ->add_option("--height", options->height,
                    "tool frame height above each surface, m (default 0.03: a 5 cm block's grasp height)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(MetresIn(0.0, 1.0, "the tool height above the surface"));
   command->add_option("--grid", options->grid, "side of the map's cells, m (default 0.02)")
-      ->check(CLI::Range(0.005, 0.5));
+      ->check(MetresIn(0.005, 0.5, "the cell side"));
   command->add_option("--seed", options->seed,
                       "job seed added to the scenario's seed (its randomization and IK's restarts)");
   command->add_flag("--no-collisions", options->no_collisions,

@@ -94,8 +94,11 @@ TEST(ReachCommand, BadInputIsRefusedWithItsExitCode) {
   };
   const Case cases[] = {
       {"s.scenario.yaml --arm middle", 2, "--arm: middle not in {right,left,both}"},
-      {"s.scenario.yaml --grid 0", 2, "--grid: Value 0 not in range [0.005 - 0.5]"},
-      {"s.scenario.yaml --height -1", 2, "--height: Value -1 not in range [0 - 1]"},
+      {"s.scenario.yaml --grid 0", 2, "--grid: the cell side must be in [0.005, 0.5] m, got 0\n"},
+      {"s.scenario.yaml --height -1", 2,
+       "--height: the tool height above the surface must be in [0, 1] m, got -1\n"},
+      {"s.scenario.yaml --height 0.1m", 2,
+       "--height: the tool height above the surface must be in [0, 1] m, got 0.1m\n"},
       {"s.scenario.yaml --size 10x10", 2, "--size"},
       {"bad.scenario.yaml", 3, "bad.scenario.yaml:3:8: error[scenario]: world must be a mapping, not '3'\n"},
       {"missing.scenario.yaml", 3, "missing.scenario.yaml: error[scenario]: cannot read file"},
