@@ -307,9 +307,11 @@ void DrawLegend(cv::Mat& rgb, const ReachMap& map) {
        {"neither", kColorNeither}}};
   std::string arms;
   for (control::Arm arm : map.arms)
-    arms += fmt::format("{}{}", arms.empty() ? "" : "+", control::ArmName(arm));
-  const std::string title = fmt::format("reach: {} arm{}, tool {:.3f} m above", arms,
-                                        map.arms.size() > 1 ? "s" : "", map.options.height);
+    arms += fmt::format("{}{}", arms.empty() ? "" : ", ", control::ArmName(arm));
+  const std::string title =
+      map.arms.size() == 1
+          ? fmt::format("reach: {} arm, tool {:.3f} m above", arms, map.options.height)
+          : fmt::format("reach: either arm ({}), tool {:.3f} m above", arms, map.options.height);
   const int font = cv::FONT_HERSHEY_SIMPLEX;
   const double scale = 0.5;
   const int line = 22;
