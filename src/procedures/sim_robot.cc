@@ -404,7 +404,7 @@ std::optional<control::GraspReport> SimRobot::Grip(actions::Arm arm, actions::Gr
 }
 
 SkillResult SimRobot::MoveArm(actions::Arm arm, const control::Pose& X_BT,
-                              const std::optional<control::ArmJoints>& seed) {
+                              const std::optional<control::ArmJoints>& seed, bool drive_into_obstacles) {
   SkillResult result;
   const control::Pose X_B_from = ToolPoseInBase(arm);
   const control::IkResult ik = Solver(arm).SolveInBase(data_.get(), X_BT, seed, rng_);
@@ -419,8 +419,14 @@ SkillResult SimRobot::MoveArm(actions::Arm arm, const control::Pose& X_BT,
   // A move the caller (the demonstration recorder: the teacher) sends
   // straight to a pose: furniture and the robot's body only; which
   // perceived object the hand is meant to reach is not known here.
-  const ArmMovePlan path = PlanArmMove(arm, X_BT, ik.joints, /*avoid_perceived_objects=*/false);
+  ArmMovePlan path = PlanArmMove(arm, X_BT, ik.joints, /*avoid_perceived_objects=*/false);
   if (!path.details.empty()) result.details["path"] = path.details;
+  if (!path.found && drive_into_obstacles && path.plan.status == control::PlanStatus::kGoalInCollision) {
+    path.found = true;
+    path.goal = ik.joints;
+    path.waypoints.clear();  // the straight path: the contact check stops it
+    result.details["path"]["driven_into_obstacle"] = true;
+  }
   if (!path.found) {
     result.message = path.reason;
     return result;

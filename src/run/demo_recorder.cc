@@ -282,7 +282,8 @@ class Recorder {
       X_OT.q = FromRpy(pose.rpy);
       const control::Pose X_BT_goal = X_WB.Inverse() * X_WO * X_OT;
 
-      const procedures::SkillResult moved = sim_->robot().MoveArm(action.arm, X_BT_goal, std::nullopt);
+      const procedures::SkillResult moved = sim_->robot().MoveArm(action.arm, X_BT_goal, std::nullopt,
+                                                                  /*drive_into_obstacles=*/pose.allow_offset);
       json entry = {{"relative_to", pose.relative_to}, {"move", moved.details}};
       // An arm that moved but stalled on the way (obstructed) has an IK
       // solution and a move report: with allow_offset, where it stopped is

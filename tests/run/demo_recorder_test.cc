@@ -128,8 +128,12 @@ TEST_F(DemoRecorderTest, APoseOutOfReachIsReportedAtThePose) {
   EXPECT_TRUE(report.written.empty());
 }
 
-// The teacher pushes the hand down into the table beside the block: the arm
-// stalls short of the pose, and what it would record is not what was shown.
+// The teacher pushes the hand down into the table beside the block: the
+// pose is inside the table, so the arm cannot hold it. The planner's check
+// of the goal refuses it before any motion (without it the arm stalled on
+// the table's top, obstructed, and was refused for that); with allow_offset
+// the arm is driven there anyway and stops on the table, as a teacher's
+// would, and that is what is recorded.
 const std::string kIntoTheTable =
     "        - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: [0, 1.0, 0], gripper: open}\n"
     "        - {relative_to: b1, position: [0.0, 0.12, -0.06], rpy: [0, 1.0, 0], gripper: open";
@@ -140,12 +144,13 @@ TEST_F(DemoRecorderTest, APoseTheArmStalledShortOfIsRefusedAtThePose) {
   request.images = true;
   const DemoReport report = RecordDemo(request);
   EXPECT_EQ(report.exit_code, core::kExitBadInput);
-  EXPECT_THAT(
-      report.diagnostics.FormatAll(),
-      ::testing::MatchesRegex((dir_ / "hover.demo.yaml").string() +
-                              ":11:11: error\\[demo\\]: the teacher's pose relative to 'b1' cannot be "
-                              "reached: the right arm was obstructed \\(r_gripper_r_finger_link touches "
-                              "table_1 \\([0-9.]+ N\\)\\)\n"));
+  EXPECT_THAT(report.diagnostics.FormatAll(),
+              ::testing::MatchesRegex(
+                  (dir_ / "hover.demo.yaml").string() +
+                  ":11:11: error\\[demo\\]: the teacher's pose relative to 'b1' cannot be "
+                  "reached: no collision-free path for the right arm: the goal collides: "
+                  "r_gripper_[lr]_finger_link penetrates table_1 by [0-9.]+ m, and none of 8 other IK "
+                  "solutions is free\n"));
   EXPECT_TRUE(report.written.empty());
   std::ifstream trace(dir_ / "trace.jsonl");
   std::vector<nlohmann::json> lines;

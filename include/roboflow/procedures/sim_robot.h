@@ -206,9 +206,13 @@ class SimRobot {
   // grasp report.
   std::optional<control::GraspReport> Grip(actions::Arm arm, actions::Gripper state);
   // IK for the tool pose X_BT (base frame) seeded with `seed` (else the arm's
-  // joints), then MoveJoints there.
+  // joints), then MoveJoints there along a collision-checked path.
+  // `drive_into_obstacles`: when the goal itself collides (a teacher's pose
+  // inside the table, kept with allow_offset), drive the straight path
+  // anyway, so the arm stops where the obstacle stops it, as a teacher's arm
+  // would, instead of refusing before any motion.
   SkillResult MoveArm(actions::Arm arm, const control::Pose& X_BT,
-                      const std::optional<control::ArmJoints>& seed);
+                      const std::optional<control::ArmJoints>& seed, bool drive_into_obstacles = false);
   // Grip, as a SkillResult with the grasp in its details.
   SkillResult SetGripper(actions::Arm arm, actions::Gripper state);
   // What the gripper was last set to (at the start: open when its gap is
