@@ -24,39 +24,39 @@ entries:
       - blocks_in_box/from_afar.scenario.yaml
     seeds: [0, 1, 2]
 batch:
-  suite_file: /work/wt-plan/scenarios/default.suite.yaml
+  suite_file: /work/main/scenarios/default.suite.yaml
   shard: 1/1
   jobs:
-    - {job: "2639df70312c", index: 0, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/big_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "45ebde0cbd32", index: 1, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/big_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "5dcc67d572c2", index: 2, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/big_block.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "ee2290255a4c", index: 3, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/bin_out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "208872f1efe1", index: 4, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/bin_out_of_reach.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "cfd1f419fb27", index: 5, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/bin_out_of_reach.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "ac68a2aba9d0", index: 6, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_added_mid_run.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "3195e9a75016", index: 7, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_added_mid_run.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "41abccb1532c", index: 8, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_added_mid_run.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "07c7befea3d1", index: 9, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_out_of_view.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "552361e95f9c", index: 10, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_out_of_view.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "f16e1b488aef", index: 11, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_out_of_view.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "17d20265c799", index: 12, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "6f3bab246220", index: 13, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "cfdd6a8cd748", index: 14, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "16bd4b9c04f0", index: 15, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/one_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "414bd7154c68", index: 16, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/one_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "9df111928eae", index: 17, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/one_block.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "581b27f19672", index: 18, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "aa7bc60f5c13", index: 19, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "19b0997db29f", index: 20, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "0d15129831f8", index: 21, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/zero_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "33f81887b884", index: 22, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/zero_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "5fb40d7344f1", index: 23, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/zero_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "49842454f411", index: 24, entry: 1, program: blocks_in_box/blocks_in_box_similar.flow.yaml, scenario: blocks_in_box/raised_similarity/big_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "c0ed5ca27dbb", index: 25, entry: 1, program: blocks_in_box/blocks_in_box_similar.flow.yaml, scenario: blocks_in_box/raised_similarity/big_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "005b2e52d241", index: 26, entry: 1, program: blocks_in_box/blocks_in_box_similar.flow.yaml, scenario: blocks_in_box/raised_similarity/big_block.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "c4355dc5d7d1", index: 27, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/cart_in_the_way.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "e36b9424f085", index: 28, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/cart_in_the_way.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "fe95e36df818", index: 29, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/cart_in_the_way.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "ea2d36178239", index: 30, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/from_afar.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "c5f80aff3b6f", index: 31, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/from_afar.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "a597d61596e8", index: 32, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/from_afar.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "57a3137095a1", index: 0, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/big_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "d2f80c39c546", index: 1, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/big_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "e5044f5439ee", index: 2, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/big_block.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "42e23e0a3159", index: 3, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/bin_out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "61a09bb1e012", index: 4, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/bin_out_of_reach.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "c845aaaaa1e5", index: 5, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/bin_out_of_reach.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "f4605a4a2e5d", index: 6, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_added_mid_run.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "fe19f67236fc", index: 7, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_added_mid_run.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "cfa897f237e8", index: 8, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_added_mid_run.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "41800e7f3832", index: 9, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_out_of_view.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "284dfb11f036", index: 10, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_out_of_view.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "d9613cb92ade", index: 11, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_out_of_view.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "4a8db0d71733", index: 12, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "923964546d6f", index: 13, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "177cd8795381", index: 14, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "9d1793157a8b", index: 15, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/one_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "677f581d7342", index: 16, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/one_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "3975618dde85", index: 17, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/one_block.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "36f08ae617ff", index: 18, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "da7f5b462069", index: 19, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "fec2c6f9f7ca", index: 20, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "4d2af139a085", index: 21, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/zero_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "34f8ac0fbba5", index: 22, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/zero_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "3dc553565837", index: 23, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/zero_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "853e99b8c504", index: 24, entry: 1, program: blocks_in_box/blocks_in_box_similar.flow.yaml, scenario: blocks_in_box/raised_similarity/big_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "de5795898552", index: 25, entry: 1, program: blocks_in_box/blocks_in_box_similar.flow.yaml, scenario: blocks_in_box/raised_similarity/big_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "9a4402ad668f", index: 26, entry: 1, program: blocks_in_box/blocks_in_box_similar.flow.yaml, scenario: blocks_in_box/raised_similarity/big_block.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "eacc7b65220b", index: 27, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/cart_in_the_way.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "bc08c12fe26b", index: 28, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/cart_in_the_way.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "30f0c5fa49e3", index: 29, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/cart_in_the_way.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "cc292ceb5514", index: 30, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/from_afar.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "fe0a125aa127", index: 31, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/from_afar.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "034bbdf776e0", index: 32, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/from_afar.scenario.yaml, seed: 2, sweep: {}, expect: true}
