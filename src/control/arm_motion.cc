@@ -9,28 +9,10 @@
 
 #include <fmt/format.h>
 
+#include "roboflow/control/model_query.h"
+
 namespace roboflow::control {
-namespace {
-
-bool InSubtreeOf(const mjModel* model, int body, int root) {
-  for (int b = body; b > 0; b = model->body_parentid[b]) {
-    if (b == root) return true;
-  }
-  return root == 0;
-}
-
-// A body's name, or its geom's when the body has none or is the world (a
-// floor plane belongs to the world body).
-std::string ContactName(const mjModel* model, int geom) {
-  const int body = model->geom_bodyid[geom];
-  const char* body_name = body > 0 ? mj_id2name(model, mjOBJ_BODY, body) : nullptr;
-  if (body_name != nullptr && *body_name != '\0') return body_name;
-  const char* geom_name = mj_id2name(model, mjOBJ_GEOM, geom);
-  if (geom_name != nullptr && *geom_name != '\0') return geom_name;
-  return fmt::format("geom {}", geom);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string_view ObstructionCauseName(ObstructionCause cause) {
   switch (cause) {
@@ -169,7 +151,7 @@ std::vector<ArmContact> ArmController::ForeignContacts(const mjModel* model, con
       pairs.push_back(key);
       const char* link_name = mj_id2name(model, mjOBJ_BODY, link);
       contacts.push_back({link_name != nullptr ? link_name : fmt::format("body {}", link),
-                          ContactName(model, other), force[0]});
+                          GeomOwnerName(model, other), force[0]});
     } else {
       contacts[static_cast<size_t>(at - pairs.begin())].force += force[0];
     }

@@ -20,6 +20,8 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include "roboflow/control/model_query.h"
+
 namespace roboflow::control {
 namespace {
 
@@ -27,13 +29,6 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 constexpr unsigned char kNone = 0, kLink = 1, kHand = 2, kFurniture = 3, kRobotBody = 4;
-
-bool InSubtreeOf(const mjModel* model, int body, int root) {
-  for (int b = body; b > 0; b = model->body_parentid[b]) {
-    if (b == root) return true;
-  }
-  return root == 0;
-}
 
 // Whether `body` or one of its ancestors has a free joint (or is mocap):
 // a movable object and what it carries.
@@ -45,15 +40,6 @@ bool Movable(const mjModel* model, int body) {
     }
   }
   return false;
-}
-
-std::string BodyOrGeomName(const mjModel* model, int geom) {
-  const int body = model->geom_bodyid[geom];
-  const char* body_name = body > 0 ? mj_id2name(model, mjOBJ_BODY, body) : nullptr;
-  if (body_name != nullptr && *body_name != '\0') return body_name;
-  const char* geom_name = mj_id2name(model, mjOBJ_GEOM, geom);
-  if (geom_name != nullptr && *geom_name != '\0') return geom_name;
-  return fmt::format("geom {}", geom);
 }
 
 double LargestChange(const ArmJoints& a, const ArmJoints& b) {
@@ -326,7 +312,7 @@ std::optional<ArmCollision> ArmPlanner::CollisionAtLoaded(const ArmJoints& joint
   if (closest) {
     const char* link = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[closest_arm]);
     closest->link = link != nullptr ? link : fmt::format("body {}", m->geom_bodyid[closest_arm]);
-    closest->other = closest_proxy != nullptr ? closest_proxy->name : BodyOrGeomName(m, closest_other);
+    closest->other = closest_proxy != nullptr ? closest_proxy->name : GeomOwnerName(m, closest_other);
   }
   return closest;
 }

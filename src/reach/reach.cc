@@ -10,20 +10,13 @@
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
+#include "roboflow/control/model_query.h"
 #include "roboflow/core/random.h"
 #include "roboflow/render/offscreen_renderer.h"
 #include "roboflow/world/changes.h"
 
 namespace roboflow::reach {
 namespace {
-
-// Whether `body` is `ancestor` or below it in the kinematic tree.
-bool IsBelow(const mjModel* m, int body, int ancestor) {
-  for (int b = body; b > 0; b = m->body_parentid[b]) {
-    if (b == ancestor) return true;
-  }
-  return ancestor == 0;
-}
 
 double Yaw(const Eigen::Quaterniond& q) {
   const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
@@ -85,7 +78,7 @@ ReachChecker::ReachChecker(const world::ComposedWorld& world, control::Arm arm, 
   for (int g = 0; g < m->ngeom; ++g) {
     const int body = m->geom_bodyid[g];
     const bool robot = body >= 1 && body <= world_.robot_body_count;
-    arm_geom_[g] = robot && IsBelow(m, body, arm_root);
+    arm_geom_[g] = robot && control::InSubtreeOf(m, body, arm_root);
     // Movable objects are what a step handles, not what stands in its way:
     // the block at a cell is where the hand is meant to be.
     obstacle_geom_[g] = !robot && !object_body[m->body_rootid[body]];
