@@ -1,8 +1,14 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "roboflow/scenario/scenario.h"
+#include "roboflow/world/compose.h"
 
 namespace roboflow::cli {
 
@@ -16,6 +22,16 @@ struct CommandContext {
 // callback may throw core::InputError (exit 3) or anything else (exit 4);
 // main() turns those into messages on stderr.
 using AddCommand = void (*)(CLI::App& app, CommandContext& context);
+
+// A scenario file loaded, randomized for the job seed `seed` and composed,
+// for the commands that look at its world (scene, reach). nullopt when it
+// is not valid: its diagnostics are on stderr then, and the command exits
+// kExitBadInput. Warnings are printed too.
+struct ComposedScenario {
+  scenario::Scenario scenario;  // randomized
+  world::ComposedWorld world;
+};
+std::optional<ComposedScenario> LoadAndCompose(const std::string& file, std::uint64_t seed);  // scene.cc
 
 void AddValidateCommand(CLI::App& app, CommandContext& context);  // validate.cc
 void AddDotCommand(CLI::App& app, CommandContext& context);       // dot.cc

@@ -85,19 +85,10 @@ std::string CellWord(const reach::SurfaceReach& surface, int index, int arm_inde
 }
 
 int RunReach(const ReachCommandOptions& options) {
-  scenario::ScenarioLoadResult loaded = scenario::LoadScenario(options.scenario);
-  if (!loaded.scenario) {
-    std::cerr << loaded.diagnostics.FormatAll();
-    return core::kExitBadInput;
-  }
-  if (loaded.diagnostics.warning_count() > 0) std::cerr << loaded.diagnostics.FormatAll();
-  const scenario::Scenario scenario = scenario::ApplyRandomization(*loaded.scenario, options.seed);
-  world::ComposeResult composed = world::ComposeWorld(scenario);
-  if (!composed.world) {
-    std::cerr << composed.diagnostics.FormatAll();
-    return core::kExitBadInput;
-  }
-  const world::ComposedWorld& world = *composed.world;
+  const std::optional<ComposedScenario> composed = LoadAndCompose(options.scenario, options.seed);
+  if (!composed) return core::kExitBadInput;
+  const scenario::Scenario& scenario = composed->scenario;
+  const world::ComposedWorld& world = composed->world;
 
   std::vector<control::Arm> arms;
   if (options.arm != "left") arms.push_back(control::Arm::kRight);

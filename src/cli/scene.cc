@@ -254,20 +254,31 @@ render::CameraSpec ChooseCamera(const world::ComposedWorld& world, const std::st
   return camera;
 }
 
-int RunScene(const SceneOptions& options) {
-  scenario::ScenarioLoadResult loaded = scenario::LoadScenario(options.scenario);
+}  // namespace
+
+std::optional<ComposedScenario> LoadAndCompose(const std::string& file, std::uint64_t seed) {
+  scenario::ScenarioLoadResult loaded = scenario::LoadScenario(file);
   if (!loaded.scenario) {
     std::cerr << loaded.diagnostics.FormatAll();
-    return core::kExitBadInput;
+    return std::nullopt;
   }
   if (loaded.diagnostics.warning_count() > 0) std::cerr << loaded.diagnostics.FormatAll();
-  const scenario::Scenario scenario = scenario::ApplyRandomization(*loaded.scenario, options.seed);
+  scenario::Scenario scenario = scenario::ApplyRandomization(*loaded.scenario, seed);
   world::ComposeResult composed = world::ComposeWorld(scenario);
   if (!composed.world) {
     std::cerr << composed.diagnostics.FormatAll();
-    return core::kExitBadInput;
+    return std::nullopt;
   }
-  const world::ComposedWorld& world = *composed.world;
+  return ComposedScenario{std::move(scenario), std::move(*composed.world)};
+}
+
+namespace {
+
+int RunScene(const SceneOptions& options) {
+  const std::optional<ComposedScenario> composed = LoadAndCompose(options.scenario, options.seed);
+  if (!composed) return core::kExitBadInput;
+  const scenario::Scenario& scenario = composed->scenario;
+  const world::ComposedWorld& world = composed->world;
   const mjModel* m = world.model.get();
 
   if (!options.camera.empty() && mj_name2id(m, mjOBJ_CAMERA, options.camera.c_str()) < 0) {
