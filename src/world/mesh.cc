@@ -69,6 +69,10 @@ TriangleMesh ImportMesh(const std::string& bytes, const std::string& file_name, 
   if (!(scale > 0) || !std::isfinite(scale)) {
     throw MeshError(fmt::format("mesh scale must be a positive number, got {}", scale));
   }
+  if (bytes.size() > kMaxMeshFileBytes) {
+    throw MeshError(fmt::format("mesh {} is {:.1f} MB; at most {} MB are read (decimate it first)", file_name,
+                                static_cast<double>(bytes.size()) / (1 << 20), kMaxMeshFileBytes >> 20));
+  }
   const std::string extension = std::filesystem::path(file_name).extension().string();
   Assimp::Importer importer;
   // Points and lines cannot collide; drop them instead of failing on them.
@@ -80,6 +84,14 @@ TriangleMesh ImportMesh(const std::string& bytes, const std::string& file_name, 
                                                      extension.empty() ? "" : extension.c_str() + 1);
   if (scene == nullptr) {
     throw MeshError(fmt::format("cannot read mesh {}: {}", file_name, importer.GetErrorString()));
+  }
+  std::size_t faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+  if (faces > kMaxMeshTriangles) {
+    throw MeshError(
+        fmt::format("mesh {} has {} triangles; at most {} (decimate it first: MuJoCo collides its "
+                    "convex hull anyway)",
+                    file_name, faces, kMaxMeshTriangles));
   }
   const bool y_up = IsYUpFormat(extension);
   TriangleMesh mesh;
@@ -127,6 +139,15 @@ TriangleMesh ImportMesh(const std::string& bytes, const std::string& file_name, 
 }
 
 TriangleMesh ImportMeshFile(const std::filesystem::path& file, double scale) {
+  // Before reading it: a file of gigabytes is not loaded into memory to be
+  // refused.
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(file, error);
+  if (!error && size > kMaxMeshFileBytes) {
+    throw MeshError(fmt::format("mesh {} is {:.1f} MB; at most {} MB are read (decimate it first)",
+                                file.string(), static_cast<double>(size) / (1 << 20),
+                                kMaxMeshFileBytes >> 20));
+  }
   const std::optional<std::string> contents = core::ReadFile(file);
   if (!contents) throw MeshError(fmt::format("cannot open mesh file {}", file.string()));
   return ImportMesh(*contents, file.string(), scale);

@@ -1,6 +1,10 @@
 #include "roboflow/world/mesh.h"
 
+#include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -62,6 +66,54 @@ TEST(MeshTest, ReportsUnreadableAndFlatMeshes) {
   }
   EXPECT_THROW(ImportMeshFile("/nonexistent/mesh.obj", 1.0), MeshError);
   EXPECT_THROW(ImportMesh("x", "x.ply", -1.0), MeshError);
+}
+
+// A binary STL of `count` distinct, non-degenerate triangles.
+std::string BinaryStlOf(std::size_t count) {
+  std::string out(80, '\0');
+  const auto n = static_cast<std::uint32_t>(count);
+  out.append(reinterpret_cast<const char*>(&n), 4);
+  std::string triangle(50, '\0');
+  for (std::size_t i = 0; i < count; ++i) {
+    const float x = static_cast<float>(i) * 1e-5f;
+    const float corners[9] = {x, 0.0f, 0.0f, x, 0.001f, 0.0f, x, 0.0f, 0.001f};
+    std::memcpy(triangle.data() + 12, corners, sizeof(corners));
+    out += triangle;
+  }
+  return out;
+}
+
+// A scanned mesh of 2 million faces (100 MB as binary STL) is refused by
+// its size before the importer sees it, a 2 GB file before it is read; one
+// small enough to read but over the triangle limit after import.
+TEST(MeshTest, HugeMeshesAreRefusedWithTheirNumbers) {
+  try {
+    ImportMesh(BinaryStlOf(2000000), "scan.stl", 1.0);
+    FAIL() << "expected MeshError";
+  } catch (const MeshError& error) {
+    EXPECT_STREQ(error.what(), "mesh scan.stl is 95.4 MB; at most 16 MB are read (decimate it first)");
+  }
+  const std::filesystem::path sparse =
+      std::filesystem::temp_directory_path() / "roboflow_mesh_test_sparse.stl";
+  std::ofstream(sparse).put('x');
+  std::filesystem::resize_file(sparse, std::uintmax_t{2} << 30);  // sparse: no disk used, nothing read
+  try {
+    ImportMeshFile(sparse, 1.0);
+    FAIL() << "expected MeshError";
+  } catch (const MeshError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "mesh " + sparse.string() + " is 2048.0 MB; at most 16 MB are read (decimate it first)");
+  }
+  std::filesystem::remove(sparse);
+  try {
+    ImportMesh(BinaryStlOf(kMaxMeshTriangles + 1), "dense.stl", 1.0);
+    FAIL() << "expected MeshError";
+  } catch (const MeshError& error) {
+    EXPECT_STREQ(
+        error.what(),
+        "mesh dense.stl has 200001 triangles; at most 200000 (decimate it first: MuJoCo collides its "
+        "convex hull anyway)");
+  }
 }
 
 }  // namespace

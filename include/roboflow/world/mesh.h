@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -8,7 +10,17 @@
 
 namespace roboflow::world {
 
-// A mesh file that assimp cannot read, or one that has no usable triangles.
+// How large a mesh may be. A scanned object of millions of faces would take
+// the importer minutes and gigabytes, MuJoCo's convex hull and inertia as
+// long again, for a body that collides as its hull anyway: it is refused at
+// once, with the numbers, so that it can be decimated first. A binary STL
+// at the triangle limit is 10 MB; the file limit leaves room for text
+// formats and several meshes per file.
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{16} << 20;
+inline constexpr std::size_t kMaxMeshTriangles = 200000;
+
+// A mesh file that assimp cannot read, one that has no usable triangles, or
+// one past the limits above.
 class MeshError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
