@@ -33,6 +33,11 @@ struct ComposedScenario {
 };
 std::optional<ComposedScenario> LoadAndCompose(const std::string& file, std::uint64_t seed);  // scene.cc
 
+// `--size WxH` for a picture: sets *width and *height; anything but two
+// integers of at least `min_width` x `min_height` is a bad command line.
+CLI::Option* AddImageSizeOption(CLI::App* command, int* width, int* height, int min_width, int min_height,
+                                const std::string& help);  // scene.cc
+
 void AddValidateCommand(CLI::App& app, CommandContext& context);  // validate.cc
 void AddDotCommand(CLI::App& app, CommandContext& context);       // dot.cc
 void AddSceneCommand(CLI::App& app, CommandContext& context);     // scene.cc

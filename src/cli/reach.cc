@@ -6,7 +6,6 @@
 // bad scenario prints its diagnostics and exits 3.
 
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -239,21 +238,8 @@ void AddReachCommand(CLI::App& app, CommandContext& context) {
                     "count an IK solution as reachable even when an arm link is in the furniture");
   command->add_option("-o,--out", options->out,
                       "draw the map over a plan view of the world into this PNG file");
-  command
-      ->add_option(
-          "--size",
-          [options](const CLI::results_t& values) {
-            int width = 0, height = 0;
-            if (values.size() != 1 || std::sscanf(values[0].c_str(), "%dx%d", &width, &height) != 2 ||
-                width < 320 || height < 240) {
-              return false;
-            }
-            options->width = width;
-            options->height_px = height;
-            return true;
-          },
-          "image size for -o as WIDTHxHEIGHT, at least 320x240 (default 960x720)")
-      ->type_name("WxH");
+  AddImageSizeOption(command, &options->width, &options->height_px, 320, 240,
+                     "image size for -o as WIDTHxHEIGHT, at least 320x240 (default 960x720)");
   command->add_flag("--json", options->json, "machine-readable output on stdout (with every cell)");
   command->callback([options, &context] { context.exit_code = RunReach(*options); });
 }

@@ -5,6 +5,7 @@
 // exits 3.
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -272,6 +273,25 @@ std::optional<ComposedScenario> LoadAndCompose(const std::string& file, std::uin
   return ComposedScenario{std::move(scenario), std::move(*composed.world)};
 }
 
+CLI::Option* AddImageSizeOption(CLI::App* command, int* width, int* height, int min_width, int min_height,
+                                const std::string& help) {
+  return command
+      ->add_option(
+          "--size",
+          [=](const CLI::results_t& values) {
+            int w = 0, h = 0;
+            if (values.size() != 1 || std::sscanf(values[0].c_str(), "%dx%d", &w, &h) != 2 || w < min_width ||
+                h < min_height) {
+              return false;
+            }
+            *width = w;
+            *height = h;
+            return true;
+          },
+          help)
+      ->type_name("WxH");
+}
+
 namespace {
 
 int RunScene(const SceneOptions& options) {
@@ -327,21 +347,8 @@ void AddSceneCommand(CLI::App& app, CommandContext& context) {
   command->add_option("--camera", options->camera,
                       "camera for --render: an observer camera of the scenario or head_camera (default: the "
                       "scenario's first camera, else an overview)");
-  command
-      ->add_option(
-          "--size",
-          [options](const CLI::results_t& values) {
-            int width = 0, height = 0;
-            if (values.size() != 1 || std::sscanf(values[0].c_str(), "%dx%d", &width, &height) != 2 ||
-                width <= 0 || height <= 0) {
-              return false;
-            }
-            options->width = width;
-            options->height = height;
-            return true;
-          },
-          "image size for --render as WIDTHxHEIGHT (default 960x720)")
-      ->type_name("WxH");
+  AddImageSizeOption(command, &options->width, &options->height, 1, 1,
+                     "image size for --render as WIDTHxHEIGHT (default 960x720)");
   command->add_option("--mjcf", options->mjcf, "write the composed model here, with its files beside it");
   command->add_flag("--json", options->json, "machine-readable output on stdout");
   command->callback([options, &context] { context.exit_code = RunScene(*options); });
