@@ -14,6 +14,8 @@
   <include file="pr2.xml"/>
 
   <asset>
+    <texture name="scene_sky" type="skybox" builtin="gradient" rgb1="0.44 0.58 0.76" rgb2="0.86 0.87 0.88"
+             width="32" height="192"/>
     <texture name="scene_grid" type="2d" builtin="checker" rgb1="0.32 0.34 0.36" rgb2="0.26 0.28 0.3"
              width="256" height="256"/>
     <material name="scene_floor" texture="scene_grid" texrepeat="8 8" reflectance="0"/>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <type_traits>
@@ -203,17 +204,33 @@ class OffscreenRenderer::Impl {
     // MuJoCo's perspective projection with the near/far planes it used.
     const double near = scene_.camera[0].frustum_near;
     const double far = scene_.camera[0].frustum_far;
+    // MuJoCo draws the sky as a box around the camera at 0.7 of the far
+    // plane, into the depth buffer. Its depth along the optical axis is at
+    // least 0.7 far times the cosine of the ray's angle off the axis, above
+    // half the far plane for views up to 88 degrees across the diagonal;
+    // a model's own geometry lies within its extent, 25 times closer than
+    // that (the far plane is 50 extents). So with the sky drawn, anything
+    // beyond half the far plane is sky: no surface, as without a sky.
+    const double sky_depth = SkyDrawn() ? 0.5 * far : std::numeric_limits<double>::infinity();
     for (int v = 0; v < size.height; ++v) {
       const float* gl_row =
           depth_scratch_.data() + static_cast<std::size_t>(size.height - 1 - v) * size.width;
       float* row = frame.depth.metres.data() + static_cast<std::size_t>(v) * size.width;
       for (int u = 0; u < size.width; ++u) {
         const double d = gl_row[u];
-        row[u] =
-            d >= 1.0 ? DepthImage::kNoSurface : static_cast<float>(near / (1.0 - d * (1.0 - near / far)));
+        const double metres = near / (1.0 - d * (1.0 - near / far));
+        row[u] = d >= 1.0 || metres > sky_depth ? DepthImage::kNoSurface : static_cast<float>(metres);
       }
     }
     return frame;
+  }
+
+  bool SkyDrawn() const {
+    if (!scene_.flags[mjRND_SKYBOX]) return false;
+    for (int i = 0; i < model_->ntex; ++i) {
+      if (model_->tex_type[i] == mjTEXTURE_SKYBOX) return true;
+    }
+    return false;
   }
 
   RgbImage RenderRgb(const mjData& data, const CameraSpec& spec, ImageSize size) {

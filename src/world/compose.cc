@@ -542,6 +542,18 @@ Element Composer::BuildDocument() {
   root.Add("statistic").Set("center", {center_x, center_y, 0.6}).Set("extent", extent);
 
   Element& asset = root.Add("asset");
+  // A sky for pictures: without one everything above the horizon is black,
+  // and the head camera looking level sees mostly that. It has no depth
+  // (perception sees no surface there) and lights nothing; 32 pixels a face
+  // are enough for a smooth gradient and cost 18 KB.
+  asset.Add("texture")
+      .Set("name", "sky")
+      .Set("type", "skybox")
+      .Set("builtin", "gradient")
+      .Set("rgb1", "0.44 0.58 0.76")
+      .Set("rgb2", "0.86 0.87 0.88")
+      .Set("width", 32)
+      .Set("height", 192);
   asset.Add("texture")
       .Set("name", "floor_grid")
       .Set("type", "2d")

@@ -477,5 +477,35 @@ TEST_F(OffscreenRendererTest, DrawingWritesNothingIntoTheData) {
   EXPECT_EQ(before.ChangesIn(*data_), "");
 }
 
+// The sky is a backdrop for pictures only: it has a colour and no depth, so
+// the perception preset can draw it without giving the depth camera a
+// surface where there is none.
+TEST(OffscreenRendererSkyTest, SkyHasItsColourAndNoDepth) {
+  const char* xml = R"(
+<mujoco>
+  <visual><global offwidth="320" offheight="240"/></visual>
+  <asset>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.3 0.5 0.8" rgb2="0.3 0.5 0.8" width="16" height="96"/>
+  </asset>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <geom name="red" type="box" pos="1 0 0" size="0.1 0.1 0.1" rgba="0.9 0.1 0.1 1"/>
+    <camera name="front" pos="0 0 0" xyaxes="0 -1 0 0 0 1" fovy="60"/>
+  </worldbody>
+</mujoco>
+)";
+  core::ModelPtr model = core::LoadModelFromXml(xml);
+  core::DataPtr data = core::MakeData(model.get());
+  mj_forward(model.get(), data.get());
+  OffscreenRenderer renderer(*model, RenderPreset::kPerception);
+  const RgbdFrame frame = renderer.Render(*data, NamedCamera{"front"}, {320, 240});
+  ExpectDominantChannel(frame.rgb, 160, 120, 0);
+  EXPECT_NEAR(frame.depth.At(160, 120), 0.9, 0.002);
+  const auto sky = frame.rgb.At(10, 10);
+  EXPECT_GT(static_cast<int>(sky[2]), 150) << int(sky[0]) << " " << int(sky[1]) << " " << int(sky[2]);
+  EXPECT_EQ(frame.depth.At(10, 10), DepthImage::kNoSurface);
+  EXPECT_EQ(frame.depth.At(310, 230), DepthImage::kNoSurface);
+}
+
 }  // namespace
 }  // namespace roboflow::render

@@ -12,8 +12,10 @@
 namespace roboflow::render {
 
 enum class RenderPreset {
-  // What the robot's perception sees: no shadows, reflections, skybox or haze,
-  // no multisampling, a tiny shadow map. The fast one (see docs/rendering.md).
+  // What the robot's perception sees: no shadows, reflections or haze, no
+  // multisampling, a tiny shadow map. The fast one (see docs/rendering.md).
+  // The sky is drawn: it has a colour and no depth, so it gives pictures a
+  // backdrop without giving perception a surface.
   kPerception,
   // Pictures for people: shadows, reflections, skybox, 4x multisampling.
   kReport,
@@ -26,7 +28,7 @@ struct RenderSettings {
   // Effects, per frame:
   bool shadows = false;
   bool reflections = false;
-  bool skybox = false;
+  bool skybox = true;  // drawn only when the model has a skybox texture
   bool haze = false;
   // Geom and site groups drawn (mjvOption geomgroup / sitegroup). Sites are
   // markers for people, not things a camera sees, so none by default.
