@@ -163,6 +163,14 @@ std::optional<LandmarkFrames> FindLandmarks(SimRobot& robot, const actions::Acti
   d["total_dissimilarity"] = Round(assignment.total_dissimilarity, 5);
   if (assignment.status == perception::MatchStatus::kNotFound) {
     d["failed_check"] = failed_check::kLandmarksPresent;
+    // The trace's reason says which landmarks were missing and why, like
+    // every other failed check (the assignment keeps the details).
+    std::string reason;
+    for (const perception::LandmarkMatch& match : assignment.matches) {
+      if (match.matched()) continue;
+      reason += fmt::format("{}'{}' not found: {}", reason.empty() ? "" : "; ", match.landmark, match.reason);
+    }
+    d["reason"] = reason;
     return std::nullopt;
   }
   return X_BL;

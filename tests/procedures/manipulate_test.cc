@@ -241,6 +241,14 @@ TEST_F(ManipulateTest, ManipulateStopsAtTheFirstPhaseThatFails) {
   EXPECT_EQ(details["action"], "block_to_box");
   EXPECT_EQ(details["threshold"], 0.075);
   EXPECT_EQ(details["failed_check"], "landmarks_present");
+  // The reason names the missing landmark and why, like any failed check.
+  ASSERT_TRUE(details["reason"].is_string());
+  EXPECT_THAT(details["reason"].get<std::string>(),
+              ::testing::MatchesRegex("'b1' not found: no perceived object within 0.075 m of dims "
+                                      "\\[0.400, 0.500, 0.300\\]: the closest, object [0-9]+ \\[.*\\], is "
+                                      "0\\.[0-9]{3} m off"));
+  EXPECT_EQ(details["assignment"][0]["reason"].get<std::string>(),
+            details["reason"].get<std::string>().substr(std::string("'b1' not found: ").size()));
   EXPECT_FALSE(details.contains("ik"));
   EXPECT_FALSE(details.contains("moves"));
 }
