@@ -315,6 +315,51 @@ GoalCheckResult Held(const world::ComposedWorld& world, const mjData* data, cons
                                  touching.empty() ? "" : fmt::format(" (it touches {})", touching)));
 }
 
+// Not moved: the bounding-box centre within kNotMovedDistance of where the
+// scenario put it (after randomization), in 3D, so that a bottle knocked over
+// in place (its centre drops) fails too.
+GoalCheckResult NotMoved(const world::ComposedWorld& world, const mjData* data, const std::string& name) {
+  const std::string check = fmt::format("not_moved {}", name);
+  std::string why;
+  const std::optional<Box> box = OnStageBox(world, data, name, &why);
+  if (!box) return Fail(check, why);
+  const world::ObjectEntry& entry = *world.index.FindObject(name);
+  if (entry.reserved) {
+    return Fail(check, fmt::format("{} was placed by an event: not_moved measures from where an object is "
+                                   "when the run starts",
+                                   name));
+  }
+  const Eigen::Vector3d start(entry.p_W[0], entry.p_W[1], entry.p_W[2]);
+  const double moved = (box->p_W - start).norm();
+  return {check, moved <= kNotMovedDistance,
+          fmt::format("{} is {:.3f} m from where it started, {} (at most {})", name, moved, Vec(start),
+                      kNotMovedDistance)};
+}
+
+// The base's true planar pose (its three joints) against a location.
+GoalCheckResult RobotAt(const world::ComposedWorld& world, const mjData* data,
+                        const scenario::RobotAtCheck& at) {
+  const std::string check = fmt::format("robot_at {}", at.location);
+  const world::LocationEntry* location = world.index.FindLocation(at.location);
+  if (location == nullptr) return Fail(check, fmt::format("the world has no location '{}'", at.location));
+  const mjModel* m = world.model.get();
+  std::array<double, 3> base{};
+  constexpr std::array<const char*, 3> kJoints = {"base_x", "base_y", "base_yaw"};
+  for (size_t i = 0; i < 3; ++i) {
+    const int joint = mj_name2id(m, mjOBJ_JOINT, kJoints[i]);
+    if (joint < 0) return Fail(check, "the world has no robot base");
+    base[i] = data->qpos[m->jnt_qposadr[joint]];
+  }
+  const double distance = std::hypot(base[0] - location->pose.x, base[1] - location->pose.y);
+  const double turn = std::abs(std::remainder(base[2] - location->pose.yaw, 2 * std::numbers::pi));
+  const bool pass = distance <= at.within && turn <= at.yaw_within;
+  return {check, pass,
+          fmt::format("the base is at [{:.3f}, {:.3f}, {:.3f}], {:.3f} m and {:.3f} rad from {} [{:.3f}, "
+                      "{:.3f}, {:.3f}] (at most {} m, {} rad)",
+                      base[0], base[1], base[2], distance, turn, at.location, location->pose.x,
+                      location->pose.y, location->pose.yaw, at.within, at.yaw_within)};
+}
+
 // One upright stack, in any order: sorted by height, each object upright
 // and resting on (or nested in) the one below.
 GoalCheckResult Stack(const world::ComposedWorld& world, const mjData* data,
@@ -390,12 +435,16 @@ GoalReport EvaluateGoal(const world::ComposedWorld& world, const mjData* data,
             return NotPresent(world, data, spec);
           } else if constexpr (std::is_same_v<T, scenario::StackCheck>) {
             return Stack(world, data, spec);
+          } else if constexpr (std::is_same_v<T, scenario::RobotAtCheck>) {
+            return RobotAt(world, data, spec);
           } else {
             switch (spec.kind) {
               case scenario::ObjectStateKind::kHeld:
                 return Held(world, data, spec.object);
               case scenario::ObjectStateKind::kUpright:
                 return Upright(world, data, spec.object);
+              case scenario::ObjectStateKind::kNotMoved:
+                return NotMoved(world, data, spec.object);
               case scenario::ObjectStateKind::kOnFloor:
                 break;
             }

@@ -91,6 +91,20 @@ std::string_view FurnitureTypeName(FurnitureType type) {
   return "furniture";
 }
 
+std::string_view ObjectStateKindName(ObjectStateKind kind) {
+  switch (kind) {
+    case ObjectStateKind::kHeld:
+      return "held";
+    case ObjectStateKind::kUpright:
+      return "upright";
+    case ObjectStateKind::kOnFloor:
+      return "on_floor";
+    case ObjectStateKind::kNotMoved:
+      return "not_moved";
+  }
+  return "object state";
+}
+
 std::string_view ObjectTypeName(ObjectType type) {
   switch (type) {
     case ObjectType::kBlock:

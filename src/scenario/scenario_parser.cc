@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <span>
 
 #include <fmt/format.h>
@@ -929,8 +930,9 @@ void ScenarioParser::ParseGoal(const YAML::Node& node) {
 std::optional<GoalCheck> ScenarioParser::ParseGoalCheck(const YAML::Node& node) {
   MapReader reader(node, context_, "goal check");
   if (!reader.ok()) return std::nullopt;
-  constexpr std::array<std::string_view, 9> kKinds{
-      "inside", "stacked", "resting_on", "drawer", "not_present", "stack", "held", "upright", "on_floor"};
+  constexpr std::array<std::string_view, 11> kKinds{"inside",      "stacked",   "resting_on", "drawer",
+                                                    "not_present", "stack",     "held",       "upright",
+                                                    "on_floor",    "not_moved", "robot_at"};
   std::vector<std::string_view> given;
   for (std::string_view kind : kKinds) {
     if (reader.Has(kind)) given.push_back(kind);
@@ -949,7 +951,7 @@ std::optional<GoalCheck> ScenarioParser::ParseGoalCheck(const YAML::Node& node) 
     if (sink_.error_count() == errors) {
       context_.Error(node,
                      "a goal check needs one of: inside, stacked, resting_on, drawer, not_present, stack, "
-                     "held, upright, on_floor");
+                     "held, upright, on_floor, not_moved, robot_at");
     }
     return std::nullopt;
   }
@@ -1007,11 +1009,38 @@ std::optional<GoalCheck> ScenarioParser::ParseGoalCheck(const YAML::Node& node) 
       }
     }
     check.spec = stack;
-  } else if (kind == "held" || kind == "upright" || kind == "on_floor") {
+  } else if (kind == "robot_at") {
+    RobotAtCheck at;
+    if (std::optional<std::string> name = detail::ReadName(value, context_, "robot_at")) {
+      at.location = *name;
+    } else {
+      ok = false;
+    }
+    where[0] = context_.Where(value);
+    // Tolerances: positive, and no wider than makes "at" mean something.
+    auto tolerance = [&](std::string_view key, double max, double* out, bool* given) {
+      if (auto node = reader.Optional(key)) {
+        std::optional<double> number = yaml::ReadDouble(*node, context_, std::string(key));
+        if (!number) {
+          ok = false;
+        } else if (!(*number > 0.0 && *number <= max)) {
+          context_.Error(*node, fmt::format("{} must be in (0, {}], not {}", key, max, *number));
+          ok = false;
+        } else {
+          *out = *number;
+          *given = true;
+        }
+      }
+    };
+    tolerance("within", 2.0, &at.within, &at.within_given);
+    tolerance("yaw_within", std::numbers::pi, &at.yaw_within, &at.yaw_within_given);
+    check.spec = at;
+  } else if (kind == "held" || kind == "upright" || kind == "on_floor" || kind == "not_moved") {
     ObjectStateCheck state;
-    state.kind = kind == "held"      ? ObjectStateKind::kHeld
-                 : kind == "upright" ? ObjectStateKind::kUpright
-                                     : ObjectStateKind::kOnFloor;
+    state.kind = kind == "held"       ? ObjectStateKind::kHeld
+                 : kind == "upright"  ? ObjectStateKind::kUpright
+                 : kind == "on_floor" ? ObjectStateKind::kOnFloor
+                                      : ObjectStateKind::kNotMoved;
     if (std::optional<std::string> name = detail::ReadName(value, context_, std::string(kind))) {
       state.object = *name;
     } else {
@@ -1264,10 +1293,19 @@ void ScenarioParser::CheckGoalCheck(const GoalCheck& check, const std::vector<So
     return;
   }
   if (const auto* state = std::get_if<ObjectStateCheck>(&check.spec)) {
-    const std::string_view kind = state->kind == ObjectStateKind::kHeld      ? "held"
-                                  : state->kind == ObjectStateKind::kUpright ? "upright"
-                                                                             : "on_floor";
-    is_object(state->object, kind, where[0], "an object");
+    is_object(state->object, ObjectStateKindName(state->kind), where[0], "an object");
+    return;
+  }
+  if (const auto* at = std::get_if<RobotAtCheck>(&check.spec)) {
+    if (FindLocation(scenario_, at->location) == nullptr) {
+      std::string names;
+      for (const Location& location : scenario_.locations)
+        names += (names.empty() ? "" : ", ") + location.name;
+      sink_.Error("scenario",
+                  fmt::format("goal check robot_at names '{}', which is not a location of this scenario ({})",
+                              at->location, names.empty() ? "it has none" : "its locations: " + names),
+                  where[0]);
+    }
     return;
   }
   auto second_entry = [&](const std::string& name, std::string_view kind) {

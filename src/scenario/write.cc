@@ -123,10 +123,12 @@ Json GoalJson(const GoalCheck& check) {
         } else if constexpr (std::is_same_v<T, StackCheck>) {
           return Json{{"stack", spec.objects}};
         } else if constexpr (std::is_same_v<T, ObjectStateCheck>) {
-          const char* key = spec.kind == ObjectStateKind::kHeld      ? "held"
-                            : spec.kind == ObjectStateKind::kUpright ? "upright"
-                                                                     : "on_floor";
-          return Json{{key, spec.object}};
+          return Json{{std::string(ObjectStateKindName(spec.kind)), spec.object}};
+        } else if constexpr (std::is_same_v<T, RobotAtCheck>) {
+          Json json{{"robot_at", spec.location}};
+          if (spec.within_given) json["within"] = spec.within;
+          if (spec.yaw_within_given) json["yaw_within"] = spec.yaw_within;
+          return json;
         } else {
           return Json{{"drawer", spec.furniture + "." + spec.part},
                       {"state", spec.state == DrawerState::kOpen ? "open" : "closed"}};

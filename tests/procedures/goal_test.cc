@@ -2,6 +2,9 @@
 // objects are put where a check should pass or fail by setting their free
 // joints, as a test may.
 
+#include <cmath>
+#include <numbers>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -311,6 +314,101 @@ TEST_F(CupGoalTest, HeldMeansBetweenOneGrippersFingersAndTouchingNothingElse) {
   mj_forward(m, data_.get());
   EXPECT_FALSE(Check(7).pass);
   EXPECT_EQ(Check(7).reason, "b1 is not between the fingers of either gripper");
+}
+
+// not_moved and robot_at: a bottle that must stay, and where the base ends.
+constexpr const char* kStayScenario = R"(roboflow_scenario: 1
+name: stay
+robot: {base: [0.0, 0.0, 0.0]}
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
+  objects:
+    - {type: bottle, name: bottle, surface: table_1, at: [0.1, 0.3], radius: 0.035, height: 0.22}
+locations:
+  table_1: [0.1, -0.2, 0.5]
+goal:
+  - {not_moved: bottle}
+  - {robot_at: table_1}
+  - {robot_at: table_1, within: 0.05, yaw_within: 0.05}
+)";
+
+class StayGoalTest : public ::testing::Test {
+ protected:
+  void Compose(bool include_robot) {
+    scenario::ScenarioLoadResult loaded = scenario::ParseScenario(kStayScenario, "stay.scenario.yaml");
+    ASSERT_TRUE(loaded.scenario) << loaded.diagnostics.FormatAll();
+    scenario_ = std::move(*loaded.scenario);
+    world::ComposeOptions options;
+    options.include_robot = include_robot;
+    world::ComposeResult composed = world::ComposeWorld(scenario_, options);
+    ASSERT_TRUE(composed.world) << composed.diagnostics.FormatAll();
+    world_ = std::move(composed.world);
+    data_ = core::MakeData(world_->model.get());
+    world::ResetToInitialState(*world_, data_.get());
+  }
+  void SetUp() override { Compose(false); }
+  const GoalCheckResult& Check(size_t i) {
+    last_ = EvaluateGoal(*world_, data_.get(), scenario_);
+    return last_.checks.at(i);
+  }
+  double* Qpos(const char* joint) {
+    const int id = mj_name2id(world_->model.get(), mjOBJ_JOINT, joint);
+    EXPECT_GE(id, 0) << joint;
+    return data_->qpos + world_->model->jnt_qposadr[id];
+  }
+
+  scenario::Scenario scenario_;
+  std::optional<world::ComposedWorld> world_;
+  core::DataPtr data_;
+  GoalReport last_;
+};
+
+TEST_F(StayGoalTest, NotMovedMeansWithinTwoCentimetresOfItsStart) {
+  const world::ObjectEntry* bottle = world_->index.FindObject("bottle");
+  ASSERT_NE(bottle, nullptr);
+  EXPECT_TRUE(Check(0).pass) << Check(0).reason;
+  EXPECT_THAT(Check(0).reason, HasSubstr("bottle is 0.000 m from where it started"));
+  double* q = data_->qpos + bottle->qpos_adr;
+  const double x0 = q[0], z0 = q[2];
+  q[0] = x0 + 0.019;  // nudged, still there
+  EXPECT_TRUE(Check(0).pass) << Check(0).reason;
+  q[0] = x0 + 0.021;  // pushed just too far
+  EXPECT_FALSE(Check(0).pass);
+  EXPECT_THAT(Check(0).reason, HasSubstr("bottle is 0.021 m from where it started"));
+  EXPECT_THAT(Check(0).reason, HasSubstr("(at most 0.02)"));
+  // Knocked over where it stood: lying on the table, its centre 7.5 cm lower.
+  q[0] = x0;
+  q[2] = z0 - 0.11 + 0.035;
+  q[3] = std::cos(kHalfPi / 2), q[4] = std::sin(kHalfPi / 2), q[5] = 0, q[6] = 0;
+  EXPECT_FALSE(Check(0).pass) << Check(0).reason;
+  // On the floor: far away.
+  q[2] = 0.035;
+  EXPECT_FALSE(Check(0).pass) << Check(0).reason;
+}
+
+TEST_F(StayGoalTest, RobotAtNeedsTheBaseWithinItsTolerances) {
+  EXPECT_FALSE(Check(1).pass);
+  EXPECT_EQ(Check(1).reason, "the world has no robot base");
+  Compose(true);
+  // Where the scenario starts it: 0.22 m and 0.5 rad from the location.
+  EXPECT_FALSE(Check(1).pass);
+  EXPECT_EQ(Check(1).reason,
+            "the base is at [0.000, 0.000, 0.000], 0.224 m and 0.500 rad from table_1 [0.100, -0.200, "
+            "0.500] (at most 0.1 m, 0.1 rad)");
+  *Qpos("base_x") = 0.1, *Qpos("base_y") = -0.2, *Qpos("base_yaw") = 0.5;
+  EXPECT_TRUE(Check(1).pass) << Check(1).reason;
+  EXPECT_TRUE(Check(2).pass) << Check(2).reason;
+  // 6 cm short: at the location by the default 10 cm, not by 5 cm.
+  *Qpos("base_x") = 0.04;
+  EXPECT_TRUE(Check(1).pass) << Check(1).reason;
+  EXPECT_FALSE(Check(2).pass) << Check(2).reason;
+  // In place but turned away by 0.2 rad, or a full turn further (the same).
+  *Qpos("base_x") = 0.1, *Qpos("base_yaw") = 0.7;
+  EXPECT_FALSE(Check(1).pass) << Check(1).reason;
+  *Qpos("base_yaw") = 0.58 + 2 * std::numbers::pi;
+  EXPECT_TRUE(Check(1).pass) << Check(1).reason;
+  EXPECT_FALSE(Check(2).pass) << Check(2).reason;
 }
 
 }  // namespace

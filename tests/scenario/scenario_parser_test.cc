@@ -273,7 +273,7 @@ TEST(InvalidScenarioTest, GoalReferences) {
   EXPECT_EQ(
       Diagnose(WithBase("goal:\n  - {insde: [b1, cab]}\n")),
       "bad.scenario.yaml:10:6: error[scenario]: unknown key 'insde' in goal check (expected one of: drawer, "
-      "held, inside, not_present, on_floor, resting_on, stack, stacked, upright)\n");
+      "held, inside, not_moved, not_present, on_floor, resting_on, robot_at, stack, stacked, upright)\n");
   // The checks of one object's state and of a whole stack.
   EXPECT_EQ(Diagnose(WithBase("goal:\n  - {held: table_1}\n")),
             "bad.scenario.yaml:10:12: error[scenario]: held needs an object, but 'table_1' is a table\n");
@@ -287,6 +287,22 @@ TEST(InvalidScenarioTest, GoalReferences) {
             "bad.scenario.yaml:10:18: error[scenario]: stack needs objects, but 'table_1' is a table\n");
   EXPECT_EQ(Diagnose(WithBase("goal:\n  - {stack: [b1, b1]}\n")),
             "bad.scenario.yaml:10:18: error[scenario]: stack names 'b1' twice\n");
+  EXPECT_EQ(Diagnose(WithBase("goal:\n  - {not_moved: cab}\n")),
+            "bad.scenario.yaml:10:17: error[scenario]: not_moved needs an object, but 'cab' is a cabinet\n");
+  // Where the robot ends: a location of the scenario, tolerances in range.
+  EXPECT_EQ(Diagnose(WithBase("goal:\n  - {robot_at: kitchen}\n")),
+            "bad.scenario.yaml:10:16: error[scenario]: goal check robot_at names 'kitchen', which is not a "
+            "location of this scenario (it has none)\n");
+  EXPECT_EQ(Diagnose(WithBase("locations:\n  here: [0, 0, 0]\ngoal:\n  - {robot_at: there}\n")),
+            "bad.scenario.yaml:12:16: error[scenario]: goal check robot_at names 'there', which is not a "
+            "location of this scenario (its locations: here)\n");
+  EXPECT_EQ(Diagnose(WithBase("locations:\n  here: [0, 0, 0]\ngoal:\n  - {robot_at: here, within: 0}\n")),
+            "bad.scenario.yaml:12:30: error[scenario]: within must be in (0, 2], not 0\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("locations:\n  here: [0, 0, 0]\ngoal:\n  - {robot_at: here, yaw_within: 4}\n")),
+      "bad.scenario.yaml:12:34: error[scenario]: yaw_within must be in (0, 3.141592653589793], not 4\n");
+  EXPECT_EQ(Diagnose(WithBase("locations:\n  here: [0, 0, 0]\ngoal:\n  - {robot_at: here, within: 0.05}\n")),
+            "");
   EXPECT_EQ(Diagnose(WithBase("goal:\n  - {not_present: [b1, table_1], allow_floor: maybe}\n")),
             "bad.scenario.yaml:10:47: error[scenario]: allow_floor must be true or false, not 'maybe'\n");
   EXPECT_EQ(

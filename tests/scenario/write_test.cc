@@ -49,6 +49,9 @@ constexpr std::string_view kExtras =
     "  - {held: b1}\n"
     "  - {upright: sponge}\n"
     "  - {on_floor: b1}\n"
+    "  - {not_moved: steel}\n"
+    "  - {robot_at: start}\n"
+    "  - {robot_at: start, within: 0.05, yaw_within: 0.2}\n"
     "expect: {goal: fail}\n"
     "limits: {sim_time: 12.5}\n";
 

@@ -22,6 +22,8 @@ inline constexpr double kUprightTiltDeg = 15.0;
 // On top of its support: the top's centre is at least this much higher than
 // the support's (two tipped cups side by side have their centres level).
 inline constexpr double kAboveMargin = 0.005;  // m
+// not_moved: the object's centre is at most this far from where it started.
+inline constexpr double kNotMovedDistance = 0.02;  // m
 // A drawer open by more than this is open (scenarios.md: 2 cm).
 inline constexpr double kDrawerOpenThreshold = 0.02;  // m
 

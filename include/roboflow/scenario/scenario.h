@@ -244,14 +244,24 @@ struct NotPresentCheck {  // no longer on that surface (and not on the floor unl
 struct StackCheck {  // these objects form one upright stack, in any order
   std::vector<std::string> objects;
 };
-enum class ObjectStateKind { kHeld, kUpright, kOnFloor };
-struct ObjectStateCheck {  // held: / upright: / on_floor: OBJECT
+enum class ObjectStateKind { kHeld, kUpright, kOnFloor, kNotMoved };
+struct ObjectStateCheck {  // held: / upright: / on_floor: / not_moved: OBJECT
   ObjectStateKind kind = ObjectStateKind::kUpright;
   std::string object;
 };
+// "held", "upright", "on_floor", "not_moved": the goal check's key.
+std::string_view ObjectStateKindName(ObjectStateKind kind);
+// The robot's base ends within `within` m and `yaw_within` rad of a location.
+struct RobotAtCheck {
+  std::string location;
+  double within = 0.1;        // m
+  double yaw_within = 0.1;    // rad
+  bool within_given = false;  // written back only when the file gave them
+  bool yaw_within_given = false;
+};
 
 using GoalSpec = std::variant<InsideCheck, StackedCheck, RestingOnCheck, DrawerCheck, NotPresentCheck,
-                              StackCheck, ObjectStateCheck>;
+                              StackCheck, ObjectStateCheck, RobotAtCheck>;
 
 struct GoalCheck {
   GoalSpec spec;
