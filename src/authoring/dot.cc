@@ -46,6 +46,10 @@ std::string ProcedureLabel(const lang::Node& node) {
       const auto& pose = *navigate->pose;
       label += fmt::format("\npose [{}, {}, {}]", Number(pose[0]), Number(pose[1]), Number(pose[2]));
     }
+    if (navigate->by) {
+      const auto& by = *navigate->by;
+      label += fmt::format("\nby [{}, {}, {}]", Number(by[0]), Number(by[1]), Number(by[2]));
+    }
   } else if (const auto* manipulate = std::get_if<lang::ManipulateParams>(&node.params)) {
     label += "\naction " + manipulate->action;
     if (manipulate->similarity) label += fmt::format("\nsimilarity {}", Number(*manipulate->similarity));

@@ -32,6 +32,10 @@ std::string Params(const lang::Node& node) {
   if (const auto* navigate = std::get_if<lang::NavigateParams>(&node.params)) {
     if (navigate->location)
       return fmt::format("navigate: {{to: {}}}", yaml::PlainScalar(*navigate->location));
+    if (navigate->by) {
+      const auto& by = *navigate->by;
+      return fmt::format("navigate: {{by: [{}, {}, {}]}}", Number(by[0]), Number(by[1]), Number(by[2]));
+    }
     const auto& pose = navigate->pose.value_or(std::array<double, 3>{});
     return fmt::format("navigate: {{pose: [{}, {}, {}]}}", Number(pose[0]), Number(pose[1]), Number(pose[2]));
   }

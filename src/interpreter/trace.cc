@@ -53,6 +53,7 @@ nlohmann::json ParamsToJson(const lang::Node& node) {
   } else if (const auto* navigate = std::get_if<lang::NavigateParams>(&node.params)) {
     if (navigate->location) params["to"] = *navigate->location;
     if (navigate->pose) params["pose"] = *navigate->pose;
+    if (navigate->by) params["by"] = *navigate->by;
   } else if (const auto* manipulate = std::get_if<lang::ManipulateParams>(&node.params)) {
     params["action"] = manipulate->action;
     if (manipulate->similarity) params["similarity"] = *manipulate->similarity;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 
@@ -19,6 +21,9 @@ using core::SourceLocation;
 // PR2 head limits (models/pr2/pr2_kinematics.yaml: head_pan_joint, head_tilt_joint).
 using core::pr2::kHeadPan;
 using core::pr2::kHeadTilt;
+
+// The longest relative move along either axis (navigate by:), m.
+constexpr double kMaxRelativeMove = 5.0;
 
 constexpr std::array<std::string_view, 4> kProcedureKeys = {"look_at", "navigate", "manipulate", "call"};
 constexpr std::array<NodeKind, 4> kProcedureKinds = {NodeKind::kLookAt, NodeKind::kNavigate,
@@ -346,11 +351,30 @@ void Reader::ReadParams(NodeKind kind, const YAML::Node& value, RawNode& node) {
       NavigateParams params;
       std::optional<YAML::Node> to = map.Optional("to");
       std::optional<YAML::Node> pose = map.Optional("pose");
+      std::optional<YAML::Node> by = map.Optional("by");
       map.Finish();
+      const int given = int{to.has_value()} + int{pose.has_value()} + int{by.has_value()};
       if (!map.ok()) {
         // Reported by the reader; there is nothing to take apart.
-      } else if (to.has_value() == pose.has_value()) {
-        Error(value, "param", "navigate needs exactly one of 'to: <location>' and 'pose: [x, y, yaw]'");
+      } else if (given != 1) {
+        Error(value, "param",
+              "navigate needs exactly one of 'to: <location>', 'pose: [x, y, yaw]' and 'by: [dx, dy, dyaw]'");
+      } else if (by) {
+        if (by->IsSequence() && by->size() != 3) {
+          Error(*by, "param", fmt::format("by must be 3 numbers [dx, dy, dyaw], not {}", by->size()));
+        } else if (auto delta = yaml::ReadArray<3>(*by, param_, "by")) {
+          // A relative move is a short one: further than the map reaches
+          // or more than half a turn is a slip of the pen.
+          if (std::abs((*delta)[0]) > kMaxRelativeMove || std::abs((*delta)[1]) > kMaxRelativeMove) {
+            Error(*by, "param",
+                  fmt::format("by moves at most {} m along each axis, not [{}, {}]", kMaxRelativeMove,
+                              (*delta)[0], (*delta)[1]));
+          } else if (std::abs((*delta)[2]) > std::numbers::pi) {
+            Error(*by, "param", fmt::format("by turns at most pi rad either way, not {}", (*delta)[2]));
+          } else {
+            params.by = *delta;
+          }
+        }
       } else if (to) {
         std::optional<std::string> location = yaml::ReadString(*to, param_, "to");
         if (location && location->empty()) {

@@ -3,6 +3,7 @@
 #include "roboflow/procedures/sim_world.h"
 
 #include <array>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -69,11 +70,20 @@ OperationResult SimWorld::ExecuteNode(const lang::Node& node, const std::string&
                                                                      where, *params.location));
         }
         goal = {location->pose.x, location->pose.y, location->pose.yaw};
+      } else if (params.by) {
+        // Relative to where the base is now, as its odometry knows it.
+        const control::Pose X_WB = robot_.BasePose();
+        const Eigen::Vector3d x_W = X_WB.q * Eigen::Vector3d::UnitX();
+        const double yaw = std::atan2(x_W.y(), x_W.x());
+        const auto& [dx, dy, dyaw] = *params.by;
+        goal = {X_WB.p.x() + std::cos(yaw) * dx - std::sin(yaw) * dy,
+                X_WB.p.y() + std::sin(yaw) * dx + std::cos(yaw) * dy, yaw + dyaw};
       } else {
         goal = *params.pose;
       }
       result = Guard([&](json& d) {
         if (params.location) d["location"] = *params.location;
+        if (params.by) d["by"] = *params.by;
         return navigation_->Navigate(goal[0], goal[1], goal[2], d);
       });
       break;

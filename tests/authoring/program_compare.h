@@ -23,6 +23,7 @@ inline void ExpectSameParams(const lang::Node& a, const lang::Node& b, const std
     const auto& nb = std::get<lang::NavigateParams>(b.params);
     EXPECT_EQ(na->location, nb.location) << where;
     EXPECT_EQ(na->pose, nb.pose) << where;
+    EXPECT_EQ(na->by, nb.by) << where;
   } else if (const auto* ma = std::get_if<lang::ManipulateParams>(&a.params)) {
     const auto& mb = std::get<lang::ManipulateParams>(b.params);
     EXPECT_EQ(ma->action, mb.action) << where;

@@ -145,7 +145,7 @@ TEST(YamlWriterTest, NumbersAndStringsRoundTripExactly) {
   std::get<lang::ManipulateParams>(g.nodes[6].params).similarity = 0.075;
   std::get<lang::ManipulateParams>(g.nodes[6].params).action_file = dir / "actions/pick.action.yaml";
   g.nodes[7].params =
-      lang::NavigateParams{std::nullopt, std::array<double, 3>{1e10, -2.5, 3.141592653589793}};
+      lang::NavigateParams{std::nullopt, std::array<double, 3>{1e10, -2.5, 3.141592653589793}, std::nullopt};
 
   const WrittenProgram written = WriteProgramYaml(program);
   ASSERT_TRUE(written.ok()) << written.error;

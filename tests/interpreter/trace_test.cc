@@ -22,7 +22,8 @@ TEST(TraceTest, NamesOfStatusesAndResults) {
 
 TEST(TraceTest, ParamsOfEveryKind) {
   lang::Node navigate_pose = testing::Navigate("go", "x", "a", "b");
-  navigate_pose.params = lang::NavigateParams{std::nullopt, std::array<double, 3>{1.5, -0.25, 3.0}};
+  navigate_pose.params =
+      lang::NavigateParams{std::nullopt, std::array<double, 3>{1.5, -0.25, 3.0}, std::nullopt};
   EXPECT_EQ(ParamsToJson(navigate_pose).dump(), R"({"pose":[1.5,-0.25,3.0]})");
   EXPECT_EQ(ParamsToJson(testing::Navigate("go", "trash", "a", "b")).dump(), R"({"to":"trash"})");
   lang::Node manipulate = testing::Manipulate("m", "pick", "a", "b", "c", "d");

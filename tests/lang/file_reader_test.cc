@@ -267,16 +267,44 @@ TEST(ParamRuleTest, LookAtLimits) {
 
 TEST(ParamRuleTest, NavigateNeedsExactlyOneGoal) {
   EXPECT_EQ(
-      Diagnose(kHead + "    start: a\n"
-                       "    nodes:\n"
-                       "      a: {navigate: {to: a, pose: [0, 0, 0]}, outputs: {success: b, failure: b}}\n"
-                       "      b: {navigate: {pose: [0, 0, 0, 0]}, outputs: {success: c, failure: c}}\n"
-                       "      c: {navigate: {pose: [0, '1', 0]}, outputs: {success: ok, failure: ok}}\n"
-                       "      ok: success\n"),
-      "p.flow.yaml:8:21: error[param]: navigate needs exactly one of 'to: <location>' and 'pose: [x, y, "
-      "yaw]'\n"
+      Diagnose(kHead +
+               "    start: a\n"
+               "    nodes:\n"
+               "      a: {navigate: {to: a, pose: [0, 0, 0]}, outputs: {success: b, failure: b}}\n"
+               "      b: {navigate: {pose: [0, 0, 0, 0]}, outputs: {success: c, failure: c}}\n"
+               "      c: {navigate: {pose: [0, '1', 0]}, outputs: {success: d, failure: d}}\n"
+               "      d: {navigate: {pose: [0, 0, 0], by: [0, 0, 0]}, outputs: {success: e, failure: e}}\n"
+               "      e: {navigate: {by: [0.1, 0]}, outputs: {success: f, failure: f}}\n"
+               "      f: {navigate: {by: [6, 0, 0]}, outputs: {success: g, failure: g}}\n"
+               "      g: {navigate: {by: [0, 0, -3.5]}, outputs: {success: h, failure: h}}\n"
+               "      h: {navigate: {by: [-0.2, .nan, 0]}, outputs: {success: ok, failure: ok}}\n"
+               "      ok: success\n"),
+      "p.flow.yaml:8:21: error[param]: navigate needs exactly one of 'to: <location>', 'pose: [x, y, yaw]' "
+      "and 'by: [dx, dy, dyaw]'\n"
       "p.flow.yaml:9:28: error[param]: pose must be 3 numbers [x, y, yaw], not 4\n"
-      "p.flow.yaml:10:32: error[param]: pose must be a number, not '1'\n");
+      "p.flow.yaml:10:32: error[param]: pose must be a number, not '1'\n"
+      "p.flow.yaml:11:21: error[param]: navigate needs exactly one of 'to: <location>', 'pose: [x, y, yaw]' "
+      "and 'by: [dx, dy, dyaw]'\n"
+      "p.flow.yaml:12:26: error[param]: by must be 3 numbers [dx, dy, dyaw], not 2\n"
+      "p.flow.yaml:13:26: error[param]: by moves at most 5 m along each axis, not [6, 0]\n"
+      "p.flow.yaml:14:26: error[param]: by turns at most pi rad either way, not -3.5\n"
+      "p.flow.yaml:15:33: error[param]: by must be a number, not '.nan'\n");
+}
+
+TEST(ParamRuleTest, NavigateByIsARelativeMove) {
+  MemoryFiles files;
+  LoadResult result = ParseProgram(kHead +
+                                       "    start: back\n"
+                                       "    nodes:\n"
+                                       "      back: {navigate: {by: [-0.2, 0.05, 0.3]}, "
+                                       "outputs: {success: ok, failure: ok}}\n"
+                                       "      ok: success\n",
+                                   "p.flow.yaml", files.Options());
+  ASSERT_TRUE(result.program) << result.diagnostics.FormatAll();
+  const auto& params = std::get<NavigateParams>(result.program->graphs[0].FindNode("back")->params);
+  EXPECT_FALSE(params.location);
+  EXPECT_FALSE(params.pose);
+  EXPECT_EQ(params.by, (std::array<double, 3>{-0.2, 0.05, 0.3}));
 }
 
 TEST(ParamRuleTest, SimilarityMustBePositive) {

@@ -31,9 +31,12 @@ struct LookAtParams {
 };
 
 struct NavigateParams {
-  // Exactly one of the two is set.
+  // Exactly one of the three is set.
   std::optional<std::string> location;        // a scenario location name
   std::optional<std::array<double, 3>> pose;  // x, y, yaw in the map frame
+  // dx, dy, dyaw in the base frame where the move starts (a relative move:
+  // "back off a little and try again").
+  std::optional<std::array<double, 3>> by;
 };
 
 struct ManipulateParams {
