@@ -107,6 +107,28 @@ bool CollisionChecker::Segment(const Pose2d& a, const Pose2d& b, const MarginPol
   return true;
 }
 
+bool CollisionChecker::EscapeFree(const Pose2d& a, const Pose2d& b, const MarginPolicy& margins) const {
+  const double start_clearance = Clearance(a);
+  if (!(start_clearance > 0.0)) return false;
+  const double radius = footprint_.CircumscribedRadius();
+  const double travel = std::max((b.position() - a.position()).norm(), radius * std::abs(b.yaw - a.yaw));
+  const int steps = std::max(1, static_cast<int>(std::ceil(travel / kEscapeStep)));
+  const double slack = 0.5 * travel / steps;
+  bool has_margin = false;
+  for (int i = 1; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps;
+    const Pose2d pose{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.yaw + t * (b.yaw - a.yaw)};
+    if (!FootprintInsideMap(pose)) return false;
+    const double clearance = Clearance(pose);
+    if (clearance >= margins.At(pose.position()) + slack) {
+      has_margin = true;
+    } else if (has_margin || clearance < start_clearance) {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool CollisionChecker::SegmentFree(const Pose2d& a, const Pose2d& b, const MarginPolicy& margins) const {
   return Segment(a, b, margins, true);
 }

@@ -243,6 +243,7 @@ bool Navigator::PlanFrom(const Pose2d& start, PlanResult* result) {
   if (result->status != PlanStatus::kFound) return false;
   path_ = result->path;
   margins_ = result->margins;
+  escapes_start_ = result->escapes_start;
   report_.last_plan_length = path_.Length();
   return true;
 }
@@ -253,7 +254,10 @@ bool Navigator::RemainingPathBlocked(const Pose2d& X_MB) const {
   const size_t next = std::min(points.size() - 1, static_cast<size_t>(follower_.segment()) + 1);
   Pose2d from = X_MB;
   from.yaw = UnwrapNear(X_MB.yaw, points[next].yaw);
-  if (!checker_.SegmentFreeOfLocal(from, points[next], margins_)) return true;
+  // The way out of a start closer to something than the margins allow was
+  // checked to never come closer; the margins would call it blocked.
+  const bool escaping = escapes_start_ && next == 1;
+  if (!escaping && !checker_.SegmentFreeOfLocal(from, points[next], margins_)) return true;
   for (size_t k = next; k + 1 < points.size(); ++k) {
     if (!checker_.SegmentFreeOfLocal(points[k], points[k + 1], margins_)) return true;
   }

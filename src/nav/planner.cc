@@ -14,6 +14,9 @@ namespace roboflow::nav {
 namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
+// Straight moves tried for leaving a start that is too close to something
+// (nearest grid states first: the ring of cells around it, each heading).
+constexpr int kMaxEscapeTries = 48;
 
 struct QueueEntry {
   float f;
@@ -235,6 +238,22 @@ PlanResult Planner::Plan(const ConfigurationSpace& cspace, const CollisionChecke
     if (checker.SegmentFree(start, to, margins)) {
       can_leave = true;
       relax(state, static_cast<float>(MoveTime(distance, to.yaw - start.yaw)), -1);
+    }
+  }
+  if (!can_leave) {
+    // Too close to something to leave with any margin (the base stopped
+    // against what the laser saw): leave along a straight move that never
+    // comes closer to anything, nearest grid states first, as many as
+    // kMaxEscapeTries (each is checked finely against every obstacle).
+    int tries = 0;
+    for (const auto& [distance, state] : nearby(start)) {
+      if (++tries > kMaxEscapeTries) break;
+      const Pose2d to = pose_of(state, start.yaw);
+      if (checker.EscapeFree(start, to, margins)) {
+        can_leave = true;
+        result.escapes_start = true;
+        relax(state, static_cast<float>(MoveTime(distance, to.yaw - start.yaw)), -1);
+      }
     }
   }
   if (!can_leave) {

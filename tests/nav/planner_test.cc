@@ -116,5 +116,35 @@ TEST(PlannerTest, ReachesAGoalCloseToFurnitureAndLeavesFromOne) {
   }
 }
 
+// A base stopped 3 mm from a box (closer than any margin: before, "no
+// collision-free way to leave the start pose") leaves it along a straight
+// move that never comes closer, then drives on with its full clearance.
+TEST(PlannerTest, LeavesAStartTooCloseToAnObstacleByMovingAway) {
+  World s(testing::BoxMap(6.0, 6.0, {{3.0, 2.0, 3.5, 4.0}}));
+  const Pose2d against{3.0 - 0.334 - 0.003, 3.0, 0.0};
+  ASSERT_NEAR(s.checker.Clearance(against), 0.003, 1e-9);
+  // Towards the box or along it closer: refused; straight back: accepted.
+  MarginPolicy margins = MarginPolicy::Uniform(0.05);
+  EXPECT_FALSE(s.checker.EscapeFree(against, {against.x + 0.002, 3.0, 0.0}, margins));
+  EXPECT_FALSE(s.checker.EscapeFree(against, {against.x + 0.001, 3.2, 0.0}, margins));
+  EXPECT_TRUE(s.checker.EscapeFree(against, {against.x - 0.1, 3.0, 0.0}, margins));
+  // Turning on the spot swings the front corners into the box.
+  EXPECT_FALSE(s.checker.EscapeFree(against, {against.x, 3.0, 0.3}, margins));
+
+  const PlanResult plan = s.Plan(against, {1.0, 3.0, M_PI});
+  ASSERT_EQ(plan.status, PlanStatus::kFound) << plan.reason;
+  EXPECT_TRUE(plan.escapes_start);
+  const auto& w = plan.path.waypoints;
+  ASSERT_GE(w.size(), 2u);
+  EXPECT_TRUE(s.checker.EscapeFree(w[0], w[1], plan.margins));
+  EXPECT_LT(w[1].x, against.x);  // away from the box
+  for (size_t i = 1; i + 1 < w.size(); ++i) {
+    EXPECT_TRUE(s.checker.SegmentFree(w[i], w[i + 1], plan.margins)) << "segment " << i;
+  }
+  // Overlapping the box is still a collision, not a start to leave.
+  EXPECT_EQ(s.Plan({against.x + 0.01, 3.0, 0.0}, {1.0, 3.0, 0.0}).reason,
+            "the start pose (2.673, 3.000, 0.000) collides with box 0");
+}
+
 }  // namespace
 }  // namespace roboflow::nav

@@ -48,6 +48,13 @@ class CollisionChecker {
   // `kSampleStep` between samples, and each sample is checked with half a
   // step more margin.
   bool SegmentFree(const Pose2d& a, const Pose2d& b, const MarginPolicy& margins) const;
+  // Leaving a start pose closer to an obstacle than any margin allows (the
+  // base stopped against a cart the laser saw): the straight move from a to
+  // b never comes closer to anything than the footprint is at a (sampled
+  // every kEscapeStep, so it may dip by at most half a step between
+  // samples), stays inside the map, and once it has the margin the policy
+  // asks for it keeps it. Needs a clearance above zero at a.
+  bool EscapeFree(const Pose2d& a, const Pose2d& b, const MarginPolicy& margins) const;
   // Only the local layer (new laser obstacles), for checking a path that was
   // already checked against the static map.
   bool SegmentFreeOfLocal(const Pose2d& a, const Pose2d& b, const MarginPolicy& margins) const;
@@ -65,6 +72,7 @@ class CollisionChecker {
   const StaticMap& map() const { return *map_; }
 
   static constexpr double kSampleStep = 0.01;
+  static constexpr double kEscapeStep = 0.002;
 
  private:
   bool Free(const ConvexPolygon& shape, double margin, const std::vector<int>& candidates, bool with_static,

@@ -188,6 +188,7 @@ class Navigator : public control::Controller {
   bool local_changed_ = false;
   Path path_;
   MarginPolicy margins_;
+  bool escapes_start_ = false;  // the path's first segment leaves a too-close start (PlanResult)
   Eigen::Vector2d last_position_ = Eigen::Vector2d::Zero();
   std::optional<LaserScan> last_scan_;
   NavReport report_;

@@ -50,6 +50,9 @@ struct PlanResult {
   Path path;             // smoothed: what the follower drives
   Path grid_path;        // before smoothing
   MarginPolicy margins;  // the clearances the path was checked with
+  // The first segment leaves a start pose closer to an obstacle than the
+  // margins allow (CollisionChecker::EscapeFree checked it, not SegmentFree).
+  bool escapes_start = false;
   std::int64_t expansions = 0;
 };
 
