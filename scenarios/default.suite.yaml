@@ -22,3 +22,14 @@ entries:
   - program: blocks_in_box/go_and_put.flow.yaml
     scenarios: [blocks_in_box/from_afar.scenario.yaml, blocks_in_box/cart_in_the_way.scenario.yaml]
     seeds: 3
+  # Navigation that recovers (issue 13): back off 30 cm and try again, at most
+  # twice. One seed: nothing in these scenarios is randomized and navigation
+  # does not use the camera whose noise the seed drives (seeds 0 and 1 give
+  # identical runs, scenarios/nav_retry/README.md).
+  - program: nav_retry/nav_retry.flow.yaml
+    scenarios:
+      - nav_retry/clear_path.scenario.yaml
+      - nav_retry/blocked_then_cleared.scenario.yaml
+      - nav_retry/cleared_late.scenario.yaml
+      - nav_retry/blocked_for_good.scenario.yaml
+    seeds: 1

@@ -1,14 +1,18 @@
 // End to end, on the real simulation (few and purposeful: each run costs
 // seconds): the blocks_in_box loop on the one-block scenario, run twice for
 // determinism; every scenario of scenarios/blocks_in_box ending the way the
-// issue asks (and its `expect` says); and a demonstration recorded and its
-// program run.
+// issue asks (and its `expect` says); a demonstration recorded and its
+// program run; and the navigation retry of scenarios/nav_retry.
 
+#include <array>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -353,6 +357,76 @@ TEST(RunEndToEnd, ARecordedDemonstrationValidatesAndRuns) {
   }
   EXPECT_TRUE(checked);
 }
+
+// scenarios/nav_retry: a crate the static map does not have blocks the only
+// corridor to the table. The program backs off (`navigate: {by: ...}`) and
+// tries again, at most twice. Cleared while it backs off: the retry
+// arrives; blocked for good: it gives up where it stands. The goal reads the
+// base's true pose (robot_at) and that nothing was pushed (not_moved).
+struct NavRetryCase {
+  const char* scenario;
+  const char* result;
+  const char* goal;
+  std::vector<std::string> outputs;  // of the navigate nodes, in order
+};
+
+class NavRetryScenario : public ::testing::TestWithParam<NavRetryCase> {};
+
+void PrintTo(const NavRetryCase& c, std::ostream* out) { *out << c.scenario; }
+
+TEST_P(NavRetryScenario, BacksOffAndTriesAgain) {
+  const NavRetryCase& c = GetParam();
+  const fs::path folder = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "nav_retry";
+  RunRequest request;
+  request.program = folder / "nav_retry.flow.yaml";
+  request.scenario = folder / c.scenario;
+  request.seed = 0;
+  request.out = Scratch(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const RunReport run = RunJob(request);
+  ASSERT_EQ(run.exit_code, core::kExitOk) << run.diagnostics.FormatAll() << run.result.dump(2);
+  EXPECT_EQ(run.result["result"], c.result) << run.verdict;
+  EXPECT_EQ(run.result["goal"], c.goal) << run.result["goal_checks"].dump(2);
+  EXPECT_EQ(run.result["expected"], true) << run.verdict;
+  const std::vector<json> trace = TraceLines(*request.out / "trace.jsonl");
+  std::vector<std::string> outputs;
+  std::optional<std::array<double, 3>> start;
+  for (const json& line : trace) {
+    if (line["kind"] != "navigate") continue;
+    outputs.push_back(line["output"]);
+    const json& d = line["details"];
+    if (line["output"] == "failure") {
+      EXPECT_EQ(d["failed_check"], "no_path") << d.dump(2);
+      EXPECT_THAT(d["reason"].get<std::string>(), ::testing::HasSubstr("the goal is not reachable"));
+    }
+    const std::array<double, 3> was = d["navigation"]["start"].get<std::array<double, 3>>();
+    if (!d.contains("by")) continue;
+    // 30 cm straight back from where the base stood, in its own frame.
+    EXPECT_EQ(d["by"], json({-0.3, 0.0, 0.0}));
+    EXPECT_NEAR(d["goal"][0].get<double>(), was[0] - 0.3 * std::cos(was[2]), 1e-5) << d.dump(2);
+    EXPECT_NEAR(d["goal"][1].get<double>(), was[1] - 0.3 * std::sin(was[2]), 1e-5) << d.dump(2);
+    EXPECT_EQ(line["output"], "success") << d.dump(2);
+    start = was;
+  }
+  EXPECT_EQ(outputs, c.outputs);
+  ASSERT_TRUE(start.has_value());
+  const json& robot_at = run.result["goal_checks"][0];
+  EXPECT_EQ(robot_at["check"], "robot_at table_1");
+  EXPECT_EQ(robot_at["pass"], std::string(c.goal) == "pass") << robot_at.dump();
+}
+
+INSTANTIATE_TEST_SUITE_P(NavRetry, NavRetryScenario,
+                         ::testing::Values(NavRetryCase{"blocked_then_cleared.scenario.yaml",
+                                                        "success",
+                                                        "pass",
+                                                        {"failure", "success", "success"}},
+                                           NavRetryCase{
+                                               "blocked_for_good.scenario.yaml",
+                                               "failure",
+                                               "fail",
+                                               {"failure", "success", "failure", "success", "failure"}}),
+                         [](const ::testing::TestParamInfo<NavRetryCase>& info) {
+                           return fs::path(info.param.scenario).stem().stem().string();
+                         });
 
 }  // namespace
 }  // namespace roboflow::run
