@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "roboflow/core/mujoco.h"
 #include "roboflow/world/mjcf.h"
 #include "roboflow/world/placement.h"
 
@@ -63,6 +64,38 @@ Occupant OccupantNow(const mjData* data, const ObjectEntry& object) {
 }
 
 ChangeResult Fail(ChangeStatus status, std::string message) { return {status, std::move(message)}; }
+
+// An item put down inside the robot would be thrown out by the solver (or
+// jam an arm): what the robot's body occupies is taken, like another
+// object's spot. Deeper than this counts; touching does not.
+constexpr double kRobotOverlap = 0.005;  // m
+
+// The robot link deepest inside `body` in `state`, e.g. "base_link (0.212 m
+// deep)"; empty when none is. On a copy: kinematics normalizes the free
+// joints' quaternions, and the caller's state must stay as it set it.
+std::string RobotLinkInside(const ComposedWorld& world, const mjData* state, int body) {
+  if (world.robot_body_count == 0) return "";
+  const mjModel* m = world.model.get();
+  core::DataPtr scratch = core::MakeData(m);
+  mjData* data = mj_copyData(scratch.get(), m, state);
+  mj_kinematics(m, data);
+  mj_collision(m, data);
+  double deepest = -kRobotOverlap;
+  int link = -1;
+  for (int i = 0; i < data->ncon; ++i) {
+    const mjContact& contact = data->contact[i];
+    const int b1 = m->geom_bodyid[contact.geom1], b2 = m->geom_bodyid[contact.geom2];
+    const int other = b1 == body ? b2 : (b2 == body ? b1 : -1);
+    if (other < 1 || other > world.robot_body_count) continue;
+    if (contact.dist < deepest) {
+      deepest = contact.dist;
+      link = other;
+    }
+  }
+  if (link < 0) return "";
+  const char* name = mj_id2name(m, mjOBJ_BODY, link);
+  return fmt::format("{} ({:.3f} m deep)", name != nullptr ? name : "a robot link", -deepest);
+}
 
 }  // namespace
 
@@ -125,7 +158,13 @@ ChangeResult MoveObject(const ComposedWorld& world, mjData* data, std::string_vi
       return Fail(ChangeStatus::kOccupied,
                   fmt::format("the spot for '{}' is taken by '{}'", name, outcome.blocker));
   }
+  const ObjectPose before = CurrentPose(data, *object);
   SetPose(data, *object, outcome.p_W, YawQuat(outcome.yaw_W));
+  if (const std::string link = RobotLinkInside(world, data, object->body_id); !link.empty()) {
+    SetPose(data, *object, before.p_W, before.q_W);
+    return Fail(ChangeStatus::kOccupied,
+                fmt::format("the spot for '{}' is taken by the robot: its {} is inside it", name, link));
+  }
   return {};
 }
 
@@ -147,10 +186,17 @@ ChangeResult ApplyEventAction(const ComposedWorld& world, mjData* data, const sc
                 fmt::format("furniture '{}' is welded to the world", furniture.name));
   }
   const auto quat = YawQuat(entry->pose.yaw);
-  data->mocap_pos[3 * entry->mocap_id + 0] = entry->pose.x;
-  data->mocap_pos[3 * entry->mocap_id + 1] = entry->pose.y;
-  data->mocap_pos[3 * entry->mocap_id + 2] = 0.0;
-  for (int i = 0; i < 4; ++i) data->mocap_quat[4 * entry->mocap_id + i] = quat[static_cast<size_t>(i)];
+  mjtNum* p = data->mocap_pos + 3 * entry->mocap_id;
+  mjtNum* q = data->mocap_quat + 4 * entry->mocap_id;
+  const std::array<mjtNum, 7> parked = {p[0], p[1], p[2], q[0], q[1], q[2], q[3]};
+  p[0] = entry->pose.x, p[1] = entry->pose.y, p[2] = 0.0;
+  for (int i = 0; i < 4; ++i) q[i] = quat[static_cast<size_t>(i)];
+  if (const std::string link = RobotLinkInside(world, data, entry->body_id); !link.empty()) {
+    for (int i = 0; i < 3; ++i) p[i] = parked[static_cast<size_t>(i)];
+    for (int i = 0; i < 4; ++i) q[i] = parked[static_cast<size_t>(3 + i)];
+    return Fail(ChangeStatus::kOccupied, fmt::format("the spot for '{}' is taken by the robot: its {} is inside it",
+                                                     furniture.name, link));
+  }
   return {};
 }
 

@@ -1,4 +1,4 @@
-// The scenario's events on a composed world without the robot (fast): when
+// The scenario's events on a composed world, mostly without the robot (fast): when
 // they fire, what they change, how they are logged and collected, and what a
 // failed event does.
 
@@ -177,6 +177,56 @@ TEST_F(ScenarioEventsTest, AnAfterNodeEventThatCannotBeAppliedIsPendingAndStopsT
                 "'b1' is taken by 'b2'");
   EXPECT_TRUE(events.AfterTransition(Entered("main", "look"), 3.0).empty());
   EXPECT_NEAR(Where("b2")[1], 0.2, 1e-9);
+}
+
+// Events that would put an item inside the robot's body (issue 13: a cart
+// placed where the robot stands): refused like an occupied spot, the item
+// left where it was; beside the robot it is put down.
+constexpr const char* kIntoTheRobot = R"(roboflow_scenario: 1
+name: into_the_robot
+robot: {base: [0.0, 0.0, 0.0], arms: tucked}
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
+  objects:
+    - {type: block, name: crate, pos: [-2.0, 0.0, 0.0], size: [0.3, 0.3, 0.4]}
+events:
+  - {at_time: 1.0, move: {object: crate, pos: [0.0, 0.0, 0.0]}}
+  - {at_time: 2.0, place: {type: obstacle, name: cart, pos: [-0.1, 0.1], size: [0.4, 0.4, 0.9]}}
+  - {at_time: 3.0, move: {object: crate, pos: [-0.6, 0.0, 0.0]}}
+)";
+
+TEST_F(ScenarioEventsTest, NothingIsPutInsideTheRobot) {
+  scene_.Parse(kIntoTheRobot, /*with_robot=*/true);
+  data_ = core::MakeData(scene_.world->model.get());
+  world::ResetToInitialState(*scene_.world, data_.get());
+  ScenarioEvents events(scene_.scenario, "main", *scene_.world, data_.get());
+  for (int i = 0; i < 3; ++i) {
+    try {
+      events.FireDue(1.0 + i);
+      if (i < 2) ADD_FAILURE() << "event " << i << " put its item inside the robot";
+    } catch (const RunEndedError& error) {
+      ASSERT_LT(i, 2) << error.end().message;
+      EXPECT_EQ(error.end().status, interpreter::RunStatus::kError);
+      const std::string item = i == 0 ? "crate" : "cart";
+      EXPECT_THAT(error.end().message,
+                  ::testing::MatchesRegex(".* could not be applied: the spot for '" + item +
+                                          "' is taken by the robot: its [a-z_]+ \\(0\\.[0-9]{3} m deep\\) "
+                                          "is inside it"));
+    }
+    if (i == 0) {
+      EXPECT_NEAR(Where("crate")[0], -2.0, 1e-9);  // left where it was
+    }
+  }
+  ASSERT_EQ(events.log().size(), 3u);
+  EXPECT_EQ(events.log()[0]["ok"], false);
+  EXPECT_EQ(events.log()[1]["ok"], false);
+  EXPECT_EQ(events.log()[2]["ok"], true);
+  // The third: 0.6 m behind the base's centre, clear of its 0.334 m half-size.
+  EXPECT_NEAR(Where("crate")[0], -0.6, 1e-9);
+  const world::FurnitureEntry* cart = scene_.world->index.FindFurniture("cart");
+  ASSERT_NE(cart, nullptr);
+  EXPECT_GT(data_->mocap_pos[3 * cart->mocap_id], 10.0);  // still parked off stage
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ enum class ChangeStatus {
   kUnknownItem,     // no such object/furniture in the world
   kUnknownSurface,  // no such surface, or it is not in the world yet
   kDoesNotFit,      // does not fit on the surface at that offset
-  kOccupied,        // another object is in the way
+  kOccupied,        // another object or the robot is in the way
   kNotMovable,      // a stage furniture item (welded to the world)
 };
 
