@@ -69,6 +69,21 @@ std::optional<SensorModel> ParseSensorModel(std::string_view text) {
   return std::nullopt;
 }
 
+KinectNoiseParams ScaledNoise(const KinectNoiseParams& params, double scale) {
+  if (!(scale >= 0.0) || !std::isfinite(scale))
+    throw std::invalid_argument(
+        fmt::format("sensor noise scale must be a finite number >= 0, not {}", scale));
+  KinectNoiseParams scaled = params;
+  for (double* magnitude : {&scaled.axial_a, &scaled.axial_b, &scaled.axial_angle, &scaled.lateral_px,
+                            &scaled.lateral_angle_px, &scaled.disparity_step_px, &scaled.colour_sigma}) {
+    *magnitude *= scale;
+  }
+  for (double* probability : {&scaled.edge_dropout, &scaled.grazing_dropout, &scaled.unmeasurable_dropout}) {
+    *probability = std::min(1.0, *probability * scale);
+  }
+  return scaled;
+}
+
 KinectNoise::KinectNoise(std::uint64_t seed, KinectNoiseParams params)
     : params_(params), generator_(core::StreamSeed(seed, "sensor:kinect")), normal_table_(NormalTable()) {
   colour_offsets_.resize(kTableSize);
@@ -230,10 +245,14 @@ void KinectNoise::Apply(render::RgbdFrame& frame) {
       static_cast<float>((params_.grazing_end_deg - params_.grazing_start_deg) * std::numbers::pi / 180.0);
   const float disparity_scale = static_cast<float>(params_.ir_focal_px * params_.baseline_m);  // px * m
   const float disparity_step = static_cast<float>(params_.disparity_step_px);
-  const float steps_per_inverse_depth = disparity_scale / disparity_step;  // disparity steps * m
+  // Depth step 0 (a sensor scaled to ideal): no quantisation.
+  const bool quantised = disparity_step > 0.0f;
+  const float steps_per_inverse_depth = quantised ? disparity_scale / disparity_step : 0.0f;  // steps * m
   const float a = static_cast<float>(params_.axial_a), b = static_cast<float>(params_.axial_b);
   const float z0 = static_cast<float>(params_.axial_z0);
   const float edge_dropout = static_cast<float>(params_.edge_dropout);
+  const float grazing_dropout = static_cast<float>(params_.grazing_dropout);
+  const float unmeasurable_dropout = static_cast<float>(params_.unmeasurable_dropout);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
@@ -253,19 +272,29 @@ void KinectNoise::Apply(render::RgbdFrame& frame) {
       float& out = depth.metres[i];
       const float z = ideal_[source];
       out = render::DepthImage::kNoSurface;
-      if (!(z > 0.0f) || shadow_[source] != 0 || z < min_range || z > max_range) continue;
+      if (!(z > 0.0f)) continue;
+      if (shadow_[source] != 0 || z < min_range || z > max_range) {
+        // The Kinect (probability 1) draws nothing here, so its stream of
+        // draws is the same as before there was a scale.
+        if (unmeasurable_dropout >= 1.0f) continue;
+        if (unmeasurable_dropout > 0.0f && Uniform() < unmeasurable_dropout) continue;
+      }
       if (edge_[i] && Uniform() < edge_dropout) continue;
       const AngleTerms& angle = angle_[angle_index_[source]];
       if (angle.theta > grazing_start) {
         const float dropped = grazing_span > 0.0f ? (angle.theta - grazing_start) / grazing_span : 1.0f;
-        if (Uniform() < dropped) continue;
+        if (Uniform() < dropped * grazing_dropout) continue;
       }
       // angle.axial is the angle term at 1 m; it goes as 1 / sqrt(z).
       const float sigma = a + b * (z - z0) * (z - z0) + angle.axial / std::sqrt(z);
-      const float step = z * z / steps_per_inverse_depth;
+      const float step = quantised ? z * z / steps_per_inverse_depth : 0.0f;
       const float variance = sigma * sigma - step * step * (1.0f / 12.0f);
       const float noisy = z + (variance > 0.0f ? std::sqrt(variance) : 0.0f) * Normal();
       if (!(noisy > 0.0f)) continue;
+      if (!quantised) {
+        out = noisy;
+        continue;
+      }
       // Disparity comes in steps: depth takes the value of the nearest one.
       const int steps = RoundToInt(steps_per_inverse_depth / noisy);
       if (steps <= 0) continue;

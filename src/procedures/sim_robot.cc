@@ -72,7 +72,8 @@ void BaseHold::Update(const mjModel* /*model*/, mjData* data) {
 
 SimRobot::SimRobot(const world::ComposedWorld& world, RobotOptions options)
     : world_(world), options_(std::move(options)), rng_(options_.seed) {
-  if (options_.sensor == perception::SensorModel::kKinect) sensor_noise_.emplace(options_.seed);
+  if (options_.sensor == perception::SensorModel::kKinect)
+    sensor_noise_.emplace(options_.seed, perception::ScaledNoise({}, options_.sensor_noise_scale));
   const mjModel* m = world_.model.get();
   data_ = core::MakeData(m);
   world::ResetToInitialState(world_, data_.get());

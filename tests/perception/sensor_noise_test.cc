@@ -245,6 +245,82 @@ TEST(KinectNoiseTest, MismatchedImagesAreRejectedWithTheSizes) {
   }
 }
 
+// A scene with every part the model treats apart: a block at 1 m before a
+// sloping wall (edges, the projector's shadow), rows too near and too far,
+// a grazing band, colours that vary.
+render::RgbdFrame BusyFrame() {
+  render::RgbdFrame frame = Frame([](int u, int v) {
+    if (v < 20) return 0.4f;    // nearer than the range
+    if (v >= 460) return 6.0f;  // farther
+    if (u >= 270 && u < 370 && v >= 140 && v < 340) return 1.0f;
+    if (u < 60) return 1.2f + 0.02f * static_cast<float>(u);  // steep, about 80 degrees
+    return 1.6f + 0.001f * static_cast<float>(v);
+  });
+  for (std::size_t i = 0; i < frame.rgb.pixels.size(); ++i)
+    frame.rgb.pixels[i] = static_cast<std::uint8_t>((i * 7 + i / 1920) % 256);
+  return frame;
+}
+
+// The `sensor_noise` sweep's scale: 1 is the model exactly (the same draws,
+// the same frames), 0 the rendered frame bit for bit, others scale the
+// spread and the dropout.
+TEST(ScaledNoiseTest, ScaleOneIsTheModelAndZeroIsTheIdealFrameBitForBit) {
+  const render::RgbdFrame ideal = BusyFrame();
+  for (int frame_index = 0; frame_index < 2; ++frame_index) {
+    KinectNoise model(2015), one(2015, ScaledNoise({}, 1.0)), zero(2015, ScaledNoise({}, 0.0));
+    render::RgbdFrame a = ideal, b = ideal, c = ideal;
+    model.Apply(a);
+    one.Apply(b);
+    zero.Apply(c);
+    EXPECT_EQ(a.depth.metres, b.depth.metres);
+    EXPECT_EQ(a.rgb.pixels, b.rgb.pixels);
+    EXPECT_NE(a.depth.metres, ideal.depth.metres);
+    EXPECT_EQ(c.depth.metres, ideal.depth.metres);
+    EXPECT_EQ(c.rgb.pixels, ideal.rgb.pixels);
+  }
+}
+
+TEST(ScaledNoiseTest, ScaleMultipliesTheSpreadAndTheDropout) {
+  const KinectNoiseParams kinect;
+  const KinectNoiseParams twice = ScaledNoise(kinect, 2.0);
+  EXPECT_EQ(twice.axial_a, 2 * kinect.axial_a);
+  EXPECT_EQ(twice.lateral_px, 2 * kinect.lateral_px);
+  EXPECT_EQ(twice.colour_sigma, 2 * kinect.colour_sigma);
+  EXPECT_EQ(twice.disparity_step_px, 2 * kinect.disparity_step_px);
+  EXPECT_EQ(twice.edge_dropout, 1.0);  // 2 x 0.5, a probability
+  EXPECT_EQ(twice.unmeasurable_dropout, 1.0);
+  EXPECT_EQ(twice.min_range, kinect.min_range);
+  EXPECT_EQ(twice.baseline_m, kinect.baseline_m);
+  // The depth spread on a wall at 1 m follows the scale.
+  for (const double scale : {0.5, 2.0}) {
+    SCOPED_TRACE(scale);
+    KinectNoise noise(42, ScaledNoise({}, scale));
+    render::RgbdFrame frame = Wall(1.0f);
+    noise.Apply(frame);
+    const Moments m = DepthMoments(frame.depth, 220, 420, 140, 340);
+    EXPECT_EQ(m.invalid, 0);
+    const double sigma = scale * KinectNoise(42).AxialSigma(1.0, 0.0);
+    EXPECT_NEAR(m.std, sigma, 0.06 * sigma);
+  }
+  // Half the Kinect's noise: half of the projector's shadow still has depth.
+  KinectNoise half(3, ScaledNoise({}, 0.5));
+  render::RgbdFrame frame =
+      Frame([](int u, int v) { return (u >= 270 && u < 370 && v >= 140 && v < 340) ? 1.0f : 2.0f; });
+  half.Apply(frame);
+  EXPECT_NEAR(InvalidFraction(frame.depth, 270 - 22 + 3, 270 - 3, 150, 330), 0.5, 0.05);
+}
+
+TEST(ScaledNoiseTest, NegativeOrNonFiniteScalesAreRefused) {
+  for (const double scale : {-0.5, std::nan(""), HUGE_VAL}) {
+    try {
+      ScaledNoise({}, scale);
+      FAIL() << "no exception for " << scale;
+    } catch (const std::invalid_argument& error) {
+      EXPECT_THAT(error.what(), HasSubstr("sensor noise scale must be a finite number >= 0, not "));
+    }
+  }
+}
+
 TEST(SensorModelTest, NamesReadBack) {
   EXPECT_STREQ(ToString(SensorModel::kKinect), "kinect");
   EXPECT_STREQ(ToString(SensorModel::kIdeal), "ideal");

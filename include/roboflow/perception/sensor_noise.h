@@ -75,9 +75,24 @@ struct KinectNoiseParams {
   // to 1 at grazing_end_deg of incidence.
   double grazing_start_deg = 70.0;
   double grazing_end_deg = 85.0;
+  // Multiplies that probability (1: the Kinect; ScaledNoise sets it).
+  double grazing_dropout = 1.0;
+  // The chance that a pixel the sensor cannot measure (the projector's
+  // shadow, out of range) has no depth: 1 for the Kinect, lower only for a
+  // sensor scaled towards ideal (ScaledNoise).
+  double unmeasurable_dropout = 1.0;
   // Colour: Gaussian noise per channel, in 8-bit levels.
   double colour_sigma = 3.0;
 };
+
+// The model's magnitudes times `scale` (a suite's `sensor_noise` sweep,
+// `roboflow run --sensor-noise`): the depth, lateral and colour standard
+// deviations, the depth step and every dropout probability (each at most
+// 1). Scale 1 gives `params` exactly; scale 0 a sensor that reports the
+// rendered frame bit for bit (no noise, no steps, no dropout); 2 twice the
+// Kinect's noise. The range, baseline and focal length stay the sensor's.
+// Throws std::invalid_argument unless scale is finite and >= 0.
+KinectNoiseParams ScaledNoise(const KinectNoiseParams& params, double scale);
 
 // The Kinect model, applied frame by frame. One per simulation run: its
 // generator advances with every frame (not thread-safe).

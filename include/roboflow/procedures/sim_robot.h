@@ -54,6 +54,9 @@ struct RobotOptions {
   // What the head camera frame goes through before perception: the Kinect
   // noise model (its own stream of `seed`) or the renderer's exact images.
   perception::SensorModel sensor = perception::SensorModel::kKinect;
+  // The Kinect model's magnitudes times this (perception::ScaledNoise; a
+  // `sensor_noise` sweep value): 1 the model as it is, 0 no noise.
+  double sensor_noise_scale = 1.0;
   // Leave the robot's own body out of the perceived cloud (see
   // docs/procedures.md: the robot knows its geometry and joint angles).
   bool self_filter = true;
