@@ -1,10 +1,12 @@
 #include "roboflow/world/compose.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <tinyxml2.h>
@@ -62,6 +64,72 @@ Element FromXml(const tinyxml2::XMLElement& source) {
     element.Add(FromXml(*child));
   }
   return element;
+}
+
+// ------------------------------------------------------------ sweep scales
+
+// Numbers of an attribute the builders wrote (FormatNumber: shortest exact
+// text, space separated).
+std::vector<double> AttributeNumbers(const std::string& text) {
+  std::vector<double> values;
+  const char* at = text.data();
+  const char* const end = at + text.size();
+  while (at != end) {
+    if (*at == ' ') {
+      ++at;
+      continue;
+    }
+    double value = 0.0;
+    const auto [next, error] = std::from_chars(at, end, value);
+    if (error != std::errc()) throw std::logic_error("not a number attribute: '" + text + "'");
+    values.push_back(value);
+    at = next;
+  }
+  return values;
+}
+
+std::string ScaledAttribute(const std::string& text, double scale) {
+  std::string scaled;
+  for (double value : AttributeNumbers(text)) {
+    if (!scaled.empty()) scaled += ' ';
+    scaled += FormatNumber(value * scale);
+  }
+  return scaled;
+}
+
+// A sweep's scales on one object's body and the bodies inside it: each
+// colliding geom's friction (MuJoCo's default 1 0.005 0.0001 where a geom
+// names none), each geom's mass or density (MuJoCo's default density 1000
+// where it names neither) and each <inertial> mass. Decoration geoms carry
+// mass 0, which stays 0.
+void ScaleObjectPhysics(Element& body, double friction_scale, double mass_scale) {
+  for (Element& child : body.children()) {
+    if (child.tag() == "body") {
+      ScaleObjectPhysics(child, friction_scale, mass_scale);
+    } else if (child.tag() == "inertial") {
+      if (const std::string* mass = child.Get("mass")) child.Set("mass", ScaledAttribute(*mass, mass_scale));
+    } else if (child.tag() == "geom") {
+      if (friction_scale != 1.0) {
+        const std::string* contype = child.Get("contype");
+        const std::string* conaffinity = child.Get("conaffinity");
+        const bool collides = !(contype && *contype == "0" && conaffinity && *conaffinity == "0");
+        if (const std::string* friction = child.Get("friction")) {
+          child.Set("friction", ScaledAttribute(*friction, friction_scale));
+        } else if (collides) {
+          child.Set("friction", ScaledAttribute("1 0.005 0.0001", friction_scale));
+        }
+      }
+      if (mass_scale != 1.0) {
+        if (const std::string* mass = child.Get("mass")) {
+          child.Set("mass", ScaledAttribute(*mass, mass_scale));
+        } else if (const std::string* density = child.Get("density")) {
+          child.Set("density", ScaledAttribute(*density, mass_scale));
+        } else {
+          child.Set("density", 1000.0 * mass_scale);
+        }
+      }
+    }
+  }
 }
 
 // Joints of pr2.xml that the initial state sets, in RobotInitialState order.
@@ -601,8 +669,11 @@ Element Composer::BuildDocument() {
     if (const auto* marker = std::get_if<scenario::MarkerSpec>(&object.object.spec)) {
       marker_entries_.push_back({object.object.name, marker->id, marker->size, "", -1, -1});
     }
-    world.Add(BuildObjectBody(object.object, object.mesh ? &*object.mesh : nullptr, object.p_W, object.yaw,
-                              assets_));
+    Element body = BuildObjectBody(object.object, object.mesh ? &*object.mesh : nullptr, object.p_W,
+                                   object.yaw, assets_);
+    if (options_.friction_scale != 1.0 || options_.mass_scale != 1.0)
+      ScaleObjectPhysics(body, options_.friction_scale, options_.mass_scale);
+    world.Add(std::move(body));
   }
   for (const scenario::Camera& camera : scenario_.cameras) {
     if (!NameIsFree(camera.name, camera.location)) continue;
@@ -774,6 +845,13 @@ bool Composer::CheckInitialContacts(const ComposedWorld& world) {
 }
 
 std::optional<ComposedWorld> Composer::Run() {
+  if (!(options_.friction_scale >= 0.0 && std::isfinite(options_.friction_scale)) ||
+      !(options_.mass_scale > 0.0 && std::isfinite(options_.mass_scale))) {
+    Error(FileLocation(), fmt::format("friction scale {} and mass scale {}: need friction >= 0 and mass > 0, "
+                                      "both finite",
+                                      options_.friction_scale, options_.mass_scale));
+    return std::nullopt;
+  }
   if (!ReadRobot()) return std::nullopt;
   CollectFurniture();
   CollectMarkers();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mesh_files.h"
+#include "roboflow/world/builders.h"
 #include "roboflow/world/marker.h"
 #include "world_test_util.h"
 
@@ -311,6 +313,74 @@ world:
 }
 
 // ------------------------------------------------------------ errors
+
+// A sweep's friction and mass scales act on the objects (those on stage and
+// those an event brings in) and on nothing else: furniture, the floor and
+// the robot keep their friction and masses.
+TEST(ComposeTest, SweepScalesObjectFrictionAndMassOnly) {
+  const scenario::Scenario scenario = testing::ParseScenarioOrFail(kTabletop);
+  const ComposeResult plain = ComposeWorld(scenario);
+  ComposeOptions options;
+  options.friction_scale = 0.5;
+  options.mass_scale = 3.0;
+  const ComposeResult scaled = ComposeWorld(scenario, options);
+  ASSERT_TRUE(plain.world && scaled.world) << plain.diagnostics.FormatAll() << scaled.diagnostics.FormatAll();
+  const mjModel* a = plain.world->model.get();
+  const mjModel* b = scaled.world->model.get();
+  ASSERT_EQ(a->ngeom, b->ngeom);
+  ASSERT_EQ(a->nbody, b->nbody);
+  const std::set<std::string> objects = {"b1", "bin", "c1", "bottle", "c4"};
+  auto is_object = [&](int body) {
+    const char* root = mj_id2name(a, mjOBJ_BODY, a->body_rootid[body]);
+    return root != nullptr && objects.contains(root);
+  };
+  int scaled_geoms = 0, kept_geoms = 0;
+  for (int g = 0; g < a->ngeom; ++g) {
+    const bool collides = a->geom_contype[g] != 0 || a->geom_conaffinity[g] != 0;
+    const bool object = is_object(a->geom_bodyid[g]);
+    for (int k = 0; k < 3; ++k) {
+      const double before = a->geom_friction[3 * g + k], after = b->geom_friction[3 * g + k];
+      if (object && collides) {
+        EXPECT_DOUBLE_EQ(after, 0.5 * before)
+            << "geom " << g << " of " << mj_id2name(a, mjOBJ_BODY, a->geom_bodyid[g]);
+      } else {
+        EXPECT_EQ(after, before) << "geom " << g;
+      }
+    }
+    (object && collides ? scaled_geoms : kept_geoms) += 1;
+  }
+  EXPECT_GT(scaled_geoms, 30);  // the cups' wall segments among them
+  EXPECT_GT(kept_geoms, 30);    // the robot's, the tables', the floor
+  int scaled_bodies = 0;
+  for (int body = 1; body < a->nbody; ++body) {
+    if (is_object(body)) {
+      EXPECT_NEAR(b->body_mass[body], 3.0 * a->body_mass[body], 1e-12 * a->body_mass[body])
+          << mj_id2name(a, mjOBJ_BODY, body);
+      EXPECT_NEAR(b->body_inertia[3 * body], 3.0 * a->body_inertia[3 * body],
+                  1e-9 * a->body_inertia[3 * body]);
+      scaled_bodies += a->body_mass[body] > 0.0;
+    } else {
+      EXPECT_EQ(b->body_mass[body], a->body_mass[body]) << mj_id2name(a, mjOBJ_BODY, body);
+    }
+  }
+  EXPECT_GE(scaled_bodies, 5);
+  // The block's MJCF: 0.8 sliding friction halved, 75 g tripled.
+  const int block = mj_name2id(b, mjOBJ_BODY, "b1");
+  EXPECT_NEAR(b->body_mass[block], 3.0 * kBlockDensity * 0.05 * 0.05 * 0.05, 1e-12);
+  EXPECT_EQ(b->geom_friction[3 * b->body_geomadr[block]], 0.5 * kObjectFriction);
+}
+
+TEST(ComposeErrorTest, BadSweepScales) {
+  const scenario::Scenario scenario = testing::ParseScenarioOrFail(kTabletop);
+  ComposeOptions options;
+  options.mass_scale = 0.0;
+  const ComposeResult result = ComposeWorld(scenario, options);
+  EXPECT_FALSE(result.world.has_value());
+  EXPECT_EQ(
+      result.diagnostics.FormatAll(),
+      "test.scenario.yaml: error[world]: friction scale 1 and mass scale 0: need friction >= 0 and mass > "
+      "0, both finite\n");
+}
 
 TEST(ComposeErrorTest, ObjectTooLargeForItsSurface) {
   const std::string errors = ComposeErrors(R"(roboflow_scenario: 1

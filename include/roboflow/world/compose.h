@@ -25,6 +25,15 @@ struct ComposeOptions {
   // objects); the global settings of the robot model (<compiler>, <option>,
   // <size>, <visual>) are still copied so the physics is the same.
   bool include_robot = true;
+  // A robustness sweep's scales (docs/batch.md "Sweeps"), on the objects
+  // only (furniture, the floor and the robot keep theirs): every object
+  // geom's friction coefficients (sliding, torsional, rolling) and every
+  // object mass (explicit geom masses and densities). MuJoCo takes the
+  // larger friction of two touching geoms, and the gripper pads' priority
+  // makes theirs win in a grasp, so the scale acts on object-object
+  // contacts and on object-furniture ones down to the furniture's friction.
+  double friction_scale = 1.0;  // >= 0
+  double mass_scale = 1.0;      // > 0
 };
 
 struct ComposeResult {
