@@ -285,9 +285,10 @@ class Coordinator {
     argv.push_back(std::to_string(job.seed));
     argv.push_back("--out");
     argv.push_back(folder.string());
-    if (job.similarity) {
-      argv.push_back("--similarity");
-      argv.push_back(record::FormatNumber(*job.similarity));
+    for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+      if (!job.sweep[quantity]) continue;
+      argv.emplace_back(record::SweepRunOption(quantity));
+      argv.push_back(record::FormatNumber(*job.sweep[quantity]));
     }
     if (options_.images) argv.push_back("--images");
     if (options_.video != VideoJobs::kNone) argv.push_back("--video");
@@ -444,7 +445,7 @@ void ProgressPrinter::operator()(const Progress& progress) {
       record::RunStatusName(record.status), record.result ? record::ResultName(*record.result) : "null",
       record.goal ? record::GoalName(*record.goal) : "null",
       !record.expected ? "null" : (*record.expected ? "true" : "false"), job.program, job.scenario, job.seed);
-  if (job.similarity) line += " similarity " + record::FormatNumber(*job.similarity);
+  if (!job.sweep.empty()) line += " " + scenario::SweepPointText(job.sweep);
   if (record.wall_time) line += fmt::format(" ({:.1f} s)", *record.wall_time);
   if (record.error) line += ": " + record.error->substr(0, record.error->find('\n'));
   std::fprintf(stream_, "%s\n", line.c_str());

@@ -19,7 +19,7 @@ using record::RunRecord;
 // What a job ran, as text: compare matches jobs by it.
 std::string Key(const RunRecord& record) {
   return record.program + '\x1f' + record.scenario + '\x1f' + std::to_string(record.seed) + '\x1f' +
-         RecordLine(record::SweepJson(record.similarity));
+         RecordLine(record::SweepJson(record.sweep));
 }
 
 std::string StatusText(const RunRecord& record) { return std::string(record::RunStatusName(record.status)); }
@@ -119,7 +119,7 @@ JobComparison FromRecord(const Record& json) {
   job.program = record.program;
   job.scenario = record.scenario;
   job.seed = record.seed;
-  job.sweep = record::SweepJson(record.similarity);
+  job.sweep = record::SweepJson(record.sweep);
   return job;
 }
 
@@ -162,7 +162,7 @@ std::vector<RateComparison> RateComparisons(const std::vector<std::pair<std::str
   std::map<std::string, Tally> tallies;
   auto add = [&](const Record& json, int side) {
     const RunRecord record = record::FromJson(json).record;
-    const Record sweep = record::SweepJson(record.similarity);
+    const Record sweep = record::SweepJson(record.sweep);
     std::vector<std::pair<std::string, Record>> groups = {
         {record.program + '\x1f' + record.scenario, Record(nullptr)}};
     if (!sweep.empty())

@@ -51,7 +51,7 @@ PlanResult PlanSuite(const fs::path& suite_file) {
     planned.program_path = Normal(entry.program.path);
     for (const scenario::SuitePath& path : entry.scenarios) planned.scenarios.push_back(path.relative);
     planned.seeds = entry.seeds;
-    if (entry.sweep) planned.similarity = entry.sweep->similarity;
+    if (entry.sweep) planned.sweep = *entry.sweep;
     plan.entries.push_back(std::move(planned));
 
     const fs::path program_path = Normal(entry.program.path);
@@ -111,7 +111,7 @@ PlanResult PlanSuite(const fs::path& suite_file) {
   for (size_t e = 0; e < suite.entries.size(); ++e) {
     const scenario::SuiteEntry& entry = suite.entries[e];
     const size_t per_entry =
-        entry.scenarios.size() * entry.seeds.size() * (entry.sweep ? entry.sweep->similarity.size() : 1);
+        entry.scenarios.size() * entry.seeds.size() * (entry.sweep ? entry.sweep->Points().size() : 1);
     entry_of_job.insert(entry_of_job.end(), per_entry, static_cast<int>(e));
   }
   std::set<std::string> ids;
@@ -122,7 +122,7 @@ PlanResult PlanSuite(const fs::path& suite_file) {
     input.program = suite_job.program.relative;
     input.scenario = suite_job.scenario.relative;
     input.seed = suite_job.seed;
-    input.similarity = suite_job.similarity;
+    input.sweep = suite_job.sweep;
     read_all(programs.at(program_path)->files, input);
     read_all(scenarios.at(scenario_path)->files, input);
     if (sink.has_errors()) return result;
@@ -136,16 +136,17 @@ PlanResult PlanSuite(const fs::path& suite_file) {
     job.program_path = program_path;
     job.scenario_path = scenario_path;
     job.seed = suite_job.seed;
-    job.similarity = suite_job.similarity;
+    job.sweep = suite_job.sweep;
     job.has_expectation = scenarios.at(scenario_path)->has_expectation;
     ++index;
     if (!ids.insert(job.id).second) {
       // The same (program, scenario, seed, sweep) twice, e.g. two entries
       // naming the same program and scenario: one job would shadow the other.
-      sink.Error("suite",
-                 fmt::format("job {} ({} on {}, seed {}) is listed twice", job.id, job.program, job.scenario,
-                             job.seed),
-                 suite.entries[static_cast<size_t>(job.entry)].location);
+      sink.Error(
+          "suite",
+          fmt::format("job {} ({} on {}, seed {}{}) is listed twice", job.id, job.program, job.scenario,
+                      job.seed, job.sweep.empty() ? "" : ", " + scenario::SweepPointText(job.sweep)),
+          suite.entries[static_cast<size_t>(job.entry)].location);
       continue;
     }
     plan.jobs.push_back(std::move(job));

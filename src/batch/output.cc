@@ -15,9 +15,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void EmitSweep(YAML::Emitter& out, const std::optional<double>& similarity) {
+void EmitSweep(YAML::Emitter& out, const scenario::SweepPoint& sweep) {
   out << YAML::Flow << YAML::BeginMap;
-  if (similarity) out << YAML::Key << "similarity" << YAML::Value << record::FormatNumber(*similarity);
+  for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+    if (sweep[quantity])
+      out << YAML::Key << std::string(scenario::SweepKey(quantity)) << YAML::Value
+          << record::FormatNumber(*sweep[quantity]);
+  }
   out << YAML::EndMap;
 }
 
@@ -53,11 +57,16 @@ std::string ManifestYaml(const Manifest& manifest) {
     out << YAML::Key << "seeds" << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (std::uint64_t seed : entry.seeds) out << seed;
     out << YAML::EndSeq;
-    if (!entry.similarity.empty()) {
-      out << YAML::Key << "sweep" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "similarity"
-          << YAML::Value << YAML::Flow << YAML::BeginSeq;
-      for (double value : entry.similarity) out << record::FormatNumber(value);
-      out << YAML::EndSeq << YAML::EndMap;
+    if (!entry.sweep.Points().front().empty()) {
+      out << YAML::Key << "sweep" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+        if (entry.sweep[quantity].empty()) continue;
+        out << YAML::Key << std::string(scenario::SweepKey(quantity)) << YAML::Value << YAML::Flow
+            << YAML::BeginSeq;
+        for (double value : entry.sweep[quantity]) out << record::FormatNumber(value);
+        out << YAML::EndSeq;
+      }
+      out << YAML::EndMap;
     }
     out << YAML::EndMap;
   }
@@ -80,7 +89,7 @@ std::string ManifestYaml(const Manifest& manifest) {
     out << YAML::Key << "scenario" << YAML::Value << job.scenario;
     out << YAML::Key << "seed" << YAML::Value << job.seed;
     out << YAML::Key << "sweep" << YAML::Value;
-    EmitSweep(out, job.similarity);
+    EmitSweep(out, job.sweep);
     out << YAML::Key << "expect" << YAML::Value << job.has_expectation;
     out << YAML::EndMap;
   }
@@ -116,7 +125,10 @@ std::optional<Manifest> ReadManifest(const fs::path& dir, std::string& error) {
         entry.scenarios.push_back(scenario.as<std::string>());
       for (const YAML::Node& seed : item["seeds"]) entry.seeds.push_back(seed.as<std::uint64_t>());
       if (const YAML::Node sweep = item["sweep"]) {
-        for (const YAML::Node& value : sweep["similarity"]) entry.similarity.push_back(value.as<double>());
+        for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+          for (const YAML::Node& value : sweep[std::string(scenario::SweepKey(quantity))])
+            entry.sweep[quantity].push_back(value.as<double>());
+        }
       }
       plan.entries.push_back(std::move(entry));
     }
@@ -137,7 +149,10 @@ std::optional<Manifest> ReadManifest(const fs::path& dir, std::string& error) {
       job.program_path = (base / job.program).lexically_normal();
       job.scenario_path = (base / job.scenario).lexically_normal();
       job.seed = item["seed"].as<std::uint64_t>();
-      if (const YAML::Node similarity = item["sweep"]["similarity"]) job.similarity = similarity.as<double>();
+      for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+        if (const YAML::Node value = item["sweep"][std::string(scenario::SweepKey(quantity))])
+          job.sweep[quantity] = value.as<double>();
+      }
       job.has_expectation = item["expect"].as<bool>();
       plan.jobs.push_back(std::move(job));
     }

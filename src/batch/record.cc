@@ -50,7 +50,7 @@ const Record* Field(const Record& record, std::string_view key) {
 
 bool IsStatus(std::string_view status) { return record::ParseRunStatus(status).has_value(); }
 
-Record SweepJson(const std::optional<double>& similarity) { return record::SweepJson(similarity); }
+Record SweepJson(const scenario::SweepPoint& sweep) { return record::SweepJson(sweep); }
 
 Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& outcome) {
   const record::ParsedRecord worker = outcome.result && outcome.result->is_object()
@@ -104,7 +104,7 @@ Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& o
   r.program = job.program;
   r.scenario = job.scenario;
   r.seed = job.seed;
-  r.similarity = job.similarity;
+  r.sweep = job.sweep;
   if (override_status) {
     r.status = *override_status;
     r.expected = job.has_expectation ? std::optional<bool>(false) : std::nullopt;

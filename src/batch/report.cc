@@ -41,9 +41,7 @@ std::string Text(const RunRecord& record, std::string_view column, std::string_v
   return report::FieldText(record, column, absent);
 }
 
-std::string SweepText(const std::optional<double>& similarity) {
-  return similarity ? "similarity " + record::FormatNumber(*similarity) : "";
-}
+std::string SweepText(const scenario::SweepPoint& sweep) { return scenario::SweepPointText(sweep); }
 
 std::string Rate(int part, int whole) { return HtmlEscape(RateText(WilsonInterval(part, whole))); }
 
@@ -268,9 +266,9 @@ class ReportWriter {
     if (auto number = program_numbers_.find(entry.program); number != program_numbers_.end())
       out_ << "<p><a href=\"#program-" << number->second
            << "\">The program's graph, coloured by edge coverage</a>.</p>\n";
-    std::vector<std::optional<double>> sweep;
-    if (entry.similarity.empty()) sweep.push_back(std::nullopt);
-    for (double value : entry.similarity) sweep.push_back(value);
+    // Sweep points in Sweep::Points order; one empty point without a sweep.
+    const std::vector<scenario::SweepPoint> sweep = entry.sweep.Points();
+    const bool swept = !sweep.front().empty();
     std::vector<std::uint64_t> seeds;
     for (const Job* job : jobs) {
       if (std::find(seeds.begin(), seeds.end(), job->seed) == seeds.end()) seeds.push_back(job->seed);
@@ -278,21 +276,23 @@ class ReportWriter {
     std::sort(seeds.begin(), seeds.end());
 
     out_ << "<table>\n<tr><th>scenario</th>";
-    if (!entry.similarity.empty()) out_ << "<th>sweep</th>";
+    if (swept) out_ << "<th>sweep</th>";
     for (std::uint64_t seed : seeds) out_ << "<th>seed " << seed << "</th>";
     out_ << "<th>program success</th><th>goal pass</th><th>as expected</th></tr>\n";
     Rates total;
     std::map<size_t, Rates> by_sweep;
+    // By swept quantity and value, pooled over the other quantities' values.
+    std::map<scenario::SweepQuantity, std::map<double, Rates>> by_value;
     for (const std::string& scenario : entry.scenarios) {
       for (size_t s = 0; s < sweep.size(); ++s) {
         std::map<std::uint64_t, const Job*> row;
         for (const Job* job : jobs) {
-          if (job->scenario == scenario && job->similarity == sweep[s]) row[job->seed] = job;
+          if (job->scenario == scenario && job->sweep == sweep[s]) row[job->seed] = job;
         }
         if (row.empty()) continue;
         Rates rates;
         out_ << "<tr><td>" << HtmlEscape(scenario) << "</td>";
-        if (!entry.similarity.empty()) out_ << "<td>" << HtmlEscape(SweepText(sweep[s])) << "</td>";
+        if (swept) out_ << "<td>" << HtmlEscape(SweepText(sweep[s])) << "</td>";
         for (std::uint64_t seed : seeds) {
           auto found = row.find(seed);
           if (found == row.end()) {
@@ -304,6 +304,9 @@ class ReportWriter {
           rates.Add(job, record);
           total.Add(job, record);
           by_sweep[s].Add(job, record);
+          for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+            if (job.sweep[quantity]) by_value[quantity][*job.sweep[quantity]].Add(job, record);
+          }
           out_ << "<td class=\"cell " << report::OutcomeClass(OutcomeOf(record)) << "\" title=\"job "
                << job.id << "\"><a href=\"" << Anchor(job) << "\">";
           if (record == nullptr) {
@@ -321,24 +324,45 @@ class ReportWriter {
              << Rate(rates.as_expected, rates.with_expectation) << "</td></tr>\n";
       }
     }
-    out_ << "<tr class=\"total\"><td colspan=\"" << seeds.size() + 1 + (entry.similarity.empty() ? 0 : 1)
-         << "\">all " << total.jobs << " jobs</td><td>" << Rate(total.success, total.recorded) << "</td><td>"
+    out_ << "<tr class=\"total\"><td colspan=\"" << seeds.size() + 1 + (swept ? 1 : 0) << "\">all "
+         << total.jobs << " jobs</td><td>" << Rate(total.success, total.recorded) << "</td><td>"
          << Rate(total.goal_pass, total.recorded) << "</td><td>"
          << Rate(total.as_expected, total.with_expectation) << "</td></tr>\n</table>\n";
-    if (!entry.similarity.empty()) {
+    if (!swept) return;
+    auto rate_row = [&](const std::string& label, const Rates& rates) {
+      out_ << "<tr><td>" << HtmlEscape(label) << "</td><td>" << rates.jobs << "</td><td>"
+           << Rate(rates.success, rates.recorded) << "</td><td>" << Rate(rates.goal_pass, rates.recorded)
+           << "</td><td>" << Rate(rates.as_expected, rates.with_expectation) << "</td></tr>\n";
+    };
+    int quantities = 0;
+    for (scenario::SweepQuantity quantity : scenario::kSweepQuantities)
+      quantities += !entry.sweep[quantity].empty();
+    if (quantities > 1) {
+      // Several quantities: their combinations first, then each one alone.
       out_ << "<table>\n<tr><th>sweep</th><th>jobs</th><th>program success</th><th>goal pass</th>"
               "<th>as expected</th></tr>\n";
+      for (const auto& [s, rates] : by_sweep) rate_row(SweepText(sweep[s]), rates);
+      out_ << "</table>\n";
+    }
+    for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+      if (entry.sweep[quantity].empty()) continue;
+      const std::string key(scenario::SweepKey(quantity));
+      out_ << "<table>\n<tr><th>" << key << "</th><th>jobs</th><th>program success</th><th>goal pass</th>"
+           << "<th>as expected</th></tr>\n";
       std::vector<report::SweepPoint> points;
-      for (const auto& [s, rates] : by_sweep) {
-        out_ << "<tr><td>" << HtmlEscape(SweepText(sweep[s])) << "</td><td>" << rates.jobs << "</td><td>"
-             << Rate(rates.success, rates.recorded) << "</td><td>" << Rate(rates.goal_pass, rates.recorded)
-             << "</td><td>" << Rate(rates.as_expected, rates.with_expectation) << "</td></tr>\n";
-        points.push_back({*sweep[s], WilsonInterval(rates.success, rates.recorded)});
+      for (double value : entry.sweep[quantity]) {
+        auto found = by_value[quantity].find(value);
+        if (found == by_value[quantity].end()) continue;
+        rate_row(key + " " + record::FormatNumber(value), found->second);
+        points.push_back({value, WilsonInterval(found->second.success, found->second.recorded)});
       }
-      out_ << "</table>\n<div class=\"charts\">\n"
-           << report::SweepChartSvg(points, "Program success rate against the similarity threshold",
-                                    "similarity threshold")
-           << "\n</div>\n";
+      const std::string axis(scenario::SweepAxis(quantity));
+      out_ << "</table>\n";
+      if (quantities > 1)
+        out_ << "<p>Rates by " << HtmlEscape(key)
+             << " are over every value of the other swept quantities.</p>\n";
+      out_ << "<div class=\"charts\">\n"
+           << report::SweepChartSvg(points, "Program success rate against the " + axis, axis) << "\n</div>\n";
     }
   }
 
@@ -432,7 +456,7 @@ class ReportWriter {
       const RunRecord& record = *RecordOf(*job);
       out_ << "<tr id=\"fail-" << job->id << "\" class=\"xfail\"><td>" << job->id << "</td><td>"
            << HtmlEscape(job->scenario) << "</td><td>" << job->seed << "</td><td>"
-           << HtmlEscape(SweepText(job->similarity)) << "</td><td>" << HtmlEscape(Text(record, "result"))
+           << HtmlEscape(SweepText(job->sweep)) << "</td><td>" << HtmlEscape(Text(record, "result"))
            << "</td><td>" << HtmlEscape(Text(record, "goal", "no goal")) << "</td><td>" << ImageLinks(*job)
            << "</td></tr>\n";
     }
@@ -464,7 +488,7 @@ class ReportWriter {
     out_ << "<section class=\"job " << report::OutcomeClass(outcome) << "-job\" id=\"fail-" << job.id
          << "\">\n<h3>Job " << job.id << ": " << HtmlEscape(job.program) << " on " << HtmlEscape(job.scenario)
          << ", seed " << job.seed;
-    if (job.similarity) out_ << ", " << HtmlEscape(SweepText(job.similarity));
+    if (!job.sweep.empty()) out_ << ", " << HtmlEscape(SweepText(job.sweep));
     out_ << (outcome == Outcome::kBroken
                  ? " <span class=\"unexpected-tag\">(" + Text(*record, "status") + ")</span>"
                  : std::string(" <span class=\"unexpected-tag\">(not as expected)</span>"));
@@ -521,7 +545,7 @@ class ReportWriter {
     for (const Job* job : missing) {
       out_ << "<li>" << job->id << ": " << HtmlEscape(job->program) << " on " << HtmlEscape(job->scenario)
            << ", seed " << job->seed;
-      if (job->similarity) out_ << ", " << HtmlEscape(SweepText(job->similarity));
+      if (!job->sweep.empty()) out_ << ", " << HtmlEscape(SweepText(job->sweep));
       out_ << "</li>\n";
     }
     out_ << "</ul>\n";
@@ -541,7 +565,7 @@ class ReportWriter {
         out_ << job.id;
       }
       out_ << "</td><td>" << HtmlEscape(job.program) << "</td><td>" << HtmlEscape(job.scenario) << "</td><td>"
-           << job.seed << "</td><td>" << HtmlEscape(SweepText(job.similarity)) << "</td>";
+           << job.seed << "</td><td>" << HtmlEscape(SweepText(job.sweep)) << "</td>";
       for (std::string_view key :
            {"status", "result", "goal", "expected", "transitions", "sim_time", "wall_time"}) {
         out_ << "<td>" << (record == nullptr ? "" : HtmlEscape(Text(*record, key, ""))) << "</td>";

@@ -182,7 +182,7 @@ std::string ReplayHtml(const ReplayInput& input) {
   html += "<p><a href=\"../../report.html#job-" + job.id + "\">&larr; back to the report</a></p>\n";
   html += "<h1>Replay of job " + job.id + ": " + HtmlEscape(job.program) + " on " + HtmlEscape(job.scenario) +
           ", seed " + std::to_string(job.seed) +
-          (job.similarity ? ", similarity " + record::FormatNumber(*job.similarity) : "") + "</h1>\n";
+          (job.sweep.empty() ? "" : ", " + scenario::SweepPointText(job.sweep)) + "</h1>\n";
   const report::Outcome outcome = report::OutcomeOf(&record);
   html += fmt::format(
       "<p id=\"verdict\" class=\"verdict\">status {}, result {}, goal {}, expected {} ({} transitions, {} "

@@ -35,7 +35,7 @@ constexpr std::array<Column, kSummaryColumns.size()> kColumns = {{
     {"program", [](const RunRecord& r) -> std::optional<std::string> { return r.program; }},
     {"scenario", [](const RunRecord& r) -> std::optional<std::string> { return r.scenario; }},
     {"seed", [](const RunRecord& r) -> std::optional<std::string> { return std::to_string(r.seed); }},
-    {"sweep_similarity", [](const RunRecord& r) { return Number(r.similarity); }},
+    {"sweep_similarity", [](const RunRecord& r) { return Number(r.sweep.similarity); }},
     {"status",
      [](const RunRecord& r) -> std::optional<std::string> {
        return std::string(record::RunStatusName(r.status));
@@ -61,6 +61,9 @@ constexpr std::array<Column, kSummaryColumns.size()> kColumns = {{
     {"steps", [](const RunRecord& r) { return Decimal(r.steps); }},
     {"error", [](const RunRecord& r) { return r.error; }},
     {"max_rss_mb", [](const RunRecord& r) { return Number(r.max_rss_mb); }},
+    {"sweep_friction", [](const RunRecord& r) { return Number(r.sweep.friction); }},
+    {"sweep_mass", [](const RunRecord& r) { return Number(r.sweep.mass); }},
+    {"sweep_sensor_noise", [](const RunRecord& r) { return Number(r.sweep.sensor_noise); }},
 }};
 
 constexpr bool ColumnsAreTheSummarys() {

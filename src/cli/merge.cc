@@ -37,7 +37,7 @@ int Run(const Options& options) {
   }
   for (const batch::Job& job : summary.missing) {
     std::cerr << fmt::format("missing: {} {} on {} seed {}{}\n", job.id, job.program, job.scenario, job.seed,
-                             job.similarity ? " similarity " + record::FormatNumber(*job.similarity) : "");
+                             job.sweep.empty() ? "" : " " + scenario::SweepPointText(job.sweep));
   }
   std::cerr << fmt::format(
       "merge: {} jobs, {} recorded, {} missing, {} duplicate records dropped; results in {}\n", summary.jobs,

@@ -1,5 +1,6 @@
 // `roboflow run PROGRAM SCENARIO [--seed N] [-o|--out DIR] [--images] [--video]
-// [--video-interval S] [--similarity M] [--sensor kinect|ideal]`: one job (run/job.h). Diagnostics and
+// [--video-interval S] [--similarity M] [--friction-scale X] [--mass-scale X] [--sensor-noise X]
+// [--sensor kinect|ideal]`: one job (run/job.h). Diagnostics and
 // messages go to stderr (so does the verdict of a run that did not simulate: an error), the one-line
 // verdict of a simulated run to stdout. Exit 0 when the job's status is ok (whatever the
 // program's result), 1 for timeout / sim_error, 3 for bad input, 4 for an internal error (cli.md).
@@ -33,7 +34,7 @@ struct Options {
   bool images = false;
   bool video = false;
   double video_interval = 0.5;
-  std::optional<double> similarity;
+  scenario::SweepPoint sweep;
   std::string sensor = "kinect";
 };
 
@@ -86,7 +87,7 @@ int Run(const Options& options) {
   request.program = options.program;
   request.scenario = options.scenario;
   request.seed = options.seed;
-  request.similarity = options.similarity;
+  request.sweep = options.sweep;
   request.sensor = *perception::ParseSensorModel(options.sensor);  // checked by the option's validator
   if (!options.out.empty()) request.out = options.out;
   request.images = options.images;
@@ -129,8 +130,18 @@ void AddRunCommand(CLI::App& app, CommandContext& context) {
             return std::string();
           },
           "S > 0"));
-  command->add_option("--similarity", options->similarity,
+  // The sweep values (docs/batch.md "Sweeps"); RunJob checks them, so that a
+  // bad one is a located bad-input error with a result.json like any other.
+  command->add_option("--similarity", options->sweep.similarity,
                       "override every manipulate node's landmark-match threshold, m (a sweep value)");
+  command->add_option("--friction-scale", options->sweep.friction,
+                      "scale every object's friction coefficients (not furniture's or the robot's), >= 0 "
+                      "(a sweep value)");
+  command->add_option("--mass-scale", options->sweep.mass,
+                      "scale every object's mass (not furniture's or the robot's), > 0 (a sweep value)");
+  command->add_option("--sensor-noise", options->sweep.sensor_noise,
+                      "scale the Kinect noise model's magnitudes: 0 none, 1 the model (default), 2 twice "
+                      "(a sweep value; needs --sensor kinect)");
   command
       ->add_option("--sensor", options->sensor,
                    "what the head camera's frames go through before perception: kinect (the Kinect v1 "

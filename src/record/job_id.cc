@@ -40,6 +40,20 @@ std::string FormatNumber(double value) {
   return error == std::errc() ? std::string(buffer, end) : fmt::format("{}", value);
 }
 
+std::string_view SweepRunOption(scenario::SweepQuantity quantity) {
+  switch (quantity) {
+    case scenario::SweepQuantity::kSimilarity:
+      return "--similarity";
+    case scenario::SweepQuantity::kFriction:
+      return "--friction-scale";
+    case scenario::SweepQuantity::kMass:
+      return "--mass-scale";
+    case scenario::SweepQuantity::kSensorNoise:
+      return "--sensor-noise";
+  }
+  return "--unknown";
+}
+
 std::vector<ActionFileUse> ActionFiles(const lang::Program& program) {
   std::vector<ActionFileUse> uses;
   std::set<fs::path> seen;
@@ -98,13 +112,19 @@ std::string JobId(const JobIdInput& input) {
   state = HashField(state, input.program);
   state = HashField(state, input.scenario);
   state = HashField(state, std::to_string(input.seed));
-  state = HashField(state, input.similarity ? "similarity=" + FormatNumber(*input.similarity) : "");
+  state =
+      HashField(state, input.sweep.similarity ? "similarity=" + FormatNumber(*input.sweep.similarity) : "");
   state = HashField(state, std::to_string(input.files.size()));
   for (const JobIdInput::File& file : input.files) {
     state = HashField(state, file.name);
     state = HashField(state, file.contents);
   }
   if (input.sensor) state = HashField(state, "sensor=" + *input.sensor);
+  for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+    if (quantity == scenario::SweepQuantity::kSimilarity || !input.sweep[quantity]) continue;
+    state = HashField(
+        state, fmt::format("{}={}", scenario::SweepKey(quantity), FormatNumber(*input.sweep[quantity])));
+  }
   return fmt::format("{:016x}", state).substr(0, kJobIdDigits);
 }
 

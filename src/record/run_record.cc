@@ -2,6 +2,7 @@
 
 #include "roboflow/record/run_record.h"
 
+#include <algorithm>
 #include <array>
 
 #include <fmt/format.h>
@@ -120,9 +121,11 @@ std::string_view GoalName(scenario::GoalResult goal) {
   return goal == scenario::GoalResult::kPass ? "pass" : "fail";
 }
 
-ordered_json SweepJson(const std::optional<double>& similarity) {
+ordered_json SweepJson(const scenario::SweepPoint& point) {
   ordered_json sweep = ordered_json::object();
-  if (similarity) sweep["similarity"] = *similarity;
+  for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+    if (point[quantity]) sweep[std::string(scenario::SweepKey(quantity))] = *point[quantity];
+  }
   return sweep;
 }
 
@@ -133,7 +136,7 @@ ordered_json ToJson(const RunRecord& r) {
   json["program"] = r.program;
   json["scenario"] = r.scenario;
   json["seed"] = r.seed;
-  json["sweep"] = SweepJson(r.similarity);
+  json["sweep"] = SweepJson(r.sweep);
   json["status"] = RunStatusName(r.status);
   json["result"] = r.result ? ordered_json(ResultName(*r.result)) : ordered_json(nullptr);
   json["goal"] = r.goal ? ordered_json(GoalName(*r.goal)) : ordered_json(nullptr);
@@ -200,8 +203,11 @@ ParsedRecord FromJson(const ordered_json& json) {
         continue;
       }
       for (auto sweep = value.begin(); sweep != value.end(); ++sweep) {
-        if (sweep.key() == "similarity") {
-          read.Number("sweep.similarity", sweep.value(), r.similarity);
+        const auto quantity = std::find_if(
+            scenario::kSweepQuantities.begin(), scenario::kSweepQuantities.end(),
+            [&](scenario::SweepQuantity known) { return scenario::SweepKey(known) == sweep.key(); });
+        if (quantity != scenario::kSweepQuantities.end()) {
+          read.Number("sweep." + sweep.key(), sweep.value(), r.sweep[*quantity]);
         } else {
           parsed.problems.push_back(fmt::format("`sweep` has an unknown parameter '{}'", sweep.key()));
         }

@@ -85,7 +85,7 @@ class Job {
     r.program = request.program.string();
     r.scenario = request.scenario.string();
     r.seed = request.seed;
-    r.similarity = request.similarity;
+    r.sweep = request.sweep;
     r.status = record::RunStatus::kError;
     r.transitions = 0;
     r.sim_time = 0.0;
@@ -109,10 +109,26 @@ class Job {
   // What is wrong with the options, found before any file is read.
   std::optional<std::string> CheckRequest() {
     core::DiagnosticSink& sink = report_.diagnostics;
-    if (request_.similarity && !(*request_.similarity > 0.0)) {
-      sink.Error("run", fmt::format("must be a positive distance in m, not {}", *request_.similarity),
+    if (request_.sweep.similarity && !(*request_.sweep.similarity > 0.0)) {
+      sink.Error("run", fmt::format("must be a positive distance in m, not {}", *request_.sweep.similarity),
                  {"--similarity", 0, 0});
       return "bad --similarity";
+    }
+    for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+      const std::optional<double>& value = request_.sweep[quantity];
+      if (!value) continue;
+      if (const std::optional<std::string> bad = scenario::CheckSweepValue(quantity, *value)) {
+        const std::string option(record::SweepRunOption(quantity));
+        sink.Error("run", fmt::format("{}, not {}", *bad, *value), {option, 0, 0});
+        return "bad " + option;
+      }
+    }
+    if (request_.sweep.sensor_noise && request_.sensor != perception::SensorModel::kKinect) {
+      sink.Error("run",
+                 fmt::format("scales the kinect sensor's noise; --sensor {} has none",
+                             perception::ToString(request_.sensor)),
+                 {"--sensor-noise", 0, 0});
+      return "bad --sensor-noise";
     }
     if (!(request_.video_interval > 0.0) || !std::isfinite(request_.video_interval)) {
       sink.Error("run", fmt::format("must be a positive time in s, not {}", request_.video_interval),
@@ -151,7 +167,10 @@ class Job {
                   std::nullopt};
     report_.record.scenario_seed = job.scenario.seed + request_.seed;
     report_.record.sensor = perception::ToString(request_.sensor);
-    world::ComposeResult composed = world::ComposeWorld(job.scenario);
+    world::ComposeOptions compose;
+    compose.friction_scale = request_.sweep.friction.value_or(1.0);
+    compose.mass_scale = request_.sweep.mass.value_or(1.0);
+    world::ComposeResult composed = world::ComposeWorld(job.scenario, compose);
     sink.Append(composed.diagnostics);
     if (!composed.world) {
       what = "the scenario's world cannot be built";
@@ -179,10 +198,11 @@ class Job {
 
     try {
       procedures::SimOptions options;
-      options.similarity_override = request_.similarity;
+      options.similarity_override = request_.sweep.similarity;
       options.robot.sim_time_limit = job.scenario.limits.sim_time;
       options.robot.seed = job.scenario.seed + request_.seed;
       options.robot.sensor = request_.sensor;
+      options.robot.sensor_noise_scale = request_.sweep.sensor_noise.value_or(1.0);
       options.main_graph = job.program.main_graph;
       procedures::SimWorld sim(*job.world, job.scenario, std::move(job.actions), options);
       std::optional<TraceMedia> media;
@@ -324,7 +344,7 @@ std::string StandaloneJobId(const RunRequest& request, const record::JobInputs& 
   input.program = record::JobFileName(request.program, base);
   input.scenario = record::JobFileName(request.scenario, base);
   input.seed = request.seed;
-  input.similarity = request.similarity;
+  input.sweep = request.sweep;
   if (request.sensor != perception::SensorModel::kKinect) input.sensor = perception::ToString(request.sensor);
   for (const std::vector<fs::path>* files : {&inputs.program_files, &inputs.scenario_files}) {
     for (const fs::path& file : *files) {

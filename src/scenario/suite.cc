@@ -5,7 +5,10 @@
 #include <glob.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <set>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -189,28 +192,37 @@ class SuiteParser {
     if (!reader.ok()) return false;
     Sweep sweep;
     bool ok = true;
-    std::optional<YAML::Node> similarity = reader.Optional("similarity");
-    if (similarity) {
-      std::optional<std::vector<double>> values =
-          yaml::ReadDoubles(*similarity, context_, "sweep.similarity", -1);
+    bool any = false;
+    for (SweepQuantity quantity : kSweepQuantities) {
+      const std::string key(SweepKey(quantity));
+      std::optional<YAML::Node> list = reader.Optional(key);
+      if (!list) continue;
+      any = true;
+      const std::string what = "sweep." + key;
+      std::optional<std::vector<double>> values = yaml::ReadDoubles(*list, context_, what, -1);
       if (!values) {
         ok = false;
-      } else {
-        for (size_t i = 0; i < values->size(); ++i) {
-          if (!((*values)[i] > 0.0)) {
-            context_.Error((*similarity)[i],
-                           fmt::format("sweep.similarity values must be positive, not {}", (*values)[i]));
-            ok = false;
-          }
-        }
-        sweep.similarity = *values;
+        continue;
       }
+      std::set<double> seen;
+      for (size_t i = 0; i < values->size(); ++i) {
+        const double value = (*values)[i];
+        if (const std::optional<std::string> bad = CheckSweepValue(quantity, value)) {
+          context_.Error((*list)[i], fmt::format("{} values {}, not {}", what, *bad, value));
+          ok = false;
+        } else if (!seen.insert(value).second) {
+          // Two equal values would be one job listed twice.
+          context_.Error((*list)[i], fmt::format("{} value {} is listed twice", what, value));
+          ok = false;
+        }
+      }
+      sweep[quantity] = *values;
     }
     const int errors = sink_.error_count();
     reader.Finish();
     if (sink_.error_count() != errors) return false;
-    if (!similarity) {
-      context_.Error(node, "sweep needs at least one parameter: similarity");
+    if (!any) {
+      context_.Error(node, "sweep needs at least one parameter: similarity, friction, mass or sensor_noise");
       return false;
     }
     if (ok) entry.sweep = sweep;
@@ -226,19 +238,132 @@ class SuiteParser {
 
 }  // namespace
 
+std::string_view SweepKey(SweepQuantity quantity) {
+  switch (quantity) {
+    case SweepQuantity::kSimilarity:
+      return "similarity";
+    case SweepQuantity::kFriction:
+      return "friction";
+    case SweepQuantity::kMass:
+      return "mass";
+    case SweepQuantity::kSensorNoise:
+      return "sensor_noise";
+  }
+  return "unknown";
+}
+
+std::string_view SweepAxis(SweepQuantity quantity) {
+  switch (quantity) {
+    case SweepQuantity::kSimilarity:
+      return "similarity threshold";
+    case SweepQuantity::kFriction:
+      return "object friction scale";
+    case SweepQuantity::kMass:
+      return "object mass scale";
+    case SweepQuantity::kSensorNoise:
+      return "sensor noise scale";
+  }
+  return "unknown";
+}
+
+std::optional<std::string> CheckSweepValue(SweepQuantity quantity, double value) {
+  // Scales beyond kMaxSweepScale make no world a tabletop has (a 100 times
+  // heavier block weighs 8 kg) and let MuJoCo's solver, not the program,
+  // decide the outcome.
+  constexpr double kMaxSweepScale = 100.0;
+  switch (quantity) {
+    case SweepQuantity::kSimilarity:
+      if (!(value > 0.0)) return "must be positive";
+      break;
+    case SweepQuantity::kMass:
+      if (!(value > 0.0 && value <= kMaxSweepScale)) return fmt::format("must be in (0, {}]", kMaxSweepScale);
+      break;
+    case SweepQuantity::kFriction:
+    case SweepQuantity::kSensorNoise:
+      if (!(value >= 0.0 && value <= kMaxSweepScale))
+        return fmt::format("must be in [0, {}]", kMaxSweepScale);
+      break;
+  }
+  if (!std::isfinite(value)) return "must be finite";
+  return std::nullopt;
+}
+
+std::optional<double>& SweepPoint::operator[](SweepQuantity quantity) {
+  return const_cast<std::optional<double>&>(std::as_const(*this)[quantity]);
+}
+
+const std::optional<double>& SweepPoint::operator[](SweepQuantity quantity) const {
+  switch (quantity) {
+    case SweepQuantity::kSimilarity:
+      return similarity;
+    case SweepQuantity::kFriction:
+      return friction;
+    case SweepQuantity::kMass:
+      return mass;
+    case SweepQuantity::kSensorNoise:
+      return sensor_noise;
+  }
+  return similarity;
+}
+
+std::string SweepPointText(const SweepPoint& point) {
+  std::string text;
+  for (SweepQuantity quantity : kSweepQuantities) {
+    if (const std::optional<double>& value = point[quantity]) {
+      if (!text.empty()) text += ", ";
+      // The shortest text that reads back to the same double (as in ids).
+      char buffer[64];
+      const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), *value);
+      text += fmt::format("{} {}", SweepKey(quantity),
+                          error == std::errc() ? std::string(buffer, end) : fmt::format("{}", *value));
+    }
+  }
+  return text;
+}
+
+std::vector<double>& Sweep::operator[](SweepQuantity quantity) {
+  return const_cast<std::vector<double>&>(std::as_const(*this)[quantity]);
+}
+
+const std::vector<double>& Sweep::operator[](SweepQuantity quantity) const {
+  switch (quantity) {
+    case SweepQuantity::kSimilarity:
+      return similarity;
+    case SweepQuantity::kFriction:
+      return friction;
+    case SweepQuantity::kMass:
+      return mass;
+    case SweepQuantity::kSensorNoise:
+      return sensor_noise;
+  }
+  return similarity;
+}
+
+std::vector<SweepPoint> Sweep::Points() const {
+  std::vector<SweepPoint> points{SweepPoint{}};
+  for (SweepQuantity quantity : kSweepQuantities) {
+    const std::vector<double>& values = (*this)[quantity];
+    if (values.empty()) continue;
+    std::vector<SweepPoint> product;
+    for (const SweepPoint& point : points) {
+      for (double value : values) {
+        SweepPoint next = point;
+        next[quantity] = value;
+        product.push_back(next);
+      }
+    }
+    points = std::move(product);
+  }
+  return points;
+}
+
 std::vector<SuiteJob> ExpandJobs(const Suite& suite) {
   std::vector<SuiteJob> jobs;
   for (const SuiteEntry& entry : suite.entries) {
-    std::vector<std::optional<double>> values;
-    if (entry.sweep) {
-      values.assign(entry.sweep->similarity.begin(), entry.sweep->similarity.end());
-    } else {
-      values.push_back(std::nullopt);
-    }
+    const std::vector<SweepPoint> points = entry.sweep ? entry.sweep->Points() : std::vector<SweepPoint>{{}};
     for (const SuitePath& scenario : entry.scenarios) {
       for (std::uint64_t seed : entry.seeds) {
-        for (const std::optional<double>& value : values)
-          jobs.push_back({entry.program, scenario, seed, value});
+        for (const SweepPoint& point : points) jobs.push_back({entry.program, scenario, seed, point});
       }
     }
   }

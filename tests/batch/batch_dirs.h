@@ -28,7 +28,7 @@ inline Record OkRecord(const Job& job) {
   record["program"] = job.program;
   record["scenario"] = job.scenario;
   record["seed"] = job.seed;
-  record["sweep"] = SweepJson(job.similarity);
+  record["sweep"] = SweepJson(job.sweep);
   record["status"] = "ok";
   record["result"] = "success";
   record["goal"] = "pass";

@@ -217,6 +217,84 @@ TEST(BatchCommandTest, RunsEveryJobAndWritesEveryOutput) {
   EXPECT_EQ(ran.out, "");
 }
 
+// A robustness sweep: every (friction, mass, sensor_noise) combination is a
+// job with its own id, the worker gets the values as options, and the
+// record, summary.csv and report carry them.
+TEST(BatchCommandTest, RobustnessSweepRunsEachCombinationAsItsOwnJob) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  const auto suite = dir.Write("robust.suite.yaml", R"(roboflow_suite: 1
+name: robust
+entries:
+  - program: programs/pick_block.flow.yaml
+    scenarios: [scenarios/a.scenario.yaml]
+    sweep: {friction: [0.3, 1], mass: [2], sensor_noise: [0, 1]}
+)");
+  const Ran ran = Roboflow(dir, {"batch", "robust.suite.yaml", "--out", "out", "--jobs", "2"},
+                           With(kQuick, "ROBOFLOW_TEST_WORKER_GOAL_FAIL", "friction=0.3"));
+  EXPECT_EQ(ran.exit_code, 1) << ran.err;  // the slippery jobs fail their expectation
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  ASSERT_EQ(jobs.size(), 4u);
+  ExpectCompleteOnce(dir / "out", jobs);
+  const std::map<std::string, Record> records = ById(dir / "out");
+  EXPECT_EQ(records.at(jobs[1].id)["sweep"],
+            Record({{"friction", 0.3}, {"mass", 2.0}, {"sensor_noise", 1.0}}));
+  EXPECT_EQ(records.at(jobs[1].id)["goal"], "fail");
+  EXPECT_EQ(records.at(jobs[2].id)["sweep"],
+            Record({{"friction", 1.0}, {"mass", 2.0}, {"sensor_noise", 0.0}}));
+  EXPECT_EQ(records.at(jobs[2].id)["goal"], "pass");
+  EXPECT_THAT(ReadText(dir / "out/jobs" / jobs[1].id / "worker.log"),
+              HasSubstr(" --friction-scale 0.3 --mass-scale 2 --sensor-noise 1 --images\n"));
+  EXPECT_THAT(ran.err, HasSubstr("scenarios/a.scenario.yaml seed 0 friction 0.3, mass 2, sensor_noise 1 ("));
+
+  const auto rows = testing::ParseCsv(ReadText(dir / "out/summary.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(std::vector<std::string>(rows[0].end() - 3, rows[0].end()),
+            (std::vector<std::string>{"sweep_friction", "sweep_mass", "sweep_sensor_noise"}));
+  EXPECT_EQ(std::vector<std::string>(rows[2].end() - 3, rows[2].end()),
+            (std::vector<std::string>{"0.3", "2", "1"}));
+  EXPECT_EQ(rows[2][4], "");  // no similarity sweep
+
+  const std::string report = ReadText(dir / "out/report.html");
+  EXPECT_THAT(report, HasSubstr("<title>Program success rate against the object friction scale</title>"));
+  EXPECT_THAT(report, HasSubstr("<title>object friction scale 0.3: 0/2 (0 %, 95 % CI 0\u201366 %)</title>"));
+  EXPECT_THAT(report, HasSubstr("<title>Program success rate against the sensor noise scale</title>"));
+  EXPECT_THAT(report, HasSubstr("<title>sensor noise scale 0: 1/2 (50 %, 95 % CI 9\u201391 %)</title>"));
+
+  // A rerun finds every job done; compare matches the jobs value by value.
+  const Ran again = Roboflow(dir, {"batch", "robust.suite.yaml", "--out", "out"}, kQuick);
+  EXPECT_THAT(again.err, HasSubstr("(0 run now, 4 done before, 0 recovered)"));
+  ASSERT_EQ(Roboflow(dir, {"batch", "robust.suite.yaml", "--out", "fixed"}, kQuick).exit_code, 0);
+  const Ran compared = Roboflow(dir, {"compare", "out", "fixed"});
+  EXPECT_THAT(compared.out,
+              HasSubstr("IMPROVED   programs/pick_block.flow.yaml  scenarios/a.scenario.yaml  seed 0 "
+                        "friction 0.3 mass 2 sensor_noise 0\n"));
+  EXPECT_THAT(compared.out,
+              HasSubstr("4 jobs: 0 regressed, 2 improved, 0 changed, 2 unchanged, 0 added, 0 removed\n"));
+}
+
+// A batch folder written before the robustness sweeps (the committed
+// baseline) still compares, merges and compares again unchanged.
+TEST(BatchCommandTest, AnOldBatchFolderStillComparesAndMerges) {
+  Scratch dir;
+  const std::string baseline = (std::filesystem::path(ROBOFLOW_SOURCE_DIR) / "results" / "baseline").string();
+  const std::size_t jobs = Lines(ReadText(std::filesystem::path(baseline) / "results.jsonl")).size();
+  const std::string clean = std::to_string(jobs) + " jobs: 0 regressed, 0 improved, 0 changed, " +
+                            std::to_string(jobs) + " unchanged, 0 added, 0 removed\n";
+  const Ran itself = Roboflow(dir, {"compare", baseline, baseline});
+  EXPECT_EQ(itself.exit_code, 0) << itself.err;
+  EXPECT_THAT(itself.out, HasSubstr(clean));
+  const Ran merged = Roboflow(dir, {"merge", baseline, "-o", "merged"});
+  EXPECT_EQ(merged.exit_code, 0) << merged.err;
+  const auto rows = testing::ParseCsv(ReadText(dir / "merged/summary.csv"));
+  ASSERT_EQ(rows.size(), jobs + 1);
+  EXPECT_EQ(rows[0].back(), "sweep_sensor_noise");
+  EXPECT_EQ(rows[1].back(), "");
+  const Ran compared = Roboflow(dir, {"compare", baseline, "merged"});
+  EXPECT_EQ(compared.exit_code, 0) << compared.err;
+  EXPECT_THAT(compared.out, HasSubstr(clean));
+}
+
 TEST(BatchCommandTest, RerunSkipsFinishedJobsAndRunsOnlyChangedOnes) {
   Scratch dir;
   const auto suite = testing::WriteSuite(dir);
@@ -650,7 +728,7 @@ TEST(BatchCommandTest, SummaryCsvQuotesErrorTexts) {
   const auto rows = testing::ParseCsv(ReadText(dir / "out/summary.csv"));
   ASSERT_EQ(rows.size(), 9u);
   for (size_t i = 1; i < rows.size(); ++i) {
-    ASSERT_EQ(rows[i].size(), 15u);
+    ASSERT_EQ(rows[i].size(), kSummaryColumns.size());
     EXPECT_EQ(rows[i][13], error);
     EXPECT_EQ(rows[i][5], "ok");
   }

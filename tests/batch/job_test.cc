@@ -1,11 +1,13 @@
 #include "roboflow/batch/job.h"
 
+#include <map>
 #include <set>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "fixture.h"
+#include "roboflow/batch/output.h"
 
 namespace roboflow::batch {
 namespace {
@@ -36,7 +38,7 @@ TEST(PlanSuiteTest, ExpandsEntriesScenariosSeedsAndSweepInOrder) {
     EXPECT_EQ(job.program, "programs/pick_block.flow.yaml");
     EXPECT_EQ(job.scenario, std::get<0>(expected[i]));
     EXPECT_EQ(job.seed, std::get<1>(expected[i]));
-    EXPECT_EQ(job.similarity, std::get<2>(expected[i]));
+    EXPECT_EQ(job.sweep.similarity, std::get<2>(expected[i]));
     EXPECT_EQ(job.entry, std::get<3>(expected[i]));
     EXPECT_EQ(job.program_path, (dir.path() / job.program).lexically_normal());
     EXPECT_EQ(job.has_expectation, job.scenario != "scenarios/c.scenario.yaml");
@@ -46,7 +48,7 @@ TEST(PlanSuiteTest, ExpandsEntriesScenariosSeedsAndSweepInOrder) {
   EXPECT_EQ(plan.entries[0].scenarios,
             (std::vector<std::string>{"scenarios/a.scenario.yaml", "scenarios/b.scenario.yaml",
                                       "scenarios/c.scenario.yaml"}));
-  EXPECT_EQ(plan.entries[1].similarity, (std::vector<double>{0.05, 0.1}));
+  EXPECT_EQ(plan.entries[1].sweep.similarity, (std::vector<double>{0.05, 0.1}));
 }
 
 std::vector<std::string> Ids(const std::filesystem::path& suite) {
@@ -67,6 +69,64 @@ TEST(PlanSuiteTest, SameFilesGiveSameIds) {
   // Rewriting a file with the same bytes changes nothing either.
   dir.Write("scenarios/b.scenario.yaml", testing::ScenarioText("b", true));
   EXPECT_EQ(Ids(suite), first);
+}
+
+// A suite's jobs without the robustness sweep keys keep the ids they had
+// before those keys existed: the default suite plans every job recorded in
+// results/baseline (written by the batch before them) under the same id.
+TEST(PlanSuiteTest, DefaultSuitePlansTheBaselinesJobIds) {
+  const std::filesystem::path root = ROBOFLOW_SOURCE_DIR;
+  std::string error;
+  const std::optional<Manifest> baseline = ReadManifest(root / "results" / "baseline", error);
+  ASSERT_TRUE(baseline) << error;
+  const PlanResult planned = PlanSuite(root / "scenarios" / "default.suite.yaml");
+  ASSERT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
+  std::map<std::string, const Job*> by_id;
+  for (const Job& job : planned.plan->jobs) by_id[job.id] = &job;
+  ASSERT_GE(baseline->plan.jobs.size(), 33u);
+  for (const Job& old : baseline->plan.jobs) {
+    auto found = by_id.find(old.id);
+    ASSERT_NE(found, by_id.end()) << "baseline job " << old.id << " (" << old.program << " on "
+                                  << old.scenario << " seed " << old.seed << ") is not planned under its id";
+    EXPECT_EQ(found->second->program, old.program);
+    EXPECT_EQ(found->second->scenario, old.scenario);
+    EXPECT_EQ(found->second->seed, old.seed);
+    EXPECT_EQ(found->second->sweep, old.sweep);
+  }
+}
+
+// Sweeping friction, mass and sensor noise adds jobs with ids of their own;
+// the entries without them plan the ids they had.
+TEST(PlanSuiteTest, RobustnessSweepsAddJobsAndKeepTheOtherIds) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const std::vector<std::string> before = Ids(suite);
+  dir.Write("suite.suite.yaml", testing::ReadText(suite) +
+                                    "  - program: programs/pick_block.flow.yaml\n"
+                                    "    scenarios: [scenarios/b.scenario.yaml]\n"
+                                    "    seeds: [5]\n"
+                                    "    sweep: {friction: [0.5, 1], mass: [2], sensor_noise: [0, 1]}\n"
+                                    "  - program: programs/pick_block.flow.yaml\n"
+                                    "    scenarios: [scenarios/b.scenario.yaml]\n"
+                                    "    seeds: [5]\n"
+                                    "    sweep: {mass: [1]}\n");
+  const PlanResult result = PlanSuite(suite);
+  ASSERT_TRUE(result.plan) << result.diagnostics.FormatAll();
+  const Plan& plan = *result.plan;
+  ASSERT_EQ(plan.jobs.size(), before.size() + 4 + 1);
+  std::set<std::string> ids;
+  for (size_t i = 0; i < plan.jobs.size(); ++i) {
+    if (i < before.size()) EXPECT_EQ(plan.jobs[i].id, before[i]) << i;
+    EXPECT_TRUE(ids.insert(plan.jobs[i].id).second) << "duplicate id " << plan.jobs[i].id;
+  }
+  const Job& swept = plan.jobs[before.size() + 1];
+  EXPECT_EQ(swept.entry, 2);
+  EXPECT_EQ(scenario::SweepPointText(swept.sweep), "friction 0.5, mass 2, sensor_noise 1");
+  EXPECT_EQ(plan.entries[2].sweep.friction, (std::vector<double>{0.5, 1}));
+  EXPECT_EQ(plan.entries[2].sweep.sensor_noise, (std::vector<double>{0, 1}));
+  // A scale of 1 is a job of its own, not the unswept job: its id differs.
+  EXPECT_EQ(plan.jobs.back().entry, 3);
+  EXPECT_EQ(plan.jobs.back().sweep.mass, 1.0);
 }
 
 TEST(PlanSuiteTest, ChangedScenarioChangesOnlyItsJobs) {

@@ -27,7 +27,7 @@ TEST(ManifestTest, RoundTripsThroughSuiteYaml) {
   ASSERT_EQ(read->plan.entries.size(), 2u);
   EXPECT_EQ(read->plan.entries[0].scenarios, manifest.plan.entries[0].scenarios);
   EXPECT_EQ(read->plan.entries[0].seeds, (std::vector<std::uint64_t>{0, 1}));
-  EXPECT_EQ(read->plan.entries[1].similarity, (std::vector<double>{0.05, 0.1}));
+  EXPECT_EQ(read->plan.entries[1].sweep.similarity, (std::vector<double>{0.05, 0.1}));
   EXPECT_EQ(read->plan.entries[1].program_path, manifest.plan.entries[1].program_path);
   ASSERT_EQ(read->plan.jobs.size(), manifest.plan.jobs.size());
   for (size_t i = 0; i < manifest.plan.jobs.size(); ++i) {
@@ -41,7 +41,7 @@ TEST(ManifestTest, RoundTripsThroughSuiteYaml) {
     EXPECT_EQ(a.program_path, b.program_path);
     EXPECT_EQ(a.scenario_path, b.scenario_path);
     EXPECT_EQ(a.seed, b.seed);
-    EXPECT_EQ(a.similarity, b.similarity);
+    EXPECT_EQ(a.sweep, b.sweep);
     EXPECT_EQ(a.has_expectation, b.has_expectation);
   }
 }
@@ -60,6 +60,38 @@ TEST(ManifestTest, IsTheSuiteWithGlobsExpandedAndTheJobList) {
               HasSubstr("{job: \"" + manifest.plan.jobs[6].id +
                         "\", index: 6, entry: 1, program: programs/pick_block.flow.yaml, scenario: "
                         "scenarios/a.scenario.yaml, seed: 5, sweep: {similarity: 0.05}, expect: true}"));
+}
+
+TEST(ManifestTest, RobustnessSweepsRoundTrip) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  const auto suite = dir.Write("robust.suite.yaml", R"(roboflow_suite: 1
+name: robust
+entries:
+  - program: programs/pick_block.flow.yaml
+    scenarios: [scenarios/a.scenario.yaml]
+    sweep: {similarity: [0.05], friction: [0.3, 1.5], sensor_noise: [0, 4]}
+)");
+  const PlanResult planned = PlanSuite(suite);
+  ASSERT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
+  const Manifest manifest{*planned.plan, {}, {}};
+  const std::string yaml = ManifestYaml(manifest);
+  EXPECT_THAT(yaml,
+              HasSubstr("    sweep: {similarity: [0.05], friction: [0.3, 1.5], sensor_noise: [0, 4]}\n"));
+  EXPECT_THAT(yaml, HasSubstr("sweep: {similarity: 0.05, friction: 1.5, sensor_noise: 4}, expect: true}"));
+  std::filesystem::create_directories(dir / "out");
+  std::ofstream(dir / "out/suite.yaml") << yaml;
+  std::string error;
+  const std::optional<Manifest> read = ReadManifest(dir / "out", error);
+  ASSERT_TRUE(read) << error;
+  EXPECT_EQ(read->plan.entries[0].sweep.friction, (std::vector<double>{0.3, 1.5}));
+  EXPECT_EQ(read->plan.entries[0].sweep.sensor_noise, (std::vector<double>{0, 4}));
+  EXPECT_TRUE(read->plan.entries[0].sweep.mass.empty());
+  ASSERT_EQ(read->plan.jobs.size(), 4u);
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(read->plan.jobs[i].id, manifest.plan.jobs[i].id);
+    EXPECT_EQ(read->plan.jobs[i].sweep, manifest.plan.jobs[i].sweep);
+  }
 }
 
 TEST(ManifestTest, MissingOrForeignSuiteYamlIsAnError) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "fixture.h"
+#include "roboflow/record/run_record.h"
 
 namespace roboflow::batch {
 namespace {
@@ -20,7 +21,7 @@ Job SampleJob(bool has_expectation = true) {
   job.program = "blocks/blocks.flow.yaml";
   job.scenario = "blocks/three.scenario.yaml";
   job.seed = 2;
-  job.similarity = 0.075;
+  job.sweep.similarity = 0.075;
   job.has_expectation = has_expectation;
   return job;
 }
@@ -125,10 +126,28 @@ TEST(MakeRecordTest, AResultWithoutAValidStatusIsAnError) {
 
 TEST(MakeRecordTest, SweepIsEmptyWithoutOne) {
   Job job = SampleJob();
-  job.similarity.reset();
+  job.sweep.similarity.reset();
   WorkerOutcome outcome;
   outcome.result = WorkerResult();
   EXPECT_EQ(MakeRecord(job, "paper", outcome)["sweep"], Record::object());
+}
+
+TEST(MakeRecordTest, RobustnessSweepValuesAreTheJobsInTheirOrder) {
+  Job job = SampleJob();
+  job.sweep.sensor_noise = 0.0;
+  job.sweep.friction = 0.3;
+  job.sweep.mass = 4.0;
+  WorkerOutcome outcome;
+  outcome.result = WorkerResult();
+  outcome.exit_code = 0;
+  const Record record = MakeRecord(job, "robustness", outcome);
+  EXPECT_EQ(RecordLine(record["sweep"]),
+            R"({"similarity":0.075,"friction":0.3,"mass":4.0,"sensor_noise":0.0})");
+  // Read back, written again: the same record.
+  const record::ParsedRecord parsed = record::FromJson(record);
+  ASSERT_TRUE(parsed.ok()) << parsed.problems.front();
+  EXPECT_EQ(parsed.record.sweep, job.sweep);
+  EXPECT_EQ(record::ToJson(parsed.record), record);
 }
 
 TEST(ResultsFileTest, AppendsOneLinePerRecordAndReadsThemBack) {

@@ -46,7 +46,7 @@ Job MakeJob(int index, std::string scenario, std::uint64_t seed,
   job.program = "programs/pick_block.flow.yaml";
   job.scenario = std::move(scenario);
   job.seed = seed;
-  job.similarity = similarity;
+  job.sweep.similarity = similarity;
   job.has_expectation = true;
   return job;
 }
@@ -56,7 +56,7 @@ TEST(SummaryCsvTest, OneRowPerRecordedJobWithEveryColumn) {
                            MakeJob(2, "s/c.scenario.yaml", 2)};
   std::map<std::string, Record> records;
   records["job0"] = Record::parse(R"({"job": "job0", "program": "programs/pick_block.flow.yaml",
-      "scenario": "s/a.scenario.yaml", "seed": 0, "sweep": {"similarity": 0.075}, "status": "ok",
+      "scenario": "s/a.scenario.yaml", "seed": 0, "sweep": {"similarity": 0.075, "mass": 2}, "status": "ok",
       "result": "success", "goal": "pass", "expected": true, "transitions": 14, "sim_time": 212.4,
       "wall_time": 9.8, "steps": 106200, "error": null, "max_rss_mb": 97.5})");
   records["job1"] = Record::parse(R"({"job": "job1", "program": "programs/pick_block.flow.yaml",
@@ -68,14 +68,15 @@ TEST(SummaryCsvTest, OneRowPerRecordedJobWithEveryColumn) {
   ASSERT_EQ(rows.size(), 3u) << csv;  // header + two recorded jobs; job2 has no record
   EXPECT_EQ(rows[0], (std::vector<std::string>{"job", "program", "scenario", "seed", "sweep_similarity",
                                                "status", "result", "goal", "expected", "transitions",
-                                               "sim_time", "wall_time", "steps", "error", "max_rss_mb"}));
+                                               "sim_time", "wall_time", "steps", "error", "max_rss_mb",
+                                               "sweep_friction", "sweep_mass", "sweep_sensor_noise"}));
   EXPECT_EQ(rows[1], (std::vector<std::string>{"job0", "programs/pick_block.flow.yaml", "s/a.scenario.yaml",
                                                "0", "0.075", "ok", "success", "pass", "true", "14", "212.4",
-                                               "9.8", "106200", "", "97.5"}));
+                                               "9.8", "106200", "", "97.5", "", "2", ""}));
   EXPECT_EQ(rows[2], (std::vector<std::string>{"job1", "programs/pick_block.flow.yaml", "s/b.scenario.yaml",
                                                "1", "", "crash", "", "", "false", "", "", "0.5", "",
-                                               "worker died, \"badly\"\nlast line", ""}));
-  EXPECT_THAT(csv, HasSubstr(",\"worker died, \"\"badly\"\"\nlast line\",\r\n"));
+                                               "worker died, \"badly\"\nlast line", "", "", "", ""}));
+  EXPECT_THAT(csv, HasSubstr(",\"worker died, \"\"badly\"\"\nlast line\",,,,\r\n"));
 }
 
 // The check the report tests rely on finds what a browser would fetch.
@@ -177,6 +178,51 @@ TEST(ReportHtmlTest, LinksImagesAndShowsGraphsRatesChartsAndLegend) {
 
 // Unexpected failures come first, in full; failures their scenario expects
 // follow, one muted line each, never painted as failures.
+// An entry sweeping friction and mass: a rate per combination, per value of
+// each quantity (pooled over the other) and a rate-against-value chart for
+// each, with intervals.
+TEST(ReportHtmlTest, RobustnessSweepsHaveRatesAndAChartPerQuantity) {
+  Scratch dir;
+  testing::WriteSuite(dir);
+  const auto suite = dir.Write("robust.suite.yaml", R"(roboflow_suite: 1
+name: robust
+entries:
+  - program: programs/pick_block.flow.yaml
+    scenarios: [scenarios/a.scenario.yaml]
+    seeds: 2
+    sweep: {friction: [0.3, 1], mass: [1, 4]}
+)");
+  const PlanResult planned = PlanSuite(suite);
+  ASSERT_TRUE(planned.plan) << planned.diagnostics.FormatAll();
+  Manifest manifest{*planned.plan, {}, {}};
+  const std::vector<Job>& jobs = manifest.plan.jobs;
+  ASSERT_EQ(jobs.size(), 8u);
+  std::map<std::string, Record> records;
+  for (const Job& job : jobs) {
+    // Slippery and heavy fails on seed 1; heavy alone never.
+    const bool failed = job.sweep.friction == 0.3 && job.seed == 1;
+    records[job.id] = Record{{"job", job.id},
+                             {"sweep", SweepJson(job.sweep)},
+                             {"status", "ok"},
+                             {"result", failed ? "failure" : "success"},
+                             {"goal", failed ? "fail" : "pass"},
+                             {"expected", !failed}};
+  }
+  const std::string html = ReportHtml({&manifest, jobs, &records, dir / "out"});
+  EXPECT_THAT(html, HasSubstr("<td>friction 0.3, mass 4</td>"));
+  EXPECT_THAT(html, HasSubstr("<th>friction</th><th>jobs</th>"));
+  EXPECT_THAT(html,
+              HasSubstr("<tr><td>friction 0.3</td><td>4</td><td>2/4 (50 %, 95 % CI 15\u201385 %)</td>"));
+  EXPECT_THAT(html,
+              HasSubstr("<tr><td>friction 1</td><td>4</td><td>4/4 (100 %, 95 % CI 51\u2013100 %)</td>"));
+  EXPECT_THAT(html, HasSubstr("<tr><td>mass 4</td><td>4</td><td>3/4 (75 %, 95 % CI 30\u201395 %)</td>"));
+  EXPECT_THAT(html, HasSubstr("<title>Program success rate against the object friction scale</title>"));
+  EXPECT_THAT(html, HasSubstr("<title>Program success rate against the object mass scale</title>"));
+  EXPECT_THAT(html, HasSubstr("<title>object friction scale 0.3: 2/4 (50 %, 95 % CI 15\u201385 %)</title>"));
+  EXPECT_THAT(html, HasSubstr("Rates by friction are over every value of the other swept quantities."));
+  EXPECT_THAT(html, Not(HasSubstr("similarity threshold")));
+}
+
 TEST(ReportHtmlTest, UnexpectedFailuresComeFirst) {
   Scratch dir;
   const auto suite = testing::WriteSuite(dir);

@@ -1,6 +1,7 @@
 // A test double of `roboflow run` for the batch tests: takes the same
 // arguments (run PROGRAM SCENARIO [--seed N] [--out DIR] [--images]
-// [--video] [--similarity M]) and writes a result.json shaped like
+// [--video] [--similarity M] [--friction-scale X] [--mass-scale X]
+// [--sensor-noise X]) and writes a result.json shaped like
 // scenarios.md §4, a trace.jsonl, (with --images) PNG images and (with
 // --video) a stand-in video.mp4, from a
 // deterministic walk of the real program: every node takes its first output
@@ -13,7 +14,8 @@
 //       without a result), oom (allocate until refused: exit 5, as the real
 //       one under a memory limit); PATTERN, when given, must occur in
 //       "SCENARIO#SEED" for the fault to apply.
-//   ROBOFLOW_TEST_WORKER_GOAL_FAIL=PATTERN     result failure, goal fail.
+//   ROBOFLOW_TEST_WORKER_GOAL_FAIL=PATTERN     result failure, goal fail; PATTERN
+//       is looked for in "SCENARIO#SEED key=value..." (the sweep values).
 //   ROBOFLOW_TEST_WORKER_SLEEP_MS=N            sleep before writing.
 //   ROBOFLOW_TEST_WORKER_SPIN_MS=N             burn CPU before writing.
 //   ROBOFLOW_TEST_WORKER_PID_DIR=DIR           write DIR/<pid> for each process.
@@ -22,11 +24,13 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -139,7 +143,13 @@ int main(int argc, char** argv) {
   fs::path out = ".";
   bool images = false;
   bool video = false;
-  std::optional<double> similarity;
+  // The sweep values in the record's order (record::SweepJson).
+  ordered_json sweep = ordered_json::object();
+  const std::vector<std::pair<std::string, std::string>> sweep_options = {{"--similarity", "similarity"},
+                                                                          {"--friction-scale", "friction"},
+                                                                          {"--mass-scale", "mass"},
+                                                                          {"--sensor-noise", "sensor_noise"}};
+  std::map<std::string, double> sweep_values;
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& arg = args[i];
     auto value = [&]() -> std::string {
@@ -150,8 +160,11 @@ int main(int argc, char** argv) {
       seed = std::stoull(value());
     } else if (arg == "--out") {
       out = value();
-    } else if (arg == "--similarity") {
-      similarity = std::stod(value());
+    } else if (std::any_of(sweep_options.begin(), sweep_options.end(),
+                           [&](const auto& option) { return option.first == arg; })) {
+      for (const auto& [option, key] : sweep_options) {
+        if (option == arg) sweep_values[key] = std::stod(value());
+      }
     } else if (arg == "--images") {
       images = true;
     } else if (arg == "--video") {
@@ -163,6 +176,9 @@ int main(int argc, char** argv) {
     }
   }
   if (positional.size() != 2) return Fail("need PROGRAM and SCENARIO");
+  for (const auto& [option, key] : sweep_options) {
+    if (auto found = sweep_values.find(key); found != sweep_values.end()) sweep[key] = found->second;
+  }
   const std::string subject = positional[1] + "#" + std::to_string(seed);
   const std::string pid_dir = Env("ROBOFLOW_TEST_WORKER_PID_DIR");
   WritePid(pid_dir);
@@ -211,8 +227,13 @@ int main(int argc, char** argv) {
   } catch (const std::exception& error) {
     return Fail(std::string("bad scenario: ") + error.what());
   }
+  // The sweep values count too ("SCENARIO#SEED friction=0.3 mass=2"), so
+  // that a test can make a rate depend on a swept value.
+  std::string swept_subject = subject;
+  for (auto it = sweep.begin(); it != sweep.end(); ++it)
+    swept_subject += " " + it.key() + "=" + it.value().dump();
   const bool fail_goal = !Env("ROBOFLOW_TEST_WORKER_GOAL_FAIL").empty() &&
-                         Matches(Env("ROBOFLOW_TEST_WORKER_GOAL_FAIL"), subject);
+                         Matches(Env("ROBOFLOW_TEST_WORKER_GOAL_FAIL"), swept_subject);
 
   fs::create_directories(out);
   std::ofstream trace(out / "trace.jsonl");
@@ -259,7 +280,7 @@ int main(int argc, char** argv) {
   record["program"] = positional[0];
   record["scenario"] = positional[1];
   record["seed"] = seed;
-  record["sweep"] = similarity ? ordered_json{{"similarity", *similarity}} : ordered_json::object();
+  record["sweep"] = sweep;
   record["status"] = result == "null" ? "timeout" : "ok";
   record["result"] = result == "null" ? ordered_json(nullptr) : ordered_json(result);
   record["goal"] = goal == "null" ? ordered_json(nullptr) : ordered_json(goal);

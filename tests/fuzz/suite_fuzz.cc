@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 std::string JobText(const batch::Job& job) {
   return job.id + " " + std::to_string(job.index) + " " + std::to_string(job.entry) + " " + job.program +
          " " + job.scenario + " " + std::to_string(job.seed) + " " +
-         (job.similarity ? record::FormatNumber(*job.similarity) : "-") + " " +
+         (job.sweep.empty() ? "-" : scenario::SweepPointText(job.sweep)) + " " +
          (job.has_expectation ? "expect" : "-");
 }
 
@@ -40,7 +40,10 @@ std::string PlanText(const batch::Plan& plan) {
     text += entry.program + ":";
     for (const std::string& scenario : entry.scenarios) text += " " + scenario;
     for (std::uint64_t seed : entry.seeds) text += " " + std::to_string(seed);
-    for (double value : entry.similarity) text += " " + record::FormatNumber(value);
+    for (scenario::SweepQuantity quantity : scenario::kSweepQuantities) {
+      for (double value : entry.sweep[quantity])
+        text += " " + std::string(scenario::SweepKey(quantity)) + "=" + record::FormatNumber(value);
+    }
     text += "\n";
   }
   for (const batch::Job& job : plan.jobs) text += JobText(job) + "\n";

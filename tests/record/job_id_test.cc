@@ -29,7 +29,7 @@ JobIdInput SampleInput() {
   input.program = "blocks/blocks.flow.yaml";
   input.scenario = "blocks/three.scenario.yaml";
   input.seed = 1;
-  input.similarity = 0.075;
+  input.sweep.similarity = 0.075;
   input.files = {{"blocks/blocks.flow.yaml", "roboflow: 1\n"}, {"blocks/three.scenario.yaml", "x: 1\n"}};
   return input;
 }
@@ -42,6 +42,15 @@ TEST(JobIdTest, IsTwelveHexDigitsAndStable) {
   // Pinned: a change of the hashed byte string would re-run every finished
   // job of every batch folder, so it must be deliberate (docs/batch.md).
   EXPECT_EQ(id, "04eb2bbd65c4");
+}
+
+TEST(JobIdTest, RobustnessSweepValuesArePinnedToo) {
+  JobIdInput input = SampleInput();
+  input.sweep.friction = 0.3;
+  input.sweep.mass = 2.0;
+  input.sweep.sensor_noise = 0.0;
+  // Pinned like the one above: these ids name finished jobs' folders.
+  EXPECT_EQ(JobId(input), "149939d21680");  // checked with a Python implementation of docs/batch.md
 }
 
 TEST(JobIdTest, ChangesWithEveryInput) {
@@ -57,8 +66,17 @@ TEST(JobIdTest, ChangesWithEveryInput) {
   vary([](JobIdInput& in) { in.program = "blocks/other.flow.yaml"; });
   vary([](JobIdInput& in) { in.scenario = "blocks/two.scenario.yaml"; });
   vary([](JobIdInput& in) { in.seed = 2; });
-  vary([](JobIdInput& in) { in.similarity = 0.05; });
-  vary([](JobIdInput& in) { in.similarity.reset(); });
+  vary([](JobIdInput& in) { in.sweep.similarity = 0.05; });
+  vary([](JobIdInput& in) { in.sweep.similarity.reset(); });
+  vary([](JobIdInput& in) { in.sweep.friction = 0.5; });
+  vary([](JobIdInput& in) { in.sweep.friction = 1.0; });
+  vary([](JobIdInput& in) { in.sweep.mass = 1.0; });
+  vary([](JobIdInput& in) { in.sweep.sensor_noise = 1.0; });
+  vary([](JobIdInput& in) { in.sweep.sensor_noise = 0.0; });
+  vary([](JobIdInput& in) {
+    in.sweep.friction = 0.5;
+    in.sweep.mass = 2.0;
+  });
   vary([](JobIdInput& in) { in.files[0].contents += "# comment\n"; });
   vary([](JobIdInput& in) { in.files[1].name = "blocks/renamed.scenario.yaml"; });
   vary([](JobIdInput& in) { in.files.push_back({"blocks/actions/a.action.yaml", ""}); });

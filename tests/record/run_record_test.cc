@@ -26,7 +26,7 @@ RunRecord Finished() {
   r.program = "blocks_in_box/blocks_in_box.flow.yaml";
   r.scenario = "blocks_in_box/three_blocks.scenario.yaml";
   r.seed = 1;
-  r.similarity = 0.075;
+  r.sweep.similarity = 0.075;
   r.status = RunStatus::kOk;
   r.result = scenario::ProgramResult::kSuccess;
   r.goal = scenario::GoalResult::kPass;
@@ -120,6 +120,30 @@ TEST(RunRecordTest, MaxRssFollowsTheWorkerAndReadsBack) {
   const ParsedRecord wrong =
       FromJson(ordered_json::parse(R"({"job": "a", "status": "ok", "max_rss_mb": "big"})"));
   EXPECT_EQ(wrong.problems, std::vector<std::string>{"`max_rss_mb` is \"big\", not a number"});
+}
+
+TEST(RunRecordTest, RobustnessSweepValuesReadBackAndOldRecordsStillRead) {
+  RunRecord r = Finished();
+  r.sweep.friction = 0.3;
+  r.sweep.mass = 2.0;
+  r.sweep.sensor_noise = 0.0;
+  const ordered_json json = ToJson(r);
+  EXPECT_EQ(json["sweep"].dump(), R"({"similarity":0.075,"friction":0.3,"mass":2.0,"sensor_noise":0.0})");
+  const ParsedRecord parsed = FromJson(ordered_json::parse(json.dump()));
+  ASSERT_TRUE(parsed.ok()) << ::testing::PrintToString(parsed.problems);
+  EXPECT_EQ(parsed.record.sweep, r.sweep);
+  EXPECT_EQ(ToJson(parsed.record), json);
+  // A record written before these keys existed reads as it did.
+  const ParsedRecord old = FromJson(ordered_json::parse(R"({"job": "a", "sweep": {"similarity": 0.05},
+      "status": "ok"})"));
+  ASSERT_TRUE(old.ok());
+  EXPECT_EQ(old.record.sweep, (scenario::SweepPoint{0.05, std::nullopt, std::nullopt, std::nullopt}));
+  // A hand-edited one is named, not taken.
+  const ParsedRecord wrong =
+      FromJson(ordered_json::parse(R"({"sweep": {"friction": "low", "speed": 2}, "status": "ok"})"));
+  EXPECT_EQ(wrong.problems, (std::vector<std::string>{"`sweep.friction` is \"low\", not a number",
+                                                      "`sweep` has an unknown parameter 'speed'"}));
+  EXPECT_FALSE(wrong.record.sweep.friction.has_value());
 }
 
 TEST(RunRecordTest, KeepsUnknownFieldsInTheirOrder) {

@@ -2,6 +2,7 @@
 // located error with exit code 3, found before any simulation starts, and
 // still leaves a result.json with status "error".
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -147,17 +148,48 @@ TEST(RunJobInputs, AfterNodeEventNamingNoNode) {
                         (folder / "p.flow.yaml").string() + ") does not have\n"));
 }
 
+TEST(RunJobInputs, BadSweepScalesAreRefusedBeforeAnyFileIsRead) {
+  const fs::path folder = Scratch();
+  auto refused = [&](scenario::SweepPoint sweep,
+                     perception::SensorModel sensor = perception::SensorModel::kKinect) {
+    RunRequest request;
+    request.program = folder / "missing.flow.yaml";
+    request.scenario = folder / "missing.scenario.yaml";
+    request.sweep = sweep;
+    request.sensor = sensor;
+    const RunReport report = RunJob(request);
+    EXPECT_EQ(report.exit_code, core::kExitBadInput);
+    // result.json says so too, and names the value.
+    EXPECT_EQ(report.result["sweep"].dump(), record::SweepJson(sweep).dump());
+    return report.diagnostics.FormatAll();
+  };
+  scenario::SweepPoint point;
+  point.friction = -1;
+  EXPECT_EQ(refused(point), "--friction-scale: error[run]: must be in [0, 100], not -1\n");
+  point = {};
+  point.mass = 0;
+  EXPECT_EQ(refused(point), "--mass-scale: error[run]: must be in (0, 100], not 0\n");
+  point.mass = std::nan("");
+  EXPECT_EQ(refused(point), "--mass-scale: error[run]: must be in (0, 100], not nan\n");
+  point = {};
+  point.sensor_noise = -0.5;
+  EXPECT_EQ(refused(point), "--sensor-noise: error[run]: must be in [0, 100], not -0.5\n");
+  point.sensor_noise = 2;
+  EXPECT_EQ(refused(point, perception::SensorModel::kIdeal),
+            "--sensor-noise: error[run]: scales the kinect sensor's noise; --sensor ideal has none\n");
+}
+
 TEST(RunJobInputs, NonPositiveSimilarityOrVideoIntervalAndImagesWithoutOut) {
   const fs::path folder = Scratch();
   RunRequest request;
   request.program = folder / "p.flow.yaml";
   request.scenario = folder / "s.scenario.yaml";
-  request.similarity = -0.1;
+  request.sweep.similarity = -0.1;
   RunReport report = RunJob(request);
   EXPECT_EQ(report.exit_code, core::kExitBadInput);
   EXPECT_EQ(report.diagnostics.FormatAll(),
             "--similarity: error[run]: must be a positive distance in m, not -0.1\n");
-  request.similarity.reset();
+  request.sweep.similarity.reset();
   request.images = true;
   report = RunJob(request);
   EXPECT_EQ(report.exit_code, core::kExitBadInput);

@@ -42,7 +42,7 @@ TEST(StandaloneJobId, RunFromTheSuitesFolderIsTheIdTheBatchGivesTheJob) {
     request.program = job.program_path;
     request.scenario = job.scenario_path;
     request.seed = job.seed;
-    request.similarity = job.similarity;
+    request.sweep = job.sweep;
     EXPECT_EQ(StandaloneJobId(request, InputsOf(job.program_path, job.scenario_path), kScenarios), job.id)
         << job.program << " on " << job.scenario << " seed " << job.seed;
     ++checked;
@@ -73,7 +73,7 @@ graphs:
   EXPECT_EQ(id.size(), 12u);
   dir.Write("actions/grab.action.yaml", test_support::ActionFileText("grab") + "# retaught\n");
   EXPECT_NE(StandaloneJobId(request, InputsOf(program, request.scenario), dir.path()), id);
-  request.similarity = 0.1;
+  request.sweep.similarity = 0.1;
   EXPECT_NE(StandaloneJobId(request, InputsOf(program, request.scenario), dir.path()), id);
 }
 

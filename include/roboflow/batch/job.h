@@ -15,7 +15,7 @@
 // folder).
 namespace roboflow::batch {
 
-// One (program, scenario, seed, sweep value) of a suite.
+// One (program, scenario, seed, sweep point) of a suite.
 struct Job {
   std::string id;
   int index = 0;        // position in the suite's full job list (ExpandJobs order)
@@ -25,7 +25,7 @@ struct Job {
   std::filesystem::path program_path;  // absolute, for opening
   std::filesystem::path scenario_path;
   std::uint64_t seed = 0;
-  std::optional<double> similarity;
+  scenario::SweepPoint sweep;    // the job's sweep values; empty without a sweep
   bool has_expectation = false;  // the scenario has an `expect`
 };
 
@@ -35,7 +35,7 @@ struct PlanEntry {
   std::filesystem::path program_path;
   std::vector<std::string> scenarios;  // relative, sorted
   std::vector<std::uint64_t> seeds;
-  std::vector<double> similarity;  // sweep values; empty without a sweep
+  scenario::Sweep sweep;  // the swept values per quantity; all empty without a sweep
 };
 
 // Every job of a suite, ready to run.

@@ -48,8 +48,9 @@ struct WorkerOutcome {
 // and `max_rss_mb` (rounded to 0.1 MB) when the outcome has it.
 Record MakeRecord(const Job& job, std::string_view suite, const WorkerOutcome& outcome);
 
-// `sweep` of a record: {"similarity": v} or {} without a sweep.
-Record SweepJson(const std::optional<double>& similarity);
+// `sweep` of a record: the job's values by key ({"similarity": v},
+// {"friction": f, "mass": m}, ...) or {} without a sweep.
+Record SweepJson(const scenario::SweepPoint& sweep);
 
 // The record on one line, without the newline.
 std::string RecordLine(const Record& record);

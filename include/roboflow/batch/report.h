@@ -14,10 +14,12 @@
 // summary.csv and report.html of a batch folder.
 namespace roboflow::batch {
 
-inline constexpr std::array<std::string_view, 15> kSummaryColumns = {
-    "job",      "program",   "scenario", "seed",     "sweep_similarity",
-    "status",   "result",    "goal",     "expected", "transitions",
-    "sim_time", "wall_time", "steps",    "error",    "max_rss_mb"};
+// The columns of summary.csv. New ones go at the end, so that a reader that
+// counts columns keeps reading the old ones where they were.
+inline constexpr std::array<std::string_view, 18> kSummaryColumns = {
+    "job",    "program", "scenario",   "seed",           "sweep_similarity", "status",
+    "result", "goal",    "expected",   "transitions",    "sim_time",         "wall_time",
+    "steps",  "error",   "max_rss_mb", "sweep_friction", "sweep_mass",       "sweep_sensor_noise"};
 
 // One CSV field per RFC 4180: quoted (with quotes doubled) when it holds a
 // comma, a quote, CR or LF, or leading or trailing blanks; as is otherwise.

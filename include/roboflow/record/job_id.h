@@ -9,6 +9,7 @@
 
 #include "roboflow/lang/program.h"
 #include "roboflow/scenario/scenario.h"
+#include "roboflow/scenario/suite.h"
 
 // What a job is: one (program, scenario, seed, sweep value) with every file
 // it reads (JobInputs), and its id, a stable hash of those (docs/batch.md
@@ -23,6 +24,11 @@ std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t state = kFnvOffsetBa
 // A sweep value as text: the shortest decimal that reads back to the same
 // double ("0.075"), as it appears in ids, command lines and reports.
 std::string FormatNumber(double value);
+
+// The `roboflow run` option that sets a swept quantity for one job (the
+// batch's worker command line, docs/cli.md): --similarity, --friction-scale,
+// --mass-scale, --sensor-noise.
+std::string_view SweepRunOption(scenario::SweepQuantity quantity);
 
 // An action file a program's manipulate nodes name, with the first node
 // (graph by graph, node by node) that names it.
@@ -54,7 +60,10 @@ struct JobIdInput {
   std::string program;
   std::string scenario;
   std::uint64_t seed = 0;
-  std::optional<double> similarity;
+  // similarity is hashed where it always was; friction, mass and
+  // sensor_noise only when set, after everything else, so that the ids of
+  // jobs without them are what they were before they existed.
+  scenario::SweepPoint sweep;
   // Set only for a sensor model other than the default one, so that the ids
   // of jobs on the default sensor are what they were before there was a choice.
   std::optional<std::string> sensor;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "roboflow/scenario/scenario.h"
+#include "roboflow/scenario/suite.h"
 
 // The result record of one job (docs/scenarios.md "Result record"): what
 // `roboflow run` writes as result.json and `roboflow batch` keeps, one per
@@ -59,7 +60,9 @@ struct RunRecord {
   std::string program;               // as named: relative to the suite's folder in a batch
   std::string scenario;              // likewise
   std::uint64_t seed = 0;            // the job's seed (the scenario's own is added to it)
-  std::optional<double> similarity;  // `sweep`: {"similarity": v}, or {} without a sweep
+  // `sweep`: the values set, e.g. {"similarity": v} or {"friction": f,
+  // "mass": m}, in kSweepQuantities order; {} without a sweep.
+  scenario::SweepPoint sweep;
   RunStatus status = RunStatus::kError;
   std::optional<scenario::ProgramResult> result;  // none: the program reached no terminal
   std::optional<scenario::GoalResult> goal;       // none: the scenario has no goal, or no run
@@ -110,8 +113,8 @@ struct ParsedRecord {
 };
 ParsedRecord FromJson(const nlohmann::ordered_json& json);
 
-// `sweep` as written: {"similarity": v} or {}.
-nlohmann::ordered_json SweepJson(const std::optional<double>& similarity);
+// `sweep` as written: the point's set values by key, e.g. {"similarity": v}, or {}.
+nlohmann::ordered_json SweepJson(const scenario::SweepPoint& sweep);
 
 // A job failed its check: status not ok, or `expected` false.
 bool Failed(const RunRecord& record);

@@ -24,8 +24,13 @@ namespace roboflow::run {
 struct RunRequest {
   std::filesystem::path program;
   std::filesystem::path scenario;
-  std::uint64_t seed = 0;            // added to the scenario's seed
-  std::optional<double> similarity;  // overrides every manipulate node's threshold
+  std::uint64_t seed = 0;  // added to the scenario's seed
+  // A sweep's values (docs/batch.md "Sweeps"): similarity overrides every
+  // manipulate node's threshold (--similarity); friction and mass scale the
+  // objects' (--friction-scale, --mass-scale; world::ComposeOptions);
+  // sensor_noise the Kinect model's magnitudes (--sensor-noise, needs the
+  // kinect sensor).
+  scenario::SweepPoint sweep;
   perception::SensorModel sensor = perception::SensorModel::kKinect;  // `--sensor`
   std::optional<std::filesystem::path> out;  // result.json, trace.jsonl, images/ go here
   bool images = false;                       // observer and head camera PNGs per transition (needs out)

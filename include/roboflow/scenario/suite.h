@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -20,9 +21,56 @@ struct SuitePath {
   std::filesystem::path path;
 };
 
-// Parameter overrides swept over; each value gives its own job.
+// The quantities a suite entry can sweep (docs/batch.md "Sweeps").
+enum class SweepQuantity {
+  kSimilarity,   // every manipulate node's landmark-match threshold, m
+  kFriction,     // a scale on every object's friction coefficients
+  kMass,         // a scale on every object's mass
+  kSensorNoise,  // a scale on the Kinect noise model's magnitudes (0: none, 1: the model)
+};
+inline constexpr std::array<SweepQuantity, 4> kSweepQuantities = {
+    SweepQuantity::kSimilarity, SweepQuantity::kFriction, SweepQuantity::kMass, SweepQuantity::kSensorNoise};
+// Its key in suites, records, ids and summary.csv: "similarity", "friction",
+// "mass", "sensor_noise".
+std::string_view SweepKey(SweepQuantity quantity);
+// What a report's chart axis calls it: "similarity threshold", "object friction
+// scale", "object mass scale", "sensor noise scale".
+std::string_view SweepAxis(SweepQuantity quantity);
+// The values a quantity may take; nullopt when `value` is one, else why not
+// ("must be positive", ...), for `sweep.<key>` and the run's options alike.
+std::optional<std::string> CheckSweepValue(SweepQuantity quantity, double value);
+
+// One value of each swept quantity; unset: not swept (the scenario's and
+// program's own values).
+struct SweepPoint {
+  std::optional<double> similarity;
+  std::optional<double> friction;
+  std::optional<double> mass;
+  std::optional<double> sensor_noise;
+
+  std::optional<double>& operator[](SweepQuantity quantity);
+  const std::optional<double>& operator[](SweepQuantity quantity) const;
+  bool empty() const { return !similarity && !friction && !mass && !sensor_noise; }
+  friend bool operator==(const SweepPoint&, const SweepPoint&) = default;
+};
+
+// "similarity 0.05, friction 0.3": the set values in kSweepQuantities
+// order; empty without any.
+std::string SweepPointText(const SweepPoint& point);
+
+// Parameter overrides swept over. Several quantities in one entry combine as
+// their cartesian product; each combination gives its own job.
 struct Sweep {
   std::vector<double> similarity;  // overrides every manipulate node's threshold, m
+  std::vector<double> friction;
+  std::vector<double> mass;
+  std::vector<double> sensor_noise;
+
+  std::vector<double>& operator[](SweepQuantity quantity);
+  const std::vector<double>& operator[](SweepQuantity quantity) const;
+  // Every combination, the first quantity of kSweepQuantities varying
+  // slowest; one empty point when nothing is swept.
+  std::vector<SweepPoint> Points() const;
 };
 
 struct SuiteEntry {
@@ -39,13 +87,14 @@ struct Suite {
   std::vector<SuiteEntry> entries;
 };
 
-// One (program, scenario, seed, sweep value) of a suite, in a stable order:
-// entries in file order, then scenarios sorted, then seeds, then sweep values.
+// One (program, scenario, seed, sweep point) of a suite, in a stable order:
+// entries in file order, then scenarios sorted, then seeds, then sweep points
+// (Sweep::Points order).
 struct SuiteJob {
   SuitePath program;
   SuitePath scenario;
   std::uint64_t seed = 0;
-  std::optional<double> similarity;
+  SweepPoint sweep;
 };
 
 std::vector<SuiteJob> ExpandJobs(const Suite& suite);
