@@ -116,7 +116,9 @@ TEST(PlanSuiteTest, RobustnessSweepsAddJobsAndKeepTheOtherIds) {
   ASSERT_EQ(plan.jobs.size(), before.size() + 4 + 1);
   std::set<std::string> ids;
   for (size_t i = 0; i < plan.jobs.size(); ++i) {
-    if (i < before.size()) EXPECT_EQ(plan.jobs[i].id, before[i]) << i;
+    if (i < before.size()) {
+      EXPECT_EQ(plan.jobs[i].id, before[i]) << i;
+    }
     EXPECT_TRUE(ids.insert(plan.jobs[i].id).second) << "duplicate id " << plan.jobs[i].id;
   }
   const Job& swept = plan.jobs[before.size() + 1];
