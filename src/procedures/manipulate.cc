@@ -62,6 +62,28 @@ std::optional<size_t> ContainerOf(const std::vector<perception::PerceivedObject>
   return std::nullopt;
 }
 
+namespace {
+
+// Perception can split one object into pieces: through the Kinect model a
+// cup's front wall often comes out as an object of its own, standing inside
+// the cup's footprint and as tall as the cup. Such a piece is part of the
+// landmark, so the hand may touch it as it may touch the landmark (the
+// planner's obstacles, SimRobot::PlanArmMove). Real contents (a block in the
+// box) stay below the container's top and stay obstacles.
+void LabelFragmentsOf(SimRobot& robot, const std::vector<perception::PerceivedObject>& objects,
+                      size_t landmark_index, const std::string& landmark) {
+  constexpr double kFragmentTopTolerance = 0.015;  // m below the landmark's top
+  const perception::PerceivedObject& outer = objects[landmark_index];
+  const double outer_top = outer.X_BL.translation().z() + outer.dims[2] / 2;
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (i == landmark_index || ContainerOf(objects, i) != landmark_index) continue;
+    const double top = objects[i].X_BL.translation().z() + objects[i].dims[2] / 2;
+    if (top >= outer_top - kFragmentTopTolerance) robot.LabelPerceivedObject(i, landmark + " fragment");
+  }
+}
+
+}  // namespace
+
 bool OccludedOnlyByContents(const perception::Perception& p, const render::DepthImage& depth, size_t index,
                             const perception::ObjectParams& params) {
   std::vector<bool> content(p.objects.size(), false);
@@ -153,7 +175,10 @@ std::optional<LandmarkFrames> FindLandmarks(SimRobot& robot, const actions::Acti
       entry[match.is_marker ? "marker" : "object"] = match.index;
       if (!match.is_marker) entry["dissimilarity"] = Round(match.dissimilarity, 5);
       X_BL[match.landmark] = match.is_marker ? p.markers[match.index].X_BM : p.objects[match.index].X_BL;
-      if (!match.is_marker) robot.LabelPerceivedObject(static_cast<size_t>(match.index), match.landmark);
+      if (!match.is_marker) {
+        robot.LabelPerceivedObject(static_cast<size_t>(match.index), match.landmark);
+        LabelFragmentsOf(robot, p.objects, static_cast<size_t>(match.index), match.landmark);
+      }
     } else {
       entry["reason"] = match.reason;
     }

@@ -104,15 +104,29 @@ void BuildOpenBox(Element& body, const Vec3& size, double wall, Role role, doubl
   }
 }
 
+// A paper cup's rolled rim: how far it stands out from the wall's top, and
+// its height (docs/world.md).
+constexpr double kCupLipOverhang = 0.0035;  // m
+constexpr double kCupLipHeight = 0.005;     // m
+
 struct CupDimensions {
-  double top = 0.0;     // outer radius at the rim
+  double rim = 0.0;     // outer radius of the rolled lip: the cup's `radius`
+  double top = 0.0;     // outer radius of the wall at the rim, under the lip
   double bottom = 0.0;  // outer radius at the bottom
   double height = 0.0;
   double wall = 0.0;
+  double lip_height = 0.0;
 };
 
 CupDimensions CupOf(const scenario::CupSpec& cup) {
-  return {cup.radius, cup.radius * kCupBottomRatio, cup.height, std::min(0.0025, 0.1 * cup.radius)};
+  const double lip_out = std::min(kCupLipOverhang, 0.1 * cup.radius);
+  const double top = cup.radius - lip_out;
+  return {cup.radius,
+          top,
+          top * kCupBottomRatio,
+          cup.height,
+          std::min(0.0025, 0.1 * cup.radius),
+          std::min(kCupLipHeight, 0.1 * cup.height)};
 }
 
 // A tapered paper cup: kCupSegments thin boxes, each lying in a tangent plane
@@ -122,6 +136,16 @@ CupDimensions CupOf(const scenario::CupSpec& cup) {
 // four contacts); the walls start 1 mm higher, so a resting cup makes 4
 // contacts instead of two per wall segment, and the round visible bottom is a
 // drawn-only disc (cylinder-on-box is a single rocking contact in 2.2).
+// The rim is a rolled lip, as on a real paper cup: a ring of kCupSegments
+// boxes standing kCupLipOverhang (at most 10 % of the radius) out from the
+// wall's top, kCupLipHeight tall, its outer face at `radius`. Seen from
+// above it makes the rim a ~5 mm band, which mostly holds the front wall and
+// the inside together as one surface in a noisy depth frame (the bare 2.5 mm
+// wall edge is about one head-camera pixel and broke up: perception saw the
+// front wall as an object of its own in nearly every frame, and the grasp
+// planner took it for an obstacle), and a top grasp below it has a ledge to
+// carry the cup by. Its inner face stays outside the wall's inner face, so
+// a nested cup still slides in until wall meets wall.
 void BuildCup(Element& body, const scenario::CupSpec& spec, const std::string& rgba,
               const std::string& name) {
   const CupDimensions cup = CupOf(spec);
@@ -136,7 +160,7 @@ void BuildCup(Element& body, const scenario::CupSpec& spec, const std::string& r
   const double half_width = cup.top * std::tan(std::numbers::pi / n);
   const double mid_radius = (cup.top + bottom_at_lift) / 2;
   const double mid_z = -cup.height / 2 + lift + wall_height / 2;
-  const double wall_mass = 0.75 * kCupMass / n;
+  const double wall_mass = 0.65 * kCupMass / n;
   for (int i = 0; i < n; ++i) {
     const double theta = 2 * std::numbers::pi * i / n;
     const double c = std::cos(theta), s = std::sin(theta);
@@ -152,6 +176,21 @@ void BuildCup(Element& body, const scenario::CupSpec& spec, const std::string& r
         .Set("xyaxes", {normal[0], normal[1], normal[2], tangent[0], tangent[1], tangent[2]})
         .Set("rgba", rgba)
         .Set("mass", wall_mass);
+  }
+  // The lip: from the wall's mid-thickness at the rim out to the rim radius.
+  const double lip_inner = cup.top - cup.wall / 2;
+  const double lip_half_width = cup.rim * std::tan(std::numbers::pi / n);
+  for (int i = 0; i < n; ++i) {
+    const double theta = 2 * std::numbers::pi * i / n;
+    const double c = std::cos(theta), s = std::sin(theta);
+    const double radial = (lip_inner + cup.rim) / 2;
+    AddGeom(body, "box", Role::kSolid, kObjectFriction)
+        .Set("name", fmt::format("{}.lip_{}", name, i))
+        .Set("size", Vec3{(cup.rim - lip_inner) / 2, lip_half_width, cup.lip_height / 2})
+        .Set("pos", Vec3{radial * c, radial * s, cup.height / 2 - cup.lip_height / 2})
+        .Set("xyaxes", {c, s, 0, -s, c, 0})
+        .Set("rgba", rgba)
+        .Set("mass", 0.10 * kCupMass / n);
   }
   const double inner = cup.bottom - cup.wall;
   const double plate = inner / std::sqrt(2.0);

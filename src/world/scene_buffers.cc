@@ -17,11 +17,12 @@ constexpr int kFurnitureContacts = 16;
 // Pr2SceneTest.BusyTableFitsTheContactBuffers: ~15 an object on a busy
 // table): a block or bottle resting, held by both pads and touching
 // neighbours; an open box on its bottom with things against its walls; a
-// paper cup standing on its wall edges (~30).
+// paper cup standing on its wall edges (~30); three nested cups, each wall
+// and lip segment touching the cup around it, filled the buffer at 64 a cup.
 int ObjectContactsBound(ObjectType type) {
   switch (type) {
     case ObjectType::kCup:
-      return 64;
+      return 128;
     case ObjectType::kBox:
       return 24;
     case ObjectType::kMarker:
