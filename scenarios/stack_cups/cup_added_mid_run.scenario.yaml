@@ -1,0 +1,29 @@
+roboflow_scenario: 1
+name: cup_added_mid_run
+description: >
+  Two cups; a third is put down on the table (a scenario event at 6 s) while the robot carries the first. The loop looks again after each put and stacks the new one too.
+seed: 0
+robot:
+  base: [0.0, 0.0, 0.0]
+  torso: 0.2
+  arms: untucked
+  head: [0.0, 0.0]
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
+  objects:
+    - {type: cup, name: c1, surface: table_1, at: [-0.12, 0.15], radius: 0.035, height: 0.10, color: white}
+    - {type: cup, name: c2, surface: table_1, at: [-0.1, -0.02], radius: 0.035, height: 0.10, color: white}
+locations:
+  table_1: [0.0, 0.0, 0.0]
+randomize:
+  c1: {at: [0.02, 0.02]}
+  c2: {at: [0.02, 0.02]}
+events:
+  - {at_time: 6.0, place: {type: cup, name: c3, surface: table_1, at: [-0.12, -0.19], radius: 0.035, height: 0.10, color: white}}
+goal:
+  - {stack: [c1, c2, c3]}
+expect: {program: success, goal: pass}
+limits: {sim_time: 300, transitions: 100}
+cameras:
+  - {name: overview, pos: [2.0, -1.6, 1.9], lookat: [0.7, 0.0, 0.75]}
