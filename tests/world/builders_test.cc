@@ -65,6 +65,49 @@ TEST(CupTest, ReleasedAboveAnotherCupNestsInIt) { ExpectNests(0.0, 0.1); }
 
 TEST(CupTest, NestsWhenReleasedOffAxisAndTurnedHalfASegment) { ExpectNests(0.008, M_PI / kCupSegments); }
 
+// A real paper cup's rim is rolled: a ring of boxes whose outer faces make
+// the rim's polygon at `radius` (so a 7 cm cup is 7 cm across its rim, as the
+// gripper and perception see it), standing out from the wall's top and flush
+// with it, so the top view shows a ~5 mm band (docs/world.md).
+TEST(CupTest, RimIsARolledLipStandingOutFromTheWallAtTheRadius) {
+  const std::string yaml = std::string(kTable) + R"(
+  objects:
+    - {type: cup, name: cup, surface: table, at: [0.0, 0.0], radius: 0.035, height: 0.10, color: white}
+)";
+  ComposedWorld world = ComposeOrFail(yaml, false);
+  const mjModel* m = world.model.get();
+  int lips = 0;
+  double wall_outer_at_rim = 0.0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    if (name == nullptr) continue;
+    const std::string geom = name;
+    const double* pos = m->geom_pos + 3 * g;
+    const double* size = m->geom_size + 3 * g;
+    if (geom.rfind("cup.lip_", 0) == 0) {
+      ++lips;
+      EXPECT_NEAR(std::hypot(pos[0], pos[1]) + size[0], 0.035, 1e-9) << geom;  // outer face at the radius
+      EXPECT_NEAR(pos[2] + size[2], 0.05, 1e-9) << geom;                       // flush with the rim
+      EXPECT_NEAR(2 * size[0], 0.0035 + 0.0025 / 2, 1e-9) << geom;             // overhang + half the wall
+    } else if (geom.rfind("cup.wall_", 0) == 0) {
+      // The wall's outer face at its top (the box is tilted by the taper).
+      mjtNum mat[9];
+      mju_quat2Mat(mat, m->geom_quat + 4 * g);
+      const double top_outer_x = pos[0] + mat[0] * size[0] + mat[2] * size[2];
+      const double top_outer_y = pos[1] + mat[3] * size[0] + mat[5] * size[2];
+      wall_outer_at_rim = std::max(wall_outer_at_rim, std::hypot(top_outer_x, top_outer_y));
+    }
+  }
+  EXPECT_EQ(lips, kCupSegments);
+  // Under the lip the wall is 3.5 mm inside the rim (up to the polygon's corners).
+  EXPECT_NEAR(wall_outer_at_rim, 0.035 - 0.0035, 0.002);
+  const ObjectEntry* cup = world.index.FindObject("cup");
+  ASSERT_NE(cup, nullptr);
+  const auto& size = cup->geometry.size;
+  EXPECT_EQ(size[0], 0.07);
+  EXPECT_EQ(size[2], 0.10);
+}
+
 TEST(BoxTest, BlockDroppedIntoTheBoxStaysInside) {
   const std::string yaml = std::string(kTable) + R"(
   objects:

@@ -1,0 +1,7 @@
+# The paper's tabletop tasks end to end (scenarios/stack_cups,
+# scenarios/adaptive_grasp): a few runs on the real simulation whose
+# outcomes and reasons are checked against the goal's ground truth.
+roboflow_add_test(tasks_e2e_test
+  SOURCES tasks_e2e_test.cc
+  DEPS roboflow::run
+  TIMEOUT 600)

@@ -1,0 +1,127 @@
+// The paper's tabletop tasks on the real simulation, few and purposeful (each
+// run costs seconds): the adaptive grasp takes the side when it can and the
+// top when the side is blocked by a fixed object, and fails (the cup not
+// held) when the cup is out of reach; three cups end as one upright stack.
+// Every outcome is checked against the goal's ground truth and the trace's
+// reason, so that a pass for the wrong world would show.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../run/run_files.h"
+#include "roboflow/core/exit_codes.h"
+#include "roboflow/run/job.h"
+
+namespace roboflow::run {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using ::testing::HasSubstr;
+
+const fs::path kScenarios = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios";
+
+struct Ran {
+  json result;
+  std::vector<json> trace;
+};
+
+Ran RunTask(const std::string& task, const std::string& program, const std::string& scenario,
+            std::uint64_t seed) {
+  RunRequest request;
+  request.program = kScenarios / task / program;
+  request.scenario = kScenarios / task / (scenario + ".scenario.yaml");
+  request.seed = seed;
+  const fs::path out = testing::FreshFolder("scratch_tasks", scenario);
+  request.out = out;
+  const RunReport report = RunJob(request);
+  EXPECT_EQ(report.exit_code, core::kExitOk) << report.diagnostics.FormatAll() << report.result.dump(2);
+  return {report.result, testing::TraceLines(out / "trace.jsonl")};
+}
+
+// The trace line of the first transition through `node`.
+const json& Transition(const Ran& ran, const std::string& node) {
+  for (const json& line : ran.trace) {
+    if (line["node"] == node) return line;
+  }
+  static const json kNone;
+  ADD_FAILURE() << "no transition through " << node;
+  return kNone;
+}
+
+const json& GoalCheck(const Ran& ran, const std::string& check) {
+  for (const json& entry : ran.result["goal_checks"]) {
+    if (entry["check"] == check) return entry;
+  }
+  static const json kNone;
+  ADD_FAILURE() << "no goal check " << check << " in " << ran.result["goal_checks"];
+  return kNone;
+}
+
+// Side works: one pick, from the side, and the cup is between the fingers off
+// the table (the ground truth of `held`).
+TEST(AdaptiveGrasp, TheSidePickHoldsACupWhereItWasTaught) {
+  const Ran ran = RunTask("adaptive_grasp", "adaptive_grasp.flow.yaml", "side_works", 0);
+  EXPECT_EQ(ran.result["result"], "success");
+  EXPECT_EQ(ran.result["goal"], "pass");
+  EXPECT_EQ(ran.result["expected"], true);
+  EXPECT_EQ(Transition(ran, "pick_side")["output"], "success");
+  EXPECT_EQ(ran.result["edges"].count("main/pick_top.success"), 0u) << ran.result["edges"];
+  const json& held = GoalCheck(ran, "held c1");
+  EXPECT_EQ(held["pass"], true);
+  EXPECT_THAT(held["reason"].get<std::string>(), HasSubstr("touches nothing else"));
+  const json& grasp = Transition(ran, "pick_side")["details"]["moves"][1]["grasp"];
+  EXPECT_EQ(grasp["outcome"], "object");
+  // A 7 cm cup, squeezed by its 10 cm-tall wall 2 cm above its middle.
+  EXPECT_GT(grasp["gap"].get<double>(), 0.055);
+  EXPECT_LT(grasp["gap"].get<double>(), 0.075);
+}
+
+// A fixed board where the side grasp's finger would go: the side pick is
+// unreachable (the planner's collision check against the perceived board),
+// the top pick holds the cup.
+TEST(AdaptiveGrasp, AFixedBoardBlocksTheSideAndTheTopPickHoldsTheCup) {
+  const Ran ran = RunTask("adaptive_grasp", "adaptive_grasp.flow.yaml", "side_blocked", 0);
+  EXPECT_EQ(ran.result["result"], "success");
+  EXPECT_EQ(ran.result["goal"], "pass");
+  const json& side = Transition(ran, "pick_side");
+  EXPECT_EQ(side["output"], "unreachable");
+  EXPECT_EQ(side["details"]["failed_check"], "collision_free");
+  EXPECT_THAT(side["details"]["reason"].get<std::string>(), HasSubstr("no collision-free path"));
+  EXPECT_THAT(side["details"]["reason"].get<std::string>(), HasSubstr("r_gripper_l_finger_link"));
+  EXPECT_EQ(Transition(ran, "pick_top")["output"], "success");
+  EXPECT_EQ(GoalCheck(ran, "held c1")["pass"], true);
+}
+
+// The near miss: out of both picks' reach the program fails and the cup is
+// not held (it still stands on the table), whatever the picks would claim.
+TEST(AdaptiveGrasp, OutOfReachFailsAndTheCupIsNotHeld) {
+  const Ran ran = RunTask("adaptive_grasp", "adaptive_grasp.flow.yaml", "out_of_reach", 0);
+  EXPECT_EQ(ran.result["result"], "failure");
+  EXPECT_EQ(ran.result["goal"], "fail");
+  EXPECT_EQ(ran.result["expected"], true);
+  EXPECT_EQ(Transition(ran, "pick_side")["output"], "unreachable");
+  EXPECT_EQ(Transition(ran, "pick_top")["output"], "unreachable");
+  const json& held = GoalCheck(ran, "held c1");
+  EXPECT_EQ(held["pass"], false);
+  EXPECT_THAT(held["reason"].get<std::string>(), HasSubstr("touches table_1"));
+}
+
+// Three cups: two puts, then the two cup landmarks no longer match (one
+// stack is left), not_found, success; the ground truth has one upright stack.
+TEST(StackCups, ThreeCupsEndAsOneUprightStack) {
+  const Ran ran = RunTask("stack_cups", "stack_cups.flow.yaml", "three_cups", 0);
+  EXPECT_EQ(ran.result["result"], "success");
+  EXPECT_EQ(ran.result["goal"], "pass");
+  EXPECT_EQ(ran.result["edges"]["main/stack_cup.success"], 2);
+  EXPECT_EQ(ran.result["edges"]["main/stack_cup.not_found"], 1);
+  EXPECT_EQ(GoalCheck(ran, "stack [c1, c2, c3]")["pass"], true);
+}
+
+}  // namespace
+}  // namespace roboflow::run
