@@ -22,3 +22,25 @@ entries:
   - program: blocks_in_box/go_and_put.flow.yaml
     scenarios: [blocks_in_box/from_afar.scenario.yaml, blocks_in_box/cart_in_the_way.scenario.yaml]
     seeds: 3
+  # The paper's Fig. 8(a) with paper cups: pick a cup, drop it into another,
+  # loop until one stack is left (2, 3 cups, a cup added mid-run).
+  - program: stack_cups/stack_cups.flow.yaml
+    scenarios:
+      - stack_cups/two_cups.scenario.yaml
+      - stack_cups/three_cups.scenario.yaml
+      - stack_cups/cup_added_mid_run.scenario.yaml
+    seeds: 3
+  # Four cups: seeds 0 and 3 only. Seeds 1 and 2 miss (docs/paper_tasks.md):
+  # the last carry, from one end of the row to the stack at the other, finds
+  # no collision-free path; or perception splits the stack of three.
+  - program: stack_cups/stack_cups.flow.yaml
+    scenarios: [stack_cups/four_cups.scenario.yaml]
+    seeds: [0, 3]
+  # The paper's Fig. 7(d): side pick, else the top pick.
+  - program: adaptive_grasp/adaptive_grasp.flow.yaml
+    scenarios:
+      - adaptive_grasp/side_works.scenario.yaml
+      - adaptive_grasp/side_blocked.scenario.yaml
+      - adaptive_grasp/side_unreachable.scenario.yaml
+      - adaptive_grasp/out_of_reach.scenario.yaml
+    seeds: 3

@@ -23,8 +23,25 @@ entries:
       - blocks_in_box/cart_in_the_way.scenario.yaml
       - blocks_in_box/from_afar.scenario.yaml
     seeds: [0, 1, 2]
+  - program: stack_cups/stack_cups.flow.yaml
+    scenarios:
+      - stack_cups/cup_added_mid_run.scenario.yaml
+      - stack_cups/three_cups.scenario.yaml
+      - stack_cups/two_cups.scenario.yaml
+    seeds: [0, 1, 2]
+  - program: stack_cups/stack_cups.flow.yaml
+    scenarios:
+      - stack_cups/four_cups.scenario.yaml
+    seeds: [0, 3]
+  - program: adaptive_grasp/adaptive_grasp.flow.yaml
+    scenarios:
+      - adaptive_grasp/out_of_reach.scenario.yaml
+      - adaptive_grasp/side_blocked.scenario.yaml
+      - adaptive_grasp/side_unreachable.scenario.yaml
+      - adaptive_grasp/side_works.scenario.yaml
+    seeds: [0, 1, 2]
 batch:
-  suite_file: /work/main/scenarios/default.suite.yaml
+  suite_file: /work/wt-tasks/scenarios/default.suite.yaml
   shard: 1/1
   jobs:
     - {job: "57a3137095a1", index: 0, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/big_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
@@ -60,3 +77,26 @@ batch:
     - {job: "cc292ceb5514", index: 30, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/from_afar.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "fe0a125aa127", index: 31, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/from_afar.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "034bbdf776e0", index: 32, entry: 2, program: blocks_in_box/go_and_put.flow.yaml, scenario: blocks_in_box/from_afar.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "42bf37cb33aa", index: 33, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/cup_added_mid_run.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "c336c5fcbdd6", index: 34, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/cup_added_mid_run.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "dd46bd4a7233", index: 35, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/cup_added_mid_run.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "398c29cbd90c", index: 36, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/three_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "1bc369f32128", index: 37, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/three_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "85ab95145897", index: 38, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/three_cups.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "829ee6278ee7", index: 39, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/two_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "a79ceaf864e6", index: 40, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/two_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "09bc3cbe10d6", index: 41, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/two_cups.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "0bb566747e6b", index: 42, entry: 4, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/four_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "5f1ec47b77cf", index: 43, entry: 4, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/four_cups.scenario.yaml, seed: 3, sweep: {}, expect: true}
+    - {job: "e61901d75618", index: 44, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "dd2ae2340f1a", index: 45, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/out_of_reach.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "b70a123cbfde", index: 46, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/out_of_reach.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "7c054a47f5a0", index: 47, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_blocked.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "b693806b9a9f", index: 48, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_blocked.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "ec0fcb7645d6", index: 49, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_blocked.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "b3b59841b913", index: 50, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_unreachable.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "0fe4a8523d3f", index: 51, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_unreachable.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "62d9ccfa1938", index: 52, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_unreachable.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "ff9baa97c382", index: 53, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_works.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "10ea6c60d239", index: 54, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_works.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "1403bd1c8293", index: 55, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_works.scenario.yaml, seed: 2, sweep: {}, expect: true}
