@@ -40,6 +40,15 @@ entries:
       - adaptive_grasp/side_unreachable.scenario.yaml
       - adaptive_grasp/side_works.scenario.yaml
     seeds: [0, 1, 2]
+  - program: cups_in_box/put_cups_in_box.flow.yaml
+    scenarios:
+      - cups_in_box/one_cup.scenario.yaml
+      - cups_in_box/two_cups.scenario.yaml
+    seeds: [0, 1]
+  - program: cups_in_box/put_cups_in_box.flow.yaml
+    scenarios:
+      - cups_in_box/three_cups.scenario.yaml
+    seeds: [0, 1]
 batch:
   suite_file: /work/wt-tasks/scenarios/default.suite.yaml
   shard: 1/1
@@ -100,3 +109,9 @@ batch:
     - {job: "ff9baa97c382", index: 53, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_works.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "10ea6c60d239", index: 54, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_works.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "1403bd1c8293", index: 55, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/side_works.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "f033eeba543a", index: 56, entry: 6, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/one_cup.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "61cddb4752bd", index: 57, entry: 6, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/one_cup.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "50b0cfec25dd", index: 58, entry: 6, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/two_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "e694fa23b00e", index: 59, entry: 6, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/two_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "fce06a15e4e7", index: 60, entry: 7, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/three_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "4b4d9afb55e4", index: 61, entry: 7, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/three_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}

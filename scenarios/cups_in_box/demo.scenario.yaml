@@ -1,0 +1,27 @@
+roboflow_scenario: 1
+name: cups_in_box_demo
+description: >
+  The demonstration scene for putting the stacked cups into the box: two
+  white paper cups (7 cm rim, 10 cm tall) and the blue box. The teacher first
+  calls the stacking program (it stacks the two), then shows how to put the
+  stack into the box (demo.demo.yaml).
+seed: 0
+robot:
+  base: [0.0, 0.0, 0.0]
+  torso: 0.2
+  arms: untucked
+  head: [0.0, 0.0]
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
+  objects:
+    - {type: cup, name: c1, surface: table_1, at: [-0.12, 0.14], radius: 0.035, height: 0.10, color: white}
+    - {type: cup, name: c2, surface: table_1, at: [-0.12, -0.02], radius: 0.035, height: 0.10, color: white}
+    - {type: box, name: bin, surface: table_1, at: [0.0, -0.3], size: [0.22, 0.30, 0.12], color: blue}
+locations:
+  table_1: [0.0, 0.0, 0.0]
+goal:
+  - {inside: [c1, bin]}
+  - {inside: [c2, bin]}
+cameras:
+  - {name: overview, pos: [2.0, -1.6, 1.9], lookat: [0.7, 0.0, 0.75]}
