@@ -49,8 +49,15 @@ entries:
     scenarios:
       - cups_in_box/three_cups.scenario.yaml
     seeds: [0, 1]
+  - program: nav_retry/nav_retry.flow.yaml
+    scenarios:
+      - nav_retry/blocked_for_good.scenario.yaml
+      - nav_retry/blocked_then_cleared.scenario.yaml
+      - nav_retry/clear_path.scenario.yaml
+      - nav_retry/cleared_late.scenario.yaml
+    seeds: [0]
 batch:
-  suite_file: /work/wt-tasks/scenarios/default.suite.yaml
+  suite_file: /work/main/scenarios/default.suite.yaml
   shard: 1/1
   jobs:
     - {job: "57a3137095a1", index: 0, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/big_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
@@ -115,3 +122,7 @@ batch:
     - {job: "e694fa23b00e", index: 59, entry: 6, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/two_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "fce06a15e4e7", index: 60, entry: 7, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/three_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "4b4d9afb55e4", index: 61, entry: 7, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/three_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "55f647a01d78", index: 62, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/blocked_for_good.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "38b3f3cfd830", index: 63, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/blocked_then_cleared.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "2394e2fbe72d", index: 64, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/clear_path.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "29eeb75d48ad", index: 65, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/cleared_late.scenario.yaml, seed: 0, sweep: {}, expect: true}

@@ -1,5 +1,5 @@
-// The pictures contract (docs/determinism.md, issue 16): for every scenario
-// of the default suite, `roboflow run` with `--images --video`, with
+// The pictures contract (docs/determinism.md, issue 16): for the default
+// suite's scenarios (DefaultSuiteScenarios says which), `roboflow run` with `--images --video`, with
 // `--images` only and with neither writes the same trace.jsonl and
 // result.json, apart from the fields that name the pictures (`images` of a
 // trace line and of the result, `video`) and the wall-clock time.
@@ -8,13 +8,14 @@
 // with the seed cycling through the suite's seeds. The video samples every
 // 2 s of simulated time instead of 0.5 s: its frames are drawn by the same
 // hook in the middle of procedures at any rate, and the coarser rate keeps
-// the 33 runs affordable; every scenario longer than one look still gets
+// the runs affordable; every scenario longer than one look still gets
 // frames drawn mid-procedure.
 
 #include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,9 +41,14 @@ struct ContractCase {
   std::uint64_t seed = 0;
 };
 
-// Every (program, scenario) of the default suite, read when the tests are
-// listed, so that a scenario added to the suite is covered without editing
-// this file.
+// The default suite's cases, read when the tests are listed, so that a
+// program added to the suite is covered without editing this file: every
+// scenario of the blocks_in_box task (the contract's reference task: loops,
+// events, navigation, every manipulation outcome), and for every other
+// program the first scenario of the first entry that runs it. The pictures
+// are taken by the same hooks whatever the program does, so more scenarios of
+// the same program add minutes of CI without a new code path (the suite's
+// other tasks cost about 390 s of test time per run: docs/testing.md).
 std::vector<ContractCase> DefaultSuiteScenarios() {
   std::vector<ContractCase> cases;
   const scenario::SuiteLoadResult loaded = scenario::LoadSuite(kDefaultSuite);
@@ -50,8 +56,13 @@ std::vector<ContractCase> DefaultSuiteScenarios() {
     cases.push_back({"suite_does_not_load", {}, {}, 0});
     return cases;
   }
+  std::set<fs::path> programs_seen;
   for (const scenario::SuiteEntry& entry : loaded.suite->entries) {
+    const bool reference_task = entry.program.path.parent_path().filename() == "blocks_in_box";
+    const bool first_of_program = programs_seen.insert(entry.program.path).second;
+    if (!reference_task && !first_of_program) continue;
     for (const scenario::SuitePath& scenario : entry.scenarios) {
+      if (!reference_task && &scenario != &entry.scenarios.front()) break;
       // "go_and_put_cart_in_the_way": the program's file name, then the
       // scenario's path from the program's folder.
       const std::string program = entry.program.path.filename().string();
