@@ -194,8 +194,9 @@ ChangeResult ApplyEventAction(const ComposedWorld& world, mjData* data, const sc
   if (const std::string link = RobotLinkInside(world, data, entry->body_id); !link.empty()) {
     for (int i = 0; i < 3; ++i) p[i] = parked[static_cast<size_t>(i)];
     for (int i = 0; i < 4; ++i) q[i] = parked[static_cast<size_t>(3 + i)];
-    return Fail(ChangeStatus::kOccupied, fmt::format("the spot for '{}' is taken by the robot: its {} is inside it",
-                                                     furniture.name, link));
+    return Fail(
+        ChangeStatus::kOccupied,
+        fmt::format("the spot for '{}' is taken by the robot: its {} is inside it", furniture.name, link));
   }
   return {};
 }
