@@ -137,13 +137,23 @@ GoalCheckResult Inside(const world::ComposedWorld& world, const mjData* data,
   }
   if (std::optional<SurfaceNow> surface = Surface(world, data, spec.container)) {
     // An enclosed furniture surface (trash can, drawer): inside its walls,
-    // above its floor and below the furniture's top.
+    // above its floor and below the furniture's top, or, for a drawer, below
+    // the floor of the drawer above it (what lies in drawer_1 is not in the
+    // drawer_2 under it).
     const world::SurfaceEntry* entry = world.index.FindSurface(spec.container);
     const world::FurnitureEntry* furniture = world.index.FindFurniture(entry->furniture);
     const double c = std::cos(surface->yaw), s = std::sin(surface->yaw);
     const Eigen::Vector2d d = object->p_W.head<2>() - surface->center_W;
     const Eigen::Vector2d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
-    const double top = furniture != nullptr ? furniture->size[2] : surface->top_z + 1.0;
+    double top = furniture != nullptr ? furniture->size[2] : surface->top_z + 1.0;
+    if (world.index.FindDrawer(spec.container) != nullptr) {
+      for (const world::DrawerEntry& other : world.index.drawers) {
+        if (other.furniture != entry->furniture || other.name == spec.container) continue;
+        const world::SurfaceEntry* above = world.index.FindSurface(other.name);
+        if (above != nullptr && above->geometry.top_z > surface->top_z)
+          top = std::min(top, above->geometry.top_z);
+      }
+    }
     const bool inside = std::abs(local.x()) <= surface->half.x() &&
                         std::abs(local.y()) <= surface->half.y() && object->p_W.z() >= surface->top_z &&
                         object->p_W.z() <= top;

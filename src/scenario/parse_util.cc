@@ -72,6 +72,23 @@ std::optional<std::string> ReadName(const YAML::Node& node, const yaml::Context&
   return name;
 }
 
+std::optional<std::string> ReadPlaceName(const YAML::Node& node, const yaml::Context& context,
+                                         std::string_view what) {
+  std::optional<std::string> name = yaml::ReadString(node, context, what);
+  if (!name) return std::nullopt;
+  const size_t dot = name->find('.');
+  const bool ok = dot == std::string::npos
+                      ? yaml::IsIdentifier(*name)
+                      : yaml::IsIdentifier(name->substr(0, dot)) && yaml::IsIdentifier(name->substr(dot + 1));
+  if (!ok) {
+    context.Error(node, fmt::format("{} '{}' must match [a-z][a-z0-9_]* or <furniture>.<part> (e.g. "
+                                    "cabinet.drawer_1)",
+                                    what, *name));
+    return std::nullopt;
+  }
+  return name;
+}
+
 std::optional<double> ReadPositive(const YAML::Node& node, const yaml::Context& context,
                                    std::string_view what) {
   std::optional<double> value = yaml::ReadDouble(node, context, what);

@@ -25,6 +25,10 @@ bool CheckKindAndVersion(const YAML::Node& root, const yaml::Context& context, s
 std::string LineColumn(const core::SourceLocation& location);
 
 // A string matching [a-z][a-z0-9_]*.
+// A name, or a furniture part "cabinet.drawer_1" (a place: a surface or
+// container).
+std::optional<std::string> ReadPlaceName(const YAML::Node& node, const yaml::Context& context,
+                                         std::string_view what);
 std::optional<std::string> ReadName(const YAML::Node& node, const yaml::Context& context,
                                     std::string_view what);
 // A number > 0.

@@ -131,6 +131,10 @@ class ScenarioParser {
   // ------------------------------------------------------ second pass
   void CheckReferences();
   void CheckSurface(const OnSurface& surface);
+  // A drawer named as a surface or container, "cabinet.drawer_N": nullopt
+  // when `name` is not of that form, else whether it names a drawer of this
+  // scenario (an error is reported when not).
+  std::optional<bool> CheckDrawerName(const std::string& name, const SourceLocation& where);
   void CheckAttached(const std::string& marker, const Attached& attached);
   // Unknown names in goal checks and move events are warnings: the run can
   // still go ahead (a check on an absent object simply does not hold).
@@ -450,8 +454,51 @@ std::optional<Furniture> ScenarioParser::ParseFurniture(const YAML::Node& node, 
         furniture.spec = TableSpec{};
         break;
       case FurnitureType::kCabinet: {
-        CabinetSpec cabinet{1};
-        if (auto value = reader.Optional("drawers")) {
+        CabinetSpec cabinet{1, {}};
+        if (auto value = reader.Optional("drawers"); value && value->IsMap()) {
+          // drawer_1 .. drawer_N with their openings at the start.
+          std::map<int, double> openings;
+          for (const auto& item : *value) {
+            const std::string key = item.first.as<std::string>("");
+            int k = 0;
+            if (key.rfind("drawer_", 0) == 0 && key.size() > 7 &&
+                key.find_first_not_of("0123456789", 7) == std::string::npos && key.size() < 10) {
+              k = std::stoi(key.substr(7));
+            }
+            if (k < 1 || k > kMaxDrawers) {
+              context_.Error(item.first,
+                             fmt::format("drawers are drawer_1 .. drawer_{}, not '{}'", kMaxDrawers, key));
+              ok = false;
+              continue;
+            }
+            std::optional<double> opening = yaml::ReadDouble(item.second, context_, key);
+            if (!opening) {
+              ok = false;
+            } else if (!(*opening >= 0.0 && *opening <= 1.0)) {
+              context_.Error(item.second, fmt::format("{} opening must be within 0..1 m (0 = closed), not {}",
+                                                      key, *opening));
+              ok = false;
+            } else {
+              openings[k] = *opening;
+            }
+          }
+          const int count = openings.empty() ? 0 : openings.rbegin()->first;
+          if (ok && static_cast<int>(openings.size()) != count) {
+            for (int k = 1; k <= count; ++k) {
+              if (!openings.contains(k)) {
+                context_.Error(*value, fmt::format("drawers lists drawer_{} but not drawer_{}: name every "
+                                                   "drawer from drawer_1",
+                                                   count, k));
+                ok = false;
+                break;
+              }
+            }
+          }
+          if (ok) {
+            cabinet.drawers = count;
+            for (const auto& [k, opening] : openings) cabinet.openings.push_back(opening);
+          }
+        } else if (value) {
           if (auto drawers = need(yaml::ReadInt(*value, context_, "drawers"))) {
             if (*drawers < 0 || *drawers > kMaxDrawers) {
               context_.Error(*value,
@@ -703,7 +750,7 @@ std::optional<Placement> ScenarioParser::ParsePlacement(const YAML::Node& node, 
   }
   if (surface) {
     OnSurface on;
-    std::optional<std::string> name = detail::ReadName(*surface, context_, "surface");
+    std::optional<std::string> name = detail::ReadPlaceName(*surface, context_, "surface");
     if (!name) return std::nullopt;
     on.surface = *name;
     on.location = context_.Where(*surface);
@@ -1060,7 +1107,10 @@ std::optional<GoalCheck> ScenarioParser::ParseGoalCheck(const YAML::Node& node) 
       ok = false;
     } else {
       for (size_t i = 0; i < 2; ++i) {
-        std::optional<std::string> name = detail::ReadName(value[i], context_, "name");
+        // The second name of inside, resting_on, not_present may be a drawer.
+        std::optional<std::string> name = i == 1 && kind != "stacked"
+                                              ? detail::ReadPlaceName(value[i], context_, "name")
+                                              : detail::ReadName(value[i], context_, "name");
         if (name) {
           names[i] = *name;
         } else {
@@ -1199,7 +1249,35 @@ const Object* ScenarioParser::FindAnyObject(const std::string& name) const {
   return nullptr;
 }
 
+std::optional<bool> ScenarioParser::CheckDrawerName(const std::string& name, const SourceLocation& where) {
+  const size_t dot = name.find('.');
+  if (dot == std::string::npos) return std::nullopt;
+  const std::string cabinet = name.substr(0, dot), part = name.substr(dot + 1);
+  const Furniture* furniture = FindFurniture(scenario_, cabinet);
+  if (furniture == nullptr) {
+    sink_.Error("scenario",
+                fmt::format("'{}' names '{}', which is not a furniture item of this scenario", name, cabinet),
+                where);
+    return false;
+  }
+  const std::vector<std::string> parts = PartsOf(*furniture);
+  if (std::find(parts.begin(), parts.end(), part) == parts.end()) {
+    std::string list;
+    for (const std::string& p : parts) list += fmt::format("{}{}", list.empty() ? "" : ", ", p);
+    sink_.Error(
+        "scenario",
+        fmt::format("{} '{}' has no drawer '{}' ({})", FurnitureTypeName(furniture->type()), furniture->name,
+                    part, parts.empty() ? "it has no drawers" : "its drawers: " + list),
+        where);
+    return false;
+  }
+  return true;
+}
+
 void ScenarioParser::CheckSurface(const OnSurface& on) {
+  // In a drawer: where in it is the composer's to check (the drawer's inner
+  // size follows from the cabinet's).
+  if (CheckDrawerName(on.surface, on.location).has_value()) return;
   const Furniture* furniture = FindFurniture(scenario_, on.surface);
   if (furniture == nullptr) {
     auto it = names_.find(on.surface);
@@ -1313,10 +1391,18 @@ void ScenarioParser::CheckGoalCheck(const GoalCheck& check, const std::vector<So
   };
   if (const auto* inside = std::get_if<InsideCheck>(&check.spec)) {
     first_is_object(inside->object, "inside");
-    if (const NameEntry* entry = second_entry(inside->container, "inside")) {
-      if (entry->type != "box" && entry->type != "cup" && entry->type != "trash_can") {
+    if (CheckDrawerName(inside->container, where[1]).has_value()) {
+      // A drawer is a container.
+    } else if (const NameEntry* entry = second_entry(inside->container, "inside")) {
+      if (entry->type == "cabinet") {
         sink_.Error("scenario",
-                    fmt::format("inside needs a container (a box, cup or trash_can), but '{}' is {}",
+                    fmt::format("inside needs a container: name one of the drawers of cabinet '{}', e.g. "
+                                "{}.drawer_1",
+                                inside->container, inside->container),
+                    where[1]);
+      } else if (entry->type != "box" && entry->type != "cup" && entry->type != "trash_can") {
+        sink_.Error("scenario",
+                    fmt::format("inside needs a container (a box, cup, trash_can or drawer), but '{}' is {}",
                                 inside->container, Article(entry->type)),
                     where[1]);
       }
@@ -1333,7 +1419,9 @@ void ScenarioParser::CheckGoalCheck(const GoalCheck& check, const std::vector<So
     }
   } else if (const auto* resting = std::get_if<RestingOnCheck>(&check.spec)) {
     first_is_object(resting->object, "resting_on");
-    if (const NameEntry* entry = second_entry(resting->support, "resting_on")) {
+    if (CheckDrawerName(resting->support, where[1]).has_value()) {
+      // A drawer's floor is a support.
+    } else if (const NameEntry* entry = second_entry(resting->support, "resting_on")) {
       if (entry->type == "wall" || entry->type == "marker") {
         sink_.Error(
             "scenario",
@@ -1343,7 +1431,9 @@ void ScenarioParser::CheckGoalCheck(const GoalCheck& check, const std::vector<So
     }
   } else if (const auto* absent = std::get_if<NotPresentCheck>(&check.spec)) {
     first_is_object(absent->object, "not_present");
-    if (const NameEntry* entry = second_entry(absent->surface, "not_present")) {
+    if (CheckDrawerName(absent->surface, where[1]).has_value()) {
+      // Out of a drawer.
+    } else if (const NameEntry* entry = second_entry(absent->surface, "not_present")) {
       if (entry->type == "wall" || entry->type == "marker") {
         sink_.Error(
             "scenario",

@@ -35,7 +35,16 @@ Json FurnitureJson(const Furniture& furniture) {
     json["pos"] = furniture.pos;
     json["yaw"] = furniture.yaw;
     json["size"] = furniture.size;
-    if (const auto* cabinet = std::get_if<CabinetSpec>(&furniture.spec)) json["drawers"] = cabinet->drawers;
+    if (const auto* cabinet = std::get_if<CabinetSpec>(&furniture.spec)) {
+      if (cabinet->openings.empty()) {
+        json["drawers"] = cabinet->drawers;
+      } else {
+        Json drawers = Json::object();
+        for (size_t k = 0; k < cabinet->openings.size(); ++k)
+          drawers[fmt::format("drawer_{}", k + 1)] = cabinet->openings[k];
+        json["drawers"] = drawers;
+      }
+    }
   }
   json["color"] = furniture.color;
   return json;

@@ -179,6 +179,9 @@ class Composer {
   bool Place(PlacedObject& placed, const scenario::Placement& placement, double yaw,
              const core::SourceLocation& where, bool check_overlaps);
   const SurfaceGeometry* FindSurface(std::string_view name, bool* reserved) const;
+  // How far the drawer of that name ("cabinet.drawer_N") is open at the
+  // start; 0 for anything else.
+  double InitialOpening(std::string_view drawer) const;
   bool NameIsFree(const std::string& name, const core::SourceLocation& where);
 
   Element BuildDocument();
@@ -269,6 +272,16 @@ void Composer::CollectFurniture() {
   for (const Furniture& furniture : scenario_.furniture) {
     if (!NameIsFree(furniture.name, furniture.location)) continue;
     furniture_.push_back({furniture, DescribeFurniture(furniture), false, {}});
+    // Drawers open at the start: within their slides.
+    if (const auto* cabinet = std::get_if<scenario::CabinetSpec>(&furniture.spec)) {
+      const FurnitureGeometry& geometry = furniture_.back().geometry;
+      for (size_t k = 0; k < cabinet->openings.size() && k < geometry.drawers.size(); ++k) {
+        if (cabinet->openings[k] > geometry.drawers[k].travel + 1e-9) {
+          Error(furniture.location, fmt::format("{} opens at most {:.3f} m, not {}", geometry.drawers[k].name,
+                                                geometry.drawers[k].travel, cabinet->openings[k]));
+        }
+      }
+    }
   }
   int parked = 0;
   for (const scenario::Event& event : scenario_.events) {
@@ -280,6 +293,17 @@ void Composer::CollectFurniture() {
     const Vec3 parking{kParkingX + 6.0 * parked++, kParkingY + 4 * kParkingSpacing, 0.0};
     furniture_.push_back({*furniture, DescribeFurniture(*furniture), true, parking});
   }
+}
+
+double Composer::InitialOpening(std::string_view drawer) const {
+  for (const PlacedFurniture& furniture : furniture_) {
+    const auto* cabinet = std::get_if<scenario::CabinetSpec>(&furniture.furniture.spec);
+    if (cabinet == nullptr) continue;
+    for (size_t k = 0; k < furniture.geometry.drawers.size() && k < cabinet->openings.size(); ++k) {
+      if (furniture.geometry.drawers[k].name == drawer) return cabinet->openings[k];
+    }
+  }
+  return 0.0;
 }
 
 const SurfaceGeometry* Composer::FindSurface(std::string_view name, bool* reserved) const {
@@ -457,6 +481,11 @@ bool Composer::Place(PlacedObject& placed, const scenario::Placement& placement,
     }
     request.surface = surface;
     request.X_WS = surface->frame;
+    // A drawer's surface frame is the closed drawer's; it opens along the
+    // cabinet's +x.
+    const double opening = InitialOpening(surface->name);
+    request.X_WS.x += opening * std::cos(request.X_WS.yaw);
+    request.X_WS.y += opening * std::sin(request.X_WS.yaw);
     request.at = on->at;
   } else if (const auto* at = std::get_if<scenario::AtPosition>(&placement)) {
     request.bottom_W = at->pos;
@@ -757,6 +786,10 @@ std::optional<ComposedWorld> Composer::Compile(Element document) {
 
   world.initial_ctrl.assign(static_cast<size_t>(m->nu), 0.0);
   world.initial_qpos.assign(m->qpos0, m->qpos0 + m->nq);
+  for (const DrawerEntry& drawer : index.drawers) {
+    if (drawer.qpos_adr >= 0)
+      world.initial_qpos[static_cast<size_t>(drawer.qpos_adr)] = InitialOpening(drawer.name);
+  }
   if (options_.include_robot) {
     RobotInitialState robot;
     robot.base = scenario_.robot.base;

@@ -411,5 +411,81 @@ TEST_F(StayGoalTest, RobotAtNeedsTheBaseWithinItsTolerances) {
   EXPECT_FALSE(Check(2).pass) << Check(2).reason;
 }
 
+// Drawers as places: a block put into a drawer that is open at the start,
+// then taken out onto the table.
+constexpr const char* kDrawerScenario = R"(roboflow_scenario: 1
+name: drawer_places
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
+    - {type: cabinet, name: cabinet, pos: [0.0, 1.5], yaw: -1.5708, size: [0.5, 0.45, 0.75], drawers: {drawer_1: 0.15, drawer_2: 0}}
+  objects:
+    - {type: block, name: b1, surface: cabinet.drawer_1, at: [0.0, 0.0], size: [0.05, 0.05, 0.05], color: red}
+goal:
+  - {inside: [b1, cabinet.drawer_1]}
+  - {resting_on: [b1, cabinet.drawer_1]}
+  - {not_present: [b1, cabinet.drawer_1]}
+  - {drawer: cabinet.drawer_1, state: open}
+  - {inside: [b1, cabinet.drawer_2]}
+)";
+
+TEST(DrawerGoalTest, ABlockInAnOpenDrawerIsInsideItAndOutOfItOnTheTable) {
+  scenario::ScenarioLoadResult loaded = scenario::ParseScenario(kDrawerScenario, "drawer.scenario.yaml");
+  ASSERT_TRUE(loaded.scenario) << loaded.diagnostics.FormatAll();
+  world::ComposeOptions options;
+  options.include_robot = false;
+  world::ComposeResult composed = world::ComposeWorld(*loaded.scenario, options);
+  ASSERT_TRUE(composed.world) << composed.diagnostics.FormatAll();
+  const world::ComposedWorld& world = *composed.world;
+  core::DataPtr data = core::MakeData(world.model.get());
+  world::ResetToInitialState(world, data.get());
+  // The drawer starts 15 cm open, and the block is in it (ground truth: the
+  // cabinet faces -y, so the open drawer reaches towards the table).
+  const world::DrawerEntry* drawer = world.index.FindDrawer("cabinet.drawer_1");
+  ASSERT_NE(drawer, nullptr);
+  EXPECT_DOUBLE_EQ(data->qpos[drawer->qpos_adr], 0.15);
+  EXPECT_DOUBLE_EQ(data->qpos[world.index.FindDrawer("cabinet.drawer_2")->qpos_adr], 0.0);
+  const world::ObjectEntry* b1 = world.index.FindObject("b1");
+  EXPECT_EQ(b1->support, "cabinet.drawer_1");
+  // Let it settle on the drawer's floor for half a second.
+  for (int i = 0; i < 250; ++i) mj_step(world.model.get(), data.get());
+  // 15 cm further out (towards -y) than in the same drawer closed.
+  std::string closed_text = kDrawerScenario;
+  closed_text.replace(closed_text.find("drawer_1: 0.15"), 14, "drawer_1: 0");
+  const scenario::ScenarioLoadResult closed = scenario::ParseScenario(closed_text, "closed.scenario.yaml");
+  ASSERT_TRUE(closed.scenario) << closed.diagnostics.FormatAll();
+  const world::ComposeResult closed_world = world::ComposeWorld(*closed.scenario, options);
+  ASSERT_TRUE(closed_world.world) << closed_world.diagnostics.FormatAll();
+  EXPECT_NEAR(b1->p_W[1] - closed_world.world->index.FindObject("b1")->p_W[1], -0.15, 1e-6);
+  EXPECT_NEAR(data->qpos[b1->qpos_adr + 1], b1->p_W[1], 0.005);  // and it stayed there
+  auto passes = [&] {
+    std::vector<bool> result;
+    for (const GoalCheckResult& check : EvaluateGoal(world, data.get(), *loaded.scenario).checks)
+      result.push_back(check.pass);
+    return result;
+  };
+  EXPECT_EQ(passes(), (std::vector<bool>{true, true, false, true, false}));
+  // Taken out and put on the table: in neither drawer, and not_present.
+  double* q = data->qpos + b1->qpos_adr;
+  q[0] = 0.65, q[1] = 0.0, q[2] = 0.74 + 0.025;
+  mj_forward(world.model.get(), data.get());
+  EXPECT_EQ(passes(), (std::vector<bool>{false, false, true, true, false}));
+}
+
+TEST(DrawerGoalTest, AnOpeningPastTheSlideIsALocatedError) {
+  std::string text = kDrawerScenario;
+  text.replace(text.find("drawer_1: 0.15"), 14, "drawer_1: 0.9");
+  scenario::ScenarioLoadResult loaded = scenario::ParseScenario(text, "drawer.scenario.yaml");
+  ASSERT_TRUE(loaded.scenario) << loaded.diagnostics.FormatAll();
+  world::ComposeOptions options;
+  options.include_robot = false;
+  world::ComposeResult composed = world::ComposeWorld(*loaded.scenario, options);
+  EXPECT_FALSE(composed.world);
+  EXPECT_THAT(
+      composed.diagnostics.FormatAll(),
+      ::testing::MatchesRegex("drawer\\.scenario\\.yaml:6:7: error\\[[a-z]+\\]: cabinet\\.drawer_1 opens at "
+                              "most 0\\.[0-9]{3} m, not 0\\.9\n(.|\n)*"));
+}
+
 }  // namespace
 }  // namespace roboflow::procedures

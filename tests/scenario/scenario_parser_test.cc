@@ -254,10 +254,11 @@ TEST(InvalidScenarioTest, GoalReferences) {
       warned.diagnostics.FormatAll(),
       "bad.scenario.yaml:11:15: warning[scenario]: goal check inside names 'b9', which is neither an object "
       "of this scenario nor placed by an event\n");
-  EXPECT_EQ(Diagnose(WithBase("goal:\n  - {inside: [b1, b1]}\n")),
-            "bad.scenario.yaml:10:19: error[scenario]: inside needs a container (a box, cup or trash_can), "
-            "but 'b1' "
-            "is a block\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("goal:\n  - {inside: [b1, b1]}\n")),
+      "bad.scenario.yaml:10:19: error[scenario]: inside needs a container (a box, cup, trash_can or drawer), "
+      "but 'b1' "
+      "is a block\n");
   EXPECT_EQ(
       Diagnose(WithBase("goal:\n  - {stacked: [table_1, b1]}\n")),
       "bad.scenario.yaml:10:16: error[scenario]: stacked needs an object first, but 'table_1' is a table\n");
@@ -287,6 +288,51 @@ TEST(InvalidScenarioTest, GoalReferences) {
             "bad.scenario.yaml:10:18: error[scenario]: stack needs objects, but 'table_1' is a table\n");
   EXPECT_EQ(Diagnose(WithBase("goal:\n  - {stack: [b1, b1]}\n")),
             "bad.scenario.yaml:10:18: error[scenario]: stack names 'b1' twice\n");
+  // Drawers as places: named cabinet.drawer_N as containers, supports and
+  // surfaces; opened at the start by `drawers: {drawer_1: m, ...}`.
+  EXPECT_EQ(
+      Diagnose(WithBase("goal:\n  - {inside: [b1, cab.drawer_2]}\n  - {resting_on: [b1, cab.drawer_1]}\n"
+                        "  - {not_present: [b1, cab.drawer_1]}\n")),
+      "");
+  EXPECT_EQ(Diagnose(WithBase("goal:\n  - {inside: [b1, cab.drawer_3]}\n")),
+            "bad.scenario.yaml:10:19: error[scenario]: cabinet 'cab' has no drawer 'drawer_3' (its drawers: "
+            "drawer_1, drawer_2)\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("goal:\n  - {inside: [b1, shelf.drawer_1]}\n")),
+      "bad.scenario.yaml:10:19: error[scenario]: 'shelf.drawer_1' names 'shelf', which is not a furniture "
+      "item of this scenario\n");
+  EXPECT_EQ(Diagnose(WithBase("goal:\n  - {inside: [b1, cab]}\n")),
+            "bad.scenario.yaml:10:19: error[scenario]: inside needs a container: name one of the drawers of "
+            "cabinet 'cab', e.g. cab.drawer_1\n");
+  EXPECT_EQ(Diagnose(WithBase(
+                "    - {type: block, name: b2, surface: table_1.drawer_1, size: [0.05, 0.05, 0.05]}\n")),
+            "bad.scenario.yaml:9:40: error[scenario]: table 'table_1' has no drawer 'drawer_1' (it has no "
+            "drawers)\n");
+  {
+    std::string opened =
+        WithBase("    - {type: block, name: b2, surface: cab.drawer_1, size: [0.05, 0.05, 0.05]}\n");
+    opened.replace(opened.find("drawers: 2"), 10, "drawers: {drawer_1: 0.12, drawer_2: 0}");
+    const ScenarioLoadResult result = ParseScenario(opened, "ok.scenario.yaml");
+    ASSERT_TRUE(result.scenario) << result.diagnostics.FormatAll();
+    const auto& cabinet = std::get<CabinetSpec>(result.scenario->furniture[1].spec);
+    EXPECT_EQ(cabinet.drawers, 2);
+    EXPECT_EQ(cabinet.openings, (std::vector<double>{0.12, 0.0}));
+  }
+  auto with_drawers = [](std::string_view drawers) {
+    std::string text(kBase);
+    text.replace(text.find("drawers: 2"), 10, "drawers: " + std::string(drawers));
+    return Diagnose(text);
+  };
+  EXPECT_EQ(
+      with_drawers("{drawer_2: 0.1}"),
+      "bad.scenario.yaml:6:83: error[scenario]: drawers lists drawer_2 but not drawer_1: name every drawer "
+      "from drawer_1\n");
+  EXPECT_EQ(
+      with_drawers("{drawer_1: -0.1}"),
+      "bad.scenario.yaml:6:94: error[scenario]: drawer_1 opening must be within 0..1 m (0 = closed), not "
+      "-0.1\n");
+  EXPECT_EQ(with_drawers("{top: 0.1}"),
+            "bad.scenario.yaml:6:84: error[scenario]: drawers are drawer_1 .. drawer_8, not 'top'\n");
   EXPECT_EQ(Diagnose(WithBase("goal:\n  - {not_moved: cab}\n")),
             "bad.scenario.yaml:10:17: error[scenario]: not_moved needs an object, but 'cab' is a cabinet\n");
   // Where the robot ends: a location of the scenario, tolerances in range.

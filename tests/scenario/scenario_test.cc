@@ -9,9 +9,9 @@ const std::filesystem::path kData = SCENARIO_TEST_DATA;
 
 TEST(ScenarioModelTest, PartsOfACabinetAreItsDrawers) {
   Furniture cabinet;
-  cabinet.spec = CabinetSpec{3};
+  cabinet.spec = CabinetSpec{3, {}};
   EXPECT_EQ(PartsOf(cabinet), (std::vector<std::string>{"drawer_1", "drawer_2", "drawer_3"}));
-  cabinet.spec = CabinetSpec{0};
+  cabinet.spec = CabinetSpec{0, {}};
   EXPECT_TRUE(PartsOf(cabinet).empty());
   Furniture table;
   table.spec = TableSpec{};

@@ -63,6 +63,10 @@ enum class FurnitureType { kTable, kCabinet, kTrashCan, kObstacle, kWall };
 struct TableSpec {};
 struct CabinetSpec {
   int drawers = 0;  // drawer_1 (top) .. drawer_N, stacked in the front face
+  // How far each drawer is open at the start (m, 0 = closed), drawer_1
+  // first: `drawers: {drawer_1: 0.15, drawer_2: 0}`. Empty for `drawers: N`
+  // (all closed).
+  std::vector<double> openings;
 };
 struct TrashCanSpec {};
 struct ObstacleSpec {};
