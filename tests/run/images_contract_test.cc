@@ -45,7 +45,8 @@ struct ContractCase {
 // program added to the suite is covered without editing this file: every
 // scenario of the blocks_in_box task (the contract's reference task: loops,
 // events, navigation, every manipulation outcome), and for every other
-// program the first scenario of the first entry that runs it. The pictures
+// program the first scenario (the suite sorts an entry's scenarios by path)
+// of the first entry that runs it. The pictures
 // are taken by the same hooks whatever the program does, so more scenarios of
 // the same program add minutes of CI without a new code path (the suite's
 // other tasks cost about 390 s of test time per run: docs/testing.md).
