@@ -64,3 +64,17 @@ entries:
       - nav_retry/cleared_late.scenario.yaml
       - nav_retry/blocked_for_good.scenario.yaml
     seeds: 1
+  # The paper's Sec. IV-B.2: the blocks-in-box program with its threshold
+  # raised to 0.12 m takes other objects. Two seeds each to keep the suite
+  # short; larger_blocks seeds 1 and 2 only (seed 0 misses, docs/paper_tasks.md:
+  # the gripper closes on nothing beside the long block).
+  - program: object_types/object_types.flow.yaml
+    scenarios:
+      - object_types/wide_blocks.scenario.yaml
+      - object_types/tall_block.scenario.yaml
+      - object_types/eraser.scenario.yaml
+      - object_types/sponge.scenario.yaml
+    seeds: 2
+  - program: object_types/object_types.flow.yaml
+    scenarios: [object_types/larger_blocks.scenario.yaml]
+    seeds: [1, 2]

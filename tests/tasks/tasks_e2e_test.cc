@@ -123,5 +123,35 @@ TEST(StackCups, ThreeCupsEndAsOneUprightStack) {
   EXPECT_EQ(GoalCheck(ran, "stack [c1, c2, c3]")["pass"], true);
 }
 
+// The paper's Sec. IV-B.2 (scenarios/object_types): the blocks-in-box program
+// with its threshold raised to 0.12 m puts a sponge (a mesh) into the box; a
+// 14 cm-tall block matches only thanks to the raised threshold, is lifted,
+// slips out while the taught carry drags it over the rim, and stays propped
+// on the rim: the near miss, where the ground truth says it is not inside.
+TEST(ObjectTypes, ASpongeMeshEndsInTheBoxAndATallBlockSlipsOutOnTheRim) {
+  const Ran sponge = RunTask("object_types", "object_types.flow.yaml", "sponge", 0);
+  EXPECT_EQ(sponge.result["result"], "success");
+  EXPECT_EQ(sponge.result["goal"], "pass");
+  EXPECT_EQ(sponge.result["edges"]["main/put_block.success"], 1);
+  EXPECT_EQ(sponge.result["edges"]["main/put_block.not_found"], 1);
+  EXPECT_EQ(GoalCheck(sponge, "inside [sponge, bin]")["pass"], true);
+
+  const Ran tall = RunTask("object_types", "object_types.flow.yaml", "tall_block", 0);
+  EXPECT_EQ(tall.result["result"], "failure");
+  EXPECT_EQ(tall.result["goal"], "fail");
+  EXPECT_EQ(tall.result["expected"], true);
+  const json& put = Transition(tall, "put_block");
+  EXPECT_EQ(put["output"], "failure");
+  EXPECT_EQ(put["details"]["failed_check"], "slip");
+  // Beyond the action's own 0.075 m, within the program's 0.12 m.
+  const double dissimilarity = put["details"]["assignment"][0]["dissimilarity"].get<double>();
+  EXPECT_GT(dissimilarity, 0.075);
+  EXPECT_LT(dissimilarity, 0.12);
+  EXPECT_EQ(put["details"]["moves"][1]["grasp"]["outcome"], "object");
+  const json& inside = GoalCheck(tall, "inside [tall, bin]");
+  EXPECT_EQ(inside["pass"], false);
+  EXPECT_THAT(inside["reason"].get<std::string>(), HasSubstr("in bin's frame"));
+}
+
 }  // namespace
 }  // namespace roboflow::run
