@@ -1,0 +1,16 @@
+roboflow: 1
+name: left_push
+description: "Recorded from push.demo.yaml by roboflow demo."
+main: main
+graphs:
+  main:
+    start: look_down
+    nodes:
+      look_down:
+        look_at: {pan: 0.0, tilt: 0.9}
+        next: push_left
+      push_left:
+        manipulate: {action: bottle_push}
+        outputs: {success: done, not_found: failed, unreachable: failed, failure: failed}
+      done: success
+      failed: failure
