@@ -78,3 +78,11 @@ entries:
   - program: object_types/object_types.flow.yaml
     scenarios: [object_types/larger_blocks.scenario.yaml]
     seeds: [1, 2]
+  # The paper's Fig. 8(c), partial: the right pick, else the left push, in a
+  # loop; the 0-push and out-of-reach scenarios only (1 and 2 pushes do not
+  # work yet, scenarios/supported_grasp/README.md). Two seeds each.
+  - program: supported_grasp/supported_grasp.flow.yaml
+    scenarios:
+      - supported_grasp/out_of_reach.scenario.yaml
+      - supported_grasp/no_push.scenario.yaml
+    seeds: 2

@@ -1,7 +1,7 @@
 roboflow_scenario: 1
 name: wide_blocks
 description: >
-  A 7 cm and an 8 cm cube: they match (0.04 and 0.05 m), but the hand, taught to come down at 57 degrees over a 5 cm block, is stopped by the first block's top edge before it gets around it: put_block fails (obstructed at step 2), both blocks stay on the table, the goal fails.
+  A 7 cm and an 8 cm cube: they match (0.02-0.05 m off), but the hand, taught to come down at 57 degrees around a 5 cm block, does not get around them. Seed 0: it is stopped on the first cube before the close (obstructed at step 2) and both stay on the table. Seed 1: the 7 cm cube goes in, the 8 cm cube's grasp pose would put the elbow on the table (unreachable, no collision-free path). Either way put_block ends the program in failure and the goal fails.
 seed: 40
 robot:
   base: [0.0, 0.0, 0.0]
