@@ -56,6 +56,22 @@ entries:
       - nav_retry/clear_path.scenario.yaml
       - nav_retry/cleared_late.scenario.yaml
     seeds: [0]
+  - program: object_types/object_types.flow.yaml
+    scenarios:
+      - object_types/eraser.scenario.yaml
+      - object_types/sponge.scenario.yaml
+      - object_types/tall_block.scenario.yaml
+      - object_types/wide_blocks.scenario.yaml
+    seeds: [0, 1]
+  - program: object_types/object_types.flow.yaml
+    scenarios:
+      - object_types/larger_blocks.scenario.yaml
+    seeds: [1, 2]
+  - program: supported_grasp/supported_grasp.flow.yaml
+    scenarios:
+      - supported_grasp/no_push.scenario.yaml
+      - supported_grasp/out_of_reach.scenario.yaml
+    seeds: [0, 1]
 batch:
   suite_file: /work/main/scenarios/default.suite.yaml
   shard: 1/1
@@ -126,3 +142,17 @@ batch:
     - {job: "38b3f3cfd830", index: 63, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/blocked_then_cleared.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "2394e2fbe72d", index: 64, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/clear_path.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "29eeb75d48ad", index: 65, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/cleared_late.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "6c575e6ec2a1", index: 66, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/eraser.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "67fa32a0e514", index: 67, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/eraser.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "3b765c1db014", index: 68, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/sponge.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "503c5835ec03", index: 69, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/sponge.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "788f63ee3354", index: 70, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/tall_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "ddeadbef88ad", index: 71, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/tall_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "dae288757ecf", index: 72, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/wide_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "4cea21527694", index: 73, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/wide_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "808bb2236889", index: 74, entry: 10, program: object_types/object_types.flow.yaml, scenario: object_types/larger_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "240d176fcbbf", index: 75, entry: 10, program: object_types/object_types.flow.yaml, scenario: object_types/larger_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "d910fdd3f7d0", index: 76, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/no_push.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "5770d635457f", index: 77, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/no_push.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "7e0ffc199a94", index: 78, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "164809009499", index: 79, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/out_of_reach.scenario.yaml, seed: 1, sweep: {}, expect: true}
