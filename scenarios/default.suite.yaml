@@ -67,7 +67,9 @@ entries:
   # The paper's Sec. IV-B.2: the blocks-in-box program with its threshold
   # raised to 0.12 m takes other objects. Two seeds each to keep the suite
   # short; larger_blocks seeds 1 and 2 only (seed 0 misses, docs/paper_tasks.md:
-  # the gripper closes on nothing beside the long block).
+  # the gripper closes on nothing beside the long block). The suite loader
+  # sorts an entry's scenarios, so the pictures contract runs eraser (not the
+  # cheaper wide_blocks listed first) and, below, no_push.
   - program: object_types/object_types.flow.yaml
     scenarios:
       - object_types/wide_blocks.scenario.yaml
