@@ -1,7 +1,9 @@
 // The paper's tabletop tasks on the real simulation, few and purposeful (each
 // run costs seconds): the adaptive grasp takes the side when it can and the
 // top when the side is blocked by a fixed object, and fails (the cup not
-// held) when the cup is out of reach; three cups end as one upright stack.
+// held) when the cup is out of reach; three cups end as one upright stack;
+// other objects go into the box (object_types); the right pick holds a bottle
+// (supported_grasp).
 // Every outcome is checked against the goal's ground truth and the trace's
 // reason, so that a pass for the wrong world would show.
 
@@ -121,6 +123,63 @@ TEST(StackCups, ThreeCupsEndAsOneUprightStack) {
   EXPECT_EQ(ran.result["edges"]["main/stack_cup.success"], 2);
   EXPECT_EQ(ran.result["edges"]["main/stack_cup.not_found"], 1);
   EXPECT_EQ(GoalCheck(ran, "stack [c1, c2, c3]")["pass"], true);
+}
+
+// The paper's Sec. IV-B.2 (scenarios/object_types): the blocks-in-box program
+// with its threshold raised to 0.12 m puts a sponge (a mesh) into the box; a
+// 14 cm-tall block matches only thanks to the raised threshold, is lifted,
+// slips out while the taught carry drags it over the rim, and stays propped
+// on the rim: the near miss, where the ground truth says it is not inside.
+TEST(ObjectTypes, ASpongeMeshEndsInTheBoxAndATallBlockSlipsOutOnTheRim) {
+  const Ran sponge = RunTask("object_types", "object_types.flow.yaml", "sponge", 0);
+  EXPECT_EQ(sponge.result["result"], "success");
+  EXPECT_EQ(sponge.result["goal"], "pass");
+  EXPECT_EQ(sponge.result["edges"]["main/put_block.success"], 1);
+  EXPECT_EQ(sponge.result["edges"]["main/put_block.not_found"], 1);
+  EXPECT_EQ(GoalCheck(sponge, "inside [sponge, bin]")["pass"], true);
+
+  const Ran tall = RunTask("object_types", "object_types.flow.yaml", "tall_block", 0);
+  EXPECT_EQ(tall.result["result"], "failure");
+  EXPECT_EQ(tall.result["goal"], "fail");
+  EXPECT_EQ(tall.result["expected"], true);
+  const json& put = Transition(tall, "put_block");
+  EXPECT_EQ(put["output"], "failure");
+  EXPECT_EQ(put["details"]["failed_check"], "slip");
+  // Beyond the action's own 0.075 m, within the program's 0.12 m.
+  const double dissimilarity = put["details"]["assignment"][0]["dissimilarity"].get<double>();
+  EXPECT_GT(dissimilarity, 0.075);
+  EXPECT_LT(dissimilarity, 0.12);
+  EXPECT_EQ(put["details"]["moves"][1]["grasp"]["outcome"], "object");
+  const json& inside = GoalCheck(tall, "inside [tall, bin]");
+  EXPECT_EQ(inside["pass"], false);
+  EXPECT_THAT(inside["reason"].get<std::string>(), HasSubstr("in bin's frame"));
+}
+
+// The paper's Fig. 8(c) (scenarios/supported_grasp): within the right arm's
+// reach the right pick holds the bottle upright, no push; out of both arms'
+// reach pick and push are unreachable and the bottle, untouched and upright,
+// is not held: the near miss, where `upright` alone would pass.
+TEST(SupportedGrasp, TheRightPickHoldsTheBottleAndOutOfReachItIsNotHeld) {
+  const Ran no_push = RunTask("supported_grasp", "supported_grasp.flow.yaml", "no_push", 0);
+  EXPECT_EQ(no_push.result["result"], "success");
+  EXPECT_EQ(no_push.result["goal"], "pass");
+  EXPECT_EQ(no_push.result["edges"]["main/pick_right.success"], 1);
+  EXPECT_EQ(no_push.result["edges"].count("main/push_left.success"), 0u) << no_push.result["edges"];
+  EXPECT_EQ(GoalCheck(no_push, "held bottle")["pass"], true);
+  EXPECT_EQ(GoalCheck(no_push, "upright bottle")["pass"], true);
+
+  const Ran far = RunTask("supported_grasp", "supported_grasp.flow.yaml", "out_of_reach", 0);
+  EXPECT_EQ(far.result["result"], "failure");
+  EXPECT_EQ(far.result["goal"], "fail");
+  EXPECT_EQ(far.result["expected"], true);
+  EXPECT_EQ(Transition(far, "pick_right")["output"], "unreachable");
+  EXPECT_EQ(Transition(far, "push_left")["output"], "unreachable");
+  EXPECT_THAT(Transition(far, "push_left")["details"]["reason"].get<std::string>(),
+              HasSubstr("out of the left arm's reach"));
+  EXPECT_EQ(GoalCheck(far, "upright bottle")["pass"], true);
+  const json& held = GoalCheck(far, "held bottle");
+  EXPECT_EQ(held["pass"], false);
+  EXPECT_THAT(held["reason"].get<std::string>(), HasSubstr("touches table_1"));
 }
 
 }  // namespace
