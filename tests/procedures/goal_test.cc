@@ -153,10 +153,12 @@ goal:
   - {held: b1}
 )";
 
-class CupGoalTest : public ::testing::Test {
+// A scenario's world composed for its goal checks, with or without the
+// robot, at its initial state; Check(i) evaluates the goal now.
+class ScenarioGoalTest : public ::testing::Test {
  protected:
-  void Compose(bool include_robot) {
-    scenario::ScenarioLoadResult loaded = scenario::ParseScenario(kCupScenario, "cup_goals.scenario.yaml");
+  void Compose(const char* text, const char* file, bool include_robot) {
+    scenario::ScenarioLoadResult loaded = scenario::ParseScenario(text, file);
     ASSERT_TRUE(loaded.scenario) << loaded.diagnostics.FormatAll();
     scenario_ = std::move(*loaded.scenario);
     world::ComposeOptions options;
@@ -166,7 +168,22 @@ class CupGoalTest : public ::testing::Test {
     world_ = std::move(composed.world);
     data_ = core::MakeData(world_->model.get());
     world::ResetToInitialState(*world_, data_.get());
-    mj_forward(world_->model.get(), data_.get());
+  }
+  const GoalCheckResult& Check(size_t i) {
+    last_ = EvaluateGoal(*world_, data_.get(), scenario_);
+    return last_.checks.at(i);
+  }
+
+  scenario::Scenario scenario_;
+  std::optional<world::ComposedWorld> world_;
+  core::DataPtr data_;
+  GoalReport last_;
+};
+
+class CupGoalTest : public ScenarioGoalTest {
+ protected:
+  void Compose(bool include_robot) {
+    ScenarioGoalTest::Compose(kCupScenario, "cup_goals.scenario.yaml", include_robot);
   }
   void SetUp() override { Compose(false); }
 
@@ -184,15 +201,6 @@ class CupGoalTest : public ::testing::Test {
     const world::ObjectEntry* entry = world_->index.FindObject(name);
     return {entry->p_W[0], entry->p_W[1], entry->p_W[2]};
   }
-  const GoalCheckResult& Check(size_t i) {
-    last_ = EvaluateGoal(*world_, data_.get(), scenario_);
-    return last_.checks.at(i);
-  }
-
-  scenario::Scenario scenario_;
-  std::optional<world::ComposedWorld> world_;
-  core::DataPtr data_;
-  GoalReport last_;
 };
 
 constexpr double kHalfPi = 1.5707963267948966;
@@ -333,35 +341,17 @@ goal:
   - {robot_at: table_1, within: 0.05, yaw_within: 0.05}
 )";
 
-class StayGoalTest : public ::testing::Test {
+class StayGoalTest : public ScenarioGoalTest {
  protected:
   void Compose(bool include_robot) {
-    scenario::ScenarioLoadResult loaded = scenario::ParseScenario(kStayScenario, "stay.scenario.yaml");
-    ASSERT_TRUE(loaded.scenario) << loaded.diagnostics.FormatAll();
-    scenario_ = std::move(*loaded.scenario);
-    world::ComposeOptions options;
-    options.include_robot = include_robot;
-    world::ComposeResult composed = world::ComposeWorld(scenario_, options);
-    ASSERT_TRUE(composed.world) << composed.diagnostics.FormatAll();
-    world_ = std::move(composed.world);
-    data_ = core::MakeData(world_->model.get());
-    world::ResetToInitialState(*world_, data_.get());
+    ScenarioGoalTest::Compose(kStayScenario, "stay.scenario.yaml", include_robot);
   }
   void SetUp() override { Compose(false); }
-  const GoalCheckResult& Check(size_t i) {
-    last_ = EvaluateGoal(*world_, data_.get(), scenario_);
-    return last_.checks.at(i);
-  }
   double* Qpos(const char* joint) {
     const int id = mj_name2id(world_->model.get(), mjOBJ_JOINT, joint);
     EXPECT_GE(id, 0) << joint;
     return data_->qpos + world_->model->jnt_qposadr[id];
   }
-
-  scenario::Scenario scenario_;
-  std::optional<world::ComposedWorld> world_;
-  core::DataPtr data_;
-  GoalReport last_;
 };
 
 TEST_F(StayGoalTest, NotMovedMeansWithinTwoCentimetresOfItsStart) {
