@@ -27,7 +27,7 @@ std::string List(const std::array<double, N>& values) {
 
 }  // namespace
 
-std::string WriteActionYaml(const Action& action) {
+std::string WriteActionYaml(const Action& action, const std::vector<std::string>& step_comments) {
   std::string out;
   out += "roboflow_action: 1\n";
   out += fmt::format("name: {}\n", action.name);
@@ -54,7 +54,16 @@ std::string WriteActionYaml(const Action& action) {
     }
   }
   out += "steps:\n";
-  for (const Step& step : action.steps) {
+  for (size_t i = 0; i < action.steps.size(); ++i) {
+    const Step& step = action.steps[i];
+    if (i < step_comments.size() && !step_comments[i].empty()) {
+      // One comment line: a newline in the text would end the comment.
+      std::string comment = step_comments[i];
+      for (char& c : comment) {
+        if (c == '\n' || c == '\r') c = ' ';
+      }
+      out += fmt::format("  # {}\n", comment);
+    }
     out += fmt::format("  - {{frame: {}, position: {}, orientation: {}, gripper: {}", step.frame,
                        List(step.position), List(step.orientation), GripperName(step.gripper));
     if (step.grasp) out += fmt::format(", grasp: {}", GraspName(*step.grasp));

@@ -28,6 +28,9 @@ int Run(const Options& options) {
   const run::DemoReport report = run::RecordDemo(request);
   std::cerr << report.diagnostics.FormatAll();
   if (report.exit_code != 0) return report.exit_code;
+  // Which landmark each pose was stored against and why (the warnings
+  // above are the poses stored against something else than they name).
+  for (const std::string& line : report.storage) std::cerr << line << '\n';
   for (const auto& file : report.written) std::cerr << "wrote " << file.string() << '\n';
   if (report.trace) {
     std::cerr << "wrote " << report.trace->string() << " and "

@@ -264,23 +264,21 @@ class Recorder {
     action.arm = show.arm;               // one Arm type (core/pr2.h)
     std::vector<int> used;               // candidate indices, in order of first use
     std::vector<control::Pose> reached;  // per pose: X_BT as measured
+    std::vector<std::string> comments;   // per pose: the landmark it is stored against and why
     const control::Pose X_WB = sim_->robot().BasePose();
     for (const scenario::DemoPose& pose : show.poses) {
-      // Where the object was when the demonstration began: a pose relative to
-      // a block the hand has since picked up means where the block was.
-      auto start = initial_poses_.find(pose.relative_to);
-      const std::optional<world::ObjectPose> object =
-          start == initial_poses_.end() ? std::nullopt : std::optional<world::ObjectPose>(start->second);
-      if (!object)
-        throw DemoError{fmt::format("no object '{}' in the scenario", pose.relative_to), pose.location};
-      control::Pose X_WO;
-      X_WO.p = Eigen::Vector3d(object->p_W[0], object->p_W[1], object->p_W[2]);
-      X_WO.q =
-          Eigen::Quaterniond(object->q_W[0], object->q_W[1], object->q_W[2], object->q_W[3]).normalized();
+      // The teacher's pose is relative to its anchor where the anchor was
+      // when the demonstration began: a pose relative to a block the hand
+      // has since picked up means where the block was.
+      const control::Pose X_WA = AnchorFrame(pose, X_WB);
+      // The landmark a marker or furniture pose is stored against, and the
+      // check that an object pose's object is in view: chosen before the arm
+      // moves, from what the robot perceived.
+      const std::optional<int> named = NamedLandmark(pose, candidates, show.action);
       control::Pose X_OT;
       X_OT.p = Eigen::Vector3d(pose.position[0], pose.position[1], pose.position[2]);
       X_OT.q = FromRpy(pose.rpy);
-      const control::Pose X_BT_goal = X_WB.Inverse() * X_WO * X_OT;
+      const control::Pose X_BT_goal = X_WB.Inverse() * X_WA * X_OT;
 
       const procedures::SkillResult moved = sim_->robot().MoveArm(action.arm, X_BT_goal, std::nullopt,
                                                                   /*drive_into_obstacles=*/pose.allow_offset);
@@ -331,16 +329,7 @@ class Recorder {
         }
       }
 
-      // The nearest perceived landmark by x-y distance from the tool frame.
-      int best = -1;
-      double best_distance = kLandmarkRadius;
-      for (size_t c = 0; c < candidates.size(); ++c) {
-        const double distance = (candidates[c].X_BL.translation().head<2>() - X_BT.p.head<2>()).norm();
-        if (distance <= best_distance) {
-          best = static_cast<int>(c);
-          best_distance = distance;
-        }
-      }
+      const Storage storage = ChooseLandmark(pose, named, candidates, X_BT);
       actions::Step recorded;
       recorded.gripper = gripper;
       if (closes && grasp) {
@@ -353,19 +342,32 @@ class Recorder {
       for (int k = 0; k < 7; ++k) seed[k] = Round(joints[k], 6);
       recorded.joints = seed;
       Eigen::Isometry3d X_LT = control::ToIsometry(X_BT);
-      if (best >= 0) {
-        Candidate& landmark = candidates[best];
+      if (storage.candidate >= 0) {
+        Candidate& landmark = candidates[storage.candidate];
         if (landmark.name.empty()) {
           landmark.name = NameFor(landmark, seen.X_WB);
-          used.push_back(best);
+          used.push_back(storage.candidate);
         }
         recorded.frame = landmark.name;
         X_LT = landmark.X_BL.inverse() * X_LT;
         entry["landmark"] = landmark.name;
-        entry["distance"] = Round(best_distance, 4);
+        entry["distance"] = Round(storage.distance, 4);
       } else {
         recorded.frame = std::string(actions::kBaseFrame);
       }
+      // Which landmark and why: in the log, the action file's comment over
+      // the step and the recorder's output; a warning where it is not the
+      // anchor the pose names.
+      const std::string said =
+          fmt::format("pose {} stored against {}: {}", action.steps.size() + 1,
+                      recorded.frame == actions::kBaseFrame ? std::string("the base")
+                                                            : fmt::format("landmark '{}'", recorded.frame),
+                      storage.why);
+      entry["stored_against"] = {{"frame", recorded.frame}, {"why", storage.why}};
+      comments.push_back(said);
+      report_.storage.push_back(fmt::format("{} {}", action.name, said));
+      if (storage.not_the_named_one)
+        report_.diagnostics.Warning("demo", fmt::format("action '{}': {}", action.name, said), pose.location);
       recorded.position = Rounded3(X_LT.translation(), 6);
       Eigen::Quaterniond q(X_LT.linear());
       q.normalize();
@@ -395,6 +397,208 @@ class Recorder {
     params.action = action.name;
     instance.params = params;
     report_.actions.push_back(std::move(action));
+    step_comments_.push_back(std::move(comments));
+  }
+
+  // Where a pose's anchor was when the demonstration began, in W (the base:
+  // where it stands now; it does not move during a demonstrate step).
+  control::Pose AnchorFrame(const scenario::DemoPose& pose, const control::Pose& X_WB) const {
+    switch (pose.anchor) {
+      case scenario::DemoAnchor::kBase:
+        return X_WB;
+      case scenario::DemoAnchor::kMarker: {
+        auto it = initial_markers_.find(*pose.marker_id);
+        if (it == initial_markers_.end()) {
+          std::string ids;
+          for (const auto& [id, frame] : initial_markers_)
+            ids += fmt::format("{}{}", ids.empty() ? "" : ", ", id);
+          throw DemoError{fmt::format("relative_to names {}, but the scenario has no marker with id {} (its "
+                                      "markers: {})",
+                                      pose.relative_to, *pose.marker_id, ids.empty() ? "none" : ids),
+                          pose.location};
+        }
+        return control::ToPose(it->second);
+      }
+      case scenario::DemoAnchor::kFurniture: {
+        auto it = initial_furniture_.find(pose.relative_to);
+        if (it == initial_furniture_.end())
+          throw DemoError{fmt::format("'{}' is not in the world (yet)", pose.relative_to), pose.location};
+        return control::ToPose(it->second);
+      }
+      case scenario::DemoAnchor::kObject:
+        break;
+    }
+    auto start = initial_poses_.find(pose.relative_to);
+    if (start == initial_poses_.end())
+      throw DemoError{fmt::format("no object '{}' in the scenario", pose.relative_to), pose.location};
+    const world::ObjectPose& object = start->second;
+    control::Pose X_WO;
+    X_WO.p = Eigen::Vector3d(object.p_W[0], object.p_W[1], object.p_W[2]);
+    X_WO.q = Eigen::Quaterniond(object.q_W[0], object.q_W[1], object.q_W[2], object.q_W[3]).normalized();
+    return X_WO;
+  }
+
+  // The scenario object a perceived object stands for: the one nearest to
+  // where it was perceived, where the objects were when the demonstration
+  // began ("" when there is none).
+  std::string ObjectSeenAs(const Candidate& candidate, const control::Pose& X_WB) const {
+    const Eigen::Vector3d p_W = X_WB.p + X_WB.q * candidate.X_BL.translation();
+    std::string name;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const world::ObjectEntry& object : world_->index.objects) {
+      if (object.reserved && world::IsOffStage(*world_, sim_->data(), object.name)) continue;
+      auto start = initial_poses_.find(object.name);
+      if (start == initial_poses_.end()) continue;
+      const std::array<double, 3>& p = start->second.p_W;
+      const double distance = (Eigen::Vector3d(p[0], p[1], p[2]) - p_W).norm();
+      if (distance < nearest) {
+        nearest = distance;
+        name = object.name;
+      }
+    }
+    return name;
+  }
+
+  // The ids of the markers a furniture anchor is seen through: those
+  // attached to the drawer it names, or for a whole furniture item the
+  // marker cards resting on it (a drawer's marker moves with the drawer, not
+  // with the cabinet).
+  std::vector<int> MarkersOf(const std::string& furniture) const {
+    std::vector<int> ids;
+    for (const world::MarkerEntry& marker : world_->index.markers) {
+      if (!marker.attached_to.empty()) {
+        if (marker.attached_to == furniture) ids.push_back(marker.id);
+        continue;
+      }
+      const scenario::Object* object = scenario::FindObject(scenario_, marker.name);
+      const auto* on = object ? std::get_if<scenario::OnSurface>(&object->placement) : nullptr;
+      if (on && on->surface == furniture) ids.push_back(marker.id);
+    }
+    return ids;
+  }
+
+  // Before the arm moves: the perceived landmark a marker or furniture pose
+  // is stored against (nullopt for the base and objects), and for an object
+  // pose the check that the object is in view. Refused (DemoError at the
+  // pose) when the named landmark is not perceived.
+  std::optional<int> NamedLandmark(const scenario::DemoPose& pose, const std::vector<Candidate>& candidates,
+                                   const std::string& action) const {
+    const control::Pose X_WB = sim_->robot().BasePose();
+    std::string seen;
+    for (const Candidate& candidate : candidates) {
+      const std::string label =
+          candidate.is_marker ? fmt::format("marker {}", candidate.marker_id) : ObjectSeenAs(candidate, X_WB);
+      seen += fmt::format("{}{}", seen.empty() ? "" : ", ", label);
+    }
+    if (seen.empty()) seen = "nothing";
+    const auto refuse = [&](const std::string& what) {
+      return DemoError{fmt::format("{}, which the robot does not perceive at the start of action '{}' (it "
+                                   "perceives: {}); point the head at it first (look_at)",
+                                   what, action, seen),
+                       pose.location};
+    };
+    switch (pose.anchor) {
+      case scenario::DemoAnchor::kBase:
+        return std::nullopt;
+      case scenario::DemoAnchor::kObject:
+        for (const Candidate& candidate : candidates) {
+          if (!candidate.is_marker && ObjectSeenAs(candidate, X_WB) == pose.relative_to) return std::nullopt;
+        }
+        throw refuse(fmt::format("relative_to names '{}'", pose.relative_to));
+      case scenario::DemoAnchor::kMarker:
+        for (size_t c = 0; c < candidates.size(); ++c) {
+          if (candidates[c].is_marker && candidates[c].marker_id == *pose.marker_id)
+            return static_cast<int>(c);
+        }
+        throw refuse(fmt::format("relative_to names marker {}", *pose.marker_id));
+      case scenario::DemoAnchor::kFurniture:
+        break;
+    }
+    const std::vector<int> ids = MarkersOf(pose.relative_to);
+    if (ids.empty()) {
+      throw DemoError{fmt::format("relative_to names '{}': the robot perceives furniture only through the "
+                                  "markers fixed to it, and none is (attach one to a drawer, or put a marker "
+                                  "card on its top)",
+                                  pose.relative_to),
+                      pose.location};
+    }
+    // The nearest of its markers in view: any of them gives the frame.
+    std::optional<int> best;
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      if (!candidates[c].is_marker || std::find(ids.begin(), ids.end(), candidates[c].marker_id) == ids.end())
+        continue;
+      if (!best || candidates[c].X_BL.translation().norm() < candidates[*best].X_BL.translation().norm())
+        best = static_cast<int>(c);
+    }
+    if (best) return best;
+    std::string list;
+    for (int id : ids) list += fmt::format("{}{}", list.empty() ? "" : ", ", id);
+    throw refuse(fmt::format("relative_to names '{}', seen through marker{} {}", pose.relative_to,
+                             ids.size() == 1 ? "" : "s", list));
+  }
+
+  struct Storage {
+    int candidate = -1;  // -1: the base
+    double distance = 0.0;
+    std::string why;
+    bool not_the_named_one = false;  // stored against something else than the pose's anchor
+  };
+
+  // The frame a measured pose is stored in (docs/procedures.md "The
+  // demonstration recorder").
+  Storage ChooseLandmark(const scenario::DemoPose& pose, std::optional<int> named,
+                         const std::vector<Candidate>& candidates, const control::Pose& X_BT) const {
+    const auto xy_distance = [&](int c) {
+      return (candidates[c].X_BL.translation().head<2>() - X_BT.p.head<2>()).norm();
+    };
+    switch (pose.anchor) {
+      case scenario::DemoAnchor::kBase:
+        return {-1, 0.0, "relative_to: base", false};
+      case scenario::DemoAnchor::kMarker:
+        return {*named, xy_distance(*named), fmt::format("relative_to names marker {}", *pose.marker_id),
+                false};
+      case scenario::DemoAnchor::kFurniture:
+        return {*named, xy_distance(*named),
+                fmt::format("relative_to names '{}', perceived through its marker {}", pose.relative_to,
+                            candidates[*named].marker_id),
+                false};
+      case scenario::DemoAnchor::kObject:
+        break;
+    }
+    // An object pose: the nearest perceived landmark by x-y distance from
+    // the tool frame, within kLandmarkRadius, else the base.
+    int best = -1;
+    double best_distance = kLandmarkRadius;
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      const double distance = xy_distance(static_cast<int>(c));
+      if (distance <= best_distance) {
+        best = static_cast<int>(c);
+        best_distance = distance;
+      }
+    }
+    const control::Pose X_WB = sim_->robot().BasePose();
+    if (best < 0) {
+      return {
+          -1, 0.0,
+          fmt::format("no perceived landmark within {} m of the tool (x-y), although relative_to names '{}'",
+                      kLandmarkRadius, pose.relative_to),
+          true};
+    }
+    const Candidate& chosen = candidates[best];
+    const std::string label =
+        chosen.is_marker ? fmt::format("marker {}", chosen.marker_id) : ObjectSeenAs(chosen, X_WB);
+    if (label == pose.relative_to) {
+      return {
+          best, best_distance,
+          fmt::format("the nearest perceived landmark to the tool ({:.3f} m x-y), the one relative_to names",
+                      best_distance),
+          false};
+    }
+    return {best, best_distance,
+            fmt::format("the nearest perceived landmark to the tool ({:.3f} m x-y), {}, although relative_to "
+                        "names '{}'",
+                        best_distance, label, pose.relative_to),
+            true};
   }
 
   // The demonstration's end relation (docs/actions.md `effect`), for a
@@ -465,22 +669,10 @@ class Recorder {
       for (const world::MarkerEntry& marker : world_->index.markers) {
         if (marker.id == landmark.marker_id && marker.name.find('.') == std::string::npos) name = marker.name;
       }
-    } else {
-      const Eigen::Vector3d p_W = X_WB.p + X_WB.q * landmark.X_BL.translation();
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const world::ObjectEntry& object : world_->index.objects) {
-        if (object.reserved && world::IsOffStage(*world_, sim_->data(), object.name)) continue;
-        // Landmarks were perceived at the start of the demonstration: compare
-        // with where the objects were then (the teacher may have moved them).
-        auto start = initial_poses_.find(object.name);
-        if (start == initial_poses_.end()) continue;
-        const std::array<double, 3>& p = start->second.p_W;
-        const double distance = (Eigen::Vector3d(p[0], p[1], p[2]) - p_W).norm();
-        if (distance < nearest) {
-          nearest = distance;
-          name = object.name;
-        }
-      }
+    } else if (std::string seen_as = ObjectSeenAs(landmark, X_WB); !seen_as.empty()) {
+      // Landmarks were perceived at the start of the demonstration: named
+      // after where the objects were then (the teacher may have moved them).
+      name = seen_as;
     }
     std::string unique = name;
     for (int suffix = 2; names_.count(unique) > 0; ++suffix) unique = fmt::format("{}_{}", name, suffix);
@@ -492,7 +684,7 @@ class Recorder {
     fs::create_directories(out_ / "actions");
     for (const actions::Action& action : report_.actions) {
       const fs::path file = out_ / "actions" / (action.name + ".action.yaml");
-      WriteFile(file, actions::WriteActionYaml(action));
+      WriteFile(file, actions::WriteActionYaml(action, step_comments_.at(&action - report_.actions.data())));
       // What was written must load back as written.
       actions::ActionLoadResult check = actions::LoadAction(file);
       if (!check.action)
@@ -531,6 +723,35 @@ class Recorder {
       if (auto pose = world::GetObjectPose(*world_, sim_->data(), object.name))
         initial_poses_[object.name] = *pose;
     }
+    const mjModel* m = world_->model.get();
+    const mjData* d = sim_->data();
+    for (const world::MarkerEntry& marker : world_->index.markers) {
+      if (marker.geom_id < 0) continue;
+      // The marker frame perception reports: the centre of the geom's +z
+      // face (the printed side), x right and y up in the marker image.
+      const int g = marker.geom_id;
+      Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+      for (int r = 0; r < 3; ++r) {
+        X_WG.translation()(r) = d->geom_xpos[3 * g + r];
+        for (int c = 0; c < 3; ++c) X_WG.linear()(r, c) = d->geom_xmat[9 * g + 3 * r + c];
+      }
+      initial_markers_[marker.id] = X_WG * Eigen::Translation3d(0, 0, m->geom_size[3 * g + 2]);
+    }
+    const auto body_frame = [&](int body) {
+      Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();
+      X_WF.translation() = Eigen::Vector3d(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+      X_WF.linear() = Eigen::Quaterniond(d->xquat[4 * body], d->xquat[4 * body + 1], d->xquat[4 * body + 2],
+                                         d->xquat[4 * body + 3])
+                          .toRotationMatrix();
+      return X_WF;
+    };
+    for (const world::FurnitureEntry& furniture : world_->index.furniture) {
+      if (furniture.body_id >= 0 && !furniture.reserved)
+        initial_furniture_[furniture.name] = body_frame(furniture.body_id);
+    }
+    for (const world::DrawerEntry& drawer : world_->index.drawers) {
+      if (drawer.body_id >= 0) initial_furniture_[drawer.name] = body_frame(drawer.body_id);
+    }
   }
 
  private:
@@ -545,6 +766,11 @@ class Recorder {
   std::vector<authoring::ProgramImport> imports_;
   std::set<std::string> names_;
   std::map<std::string, world::ObjectPose> initial_poses_;
+  // The other anchors where they were when the demonstration began, in W:
+  // markers by id, furniture and drawers by name.
+  std::map<int, Eigen::Isometry3d> initial_markers_;
+  std::map<std::string, Eigen::Isometry3d> initial_furniture_;
+  std::vector<std::vector<std::string>> step_comments_;  // per recorded action, per step
   // Last: the pictures refer to the simulation.
   std::optional<std::ofstream> trace_;
   std::optional<TraceMedia> media_;

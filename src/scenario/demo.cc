@@ -2,6 +2,7 @@
 
 #include "roboflow/scenario/demo.h"
 
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -20,6 +21,11 @@ using yaml::MapReader;
 
 using core::pr2::kHeadPan;
 using core::pr2::kHeadTilt;
+
+// The ids a scenario's markers may have (docs/scenarios.md).
+constexpr int kMaxMarkerId = 1023;
+// `relative_to: base`: the robot's base frame, as an action's `base` frame.
+constexpr std::string_view kBaseAnchor = "base";
 
 class DemoParser {
  public:
@@ -231,6 +237,57 @@ class DemoParser {
     return demonstrate;
   }
 
+  // `relative_to`: an object, a marker (`{marker: ID}` or a marker
+  // object's name), a furniture item or drawer, or `base`.
+  bool ReadAnchor(const YAML::Node& value, DemoPose& pose) {
+    if (value.IsMap()) {
+      MapReader reader(value, context_, "relative_to");
+      if (!reader.ok()) return false;
+      std::optional<YAML::Node> id_node = reader.Required("marker");
+      reader.Finish();
+      if (!id_node) return false;
+      std::optional<long long> id = yaml::ReadInt(*id_node, context_, "marker");
+      if (!id) return false;
+      if (*id < 0 || *id > kMaxMarkerId) {
+        context_.Error(*id_node, fmt::format("marker id must be within 0..{}, not {}", kMaxMarkerId, *id));
+        return false;
+      }
+      pose.anchor = DemoAnchor::kMarker;
+      pose.marker_id = static_cast<int>(*id);
+      pose.relative_to = fmt::format("marker {}", *id);
+      return true;
+    }
+    std::optional<std::string> name = detail::ReadPlaceName(value, context_, "relative_to");
+    if (!name) return false;
+    pose.relative_to = *name;
+    if (*name == kBaseAnchor) {
+      pose.anchor = DemoAnchor::kBase;
+      return true;
+    }
+    if (!scenario_) return true;  // the scenario's own errors are reported
+    if (const Object* object = FindObject(*scenario_, *name)) {
+      if (const auto* marker = std::get_if<MarkerSpec>(&object->spec)) {
+        pose.anchor = DemoAnchor::kMarker;
+        pose.marker_id = marker->id;
+      }
+      return true;
+    }
+    const size_t dot = name->find('.');
+    if (const Furniture* furniture = FindFurniture(*scenario_, name->substr(0, dot))) {
+      const std::vector<std::string> parts = PartsOf(*furniture);
+      if (dot == std::string::npos ||
+          std::find(parts.begin(), parts.end(), name->substr(dot + 1)) != parts.end()) {
+        pose.anchor = DemoAnchor::kFurniture;
+        return true;
+      }
+    }
+    context_.Error(value,
+                   fmt::format("relative_to names '{}', which is not an object of scenario '{}' (nor a "
+                               "furniture item, a drawer, {{marker: ID}} or base)",
+                               *name, scenario_->name));
+    return false;
+  }
+
   std::optional<DemoPose> ReadPose(const YAML::Node& node) {
     MapReader reader(node, context_, "pose");
     if (!reader.ok()) return std::nullopt;
@@ -238,17 +295,7 @@ class DemoParser {
     pose.location = context_.Where(node);
     bool ok = true;
     if (auto value = reader.Required("relative_to")) {
-      if (auto name = detail::ReadName(*value, context_, "relative_to")) {
-        pose.relative_to = *name;
-        if (scenario_ && FindObject(*scenario_, *name) == nullptr) {
-          context_.Error(*value,
-                         fmt::format("relative_to names '{}', which is not an object of scenario '{}'", *name,
-                                     scenario_->name));
-          ok = false;
-        }
-      } else {
-        ok = false;
-      }
+      ok = ReadAnchor(*value, pose) && ok;
     } else {
       ok = false;
     }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -66,6 +67,24 @@ TEST_F(DemoRecorderTest, StoresEachPoseRelativeToTheNearestPerceivedLandmarkOrTh
   ASSERT_EQ(action.steps.size(), 2u);
   EXPECT_EQ(action.steps[0].frame, "b1");
   EXPECT_EQ(action.steps[1].frame, "base");
+  // The recorder says so: the second pose names the box but is stored
+  // against the base (more than 0.3 m from every landmark), a warning at the
+  // pose; each pose's storage is in its output and over the step in the file.
+  EXPECT_EQ(
+      report.diagnostics.FormatAll(),
+      (dir_ / "hover.demo.yaml").string() +
+          ":11:11: warning[demo]: action 'hover': pose 2 stored against the base: no perceived landmark "
+          "within 0.3 m of the tool (x-y), although relative_to names 'bin'\n");
+  ASSERT_EQ(report.storage.size(), 2u);
+  EXPECT_THAT(
+      report.storage[0],
+      ::testing::MatchesRegex("hover pose 1 stored against landmark 'b1': the nearest perceived landmark "
+                              "to the tool \\(0\\.0[0-9]+ m x-y\\), the one relative_to names"));
+  std::ifstream file(dir_ / "actions" / "hover.action.yaml");
+  const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  EXPECT_THAT(text,
+              HasSubstr("steps:\n  # pose 1 stored against landmark 'b1': the nearest perceived landmark"));
+  EXPECT_THAT(text, HasSubstr("\n  # pose 2 stored against the base: no perceived landmark within 0.3 m"));
   // The first pose as measured: 8 cm behind and 18 cm above the block, to
   // within the arm's tracking and the perceived frame.
   EXPECT_NEAR(action.steps[0].position[0], -0.08, 0.01);
@@ -113,6 +132,26 @@ TEST_F(DemoRecorderTest, APoseRelativeToNoObjectIsReportedAtThePose) {
       "[0, 1.0, 0], gripper: open}\n");
   EXPECT_EQ(report.exit_code, core::kExitBadInput);
   EXPECT_THAT(report.diagnostics.FormatAll(), HasSubstr("ghost"));
+  EXPECT_TRUE(report.written.empty());
+}
+
+// A pose relative to an object the robot does not see (the head turned away
+// from the table) is refused: it was stored against the base before, silently.
+TEST_F(DemoRecorderTest, APoseRelativeToAnObjectOutOfViewIsRefusedAtThePose) {
+  const DemoReport report = RecordDemo(
+      {dir_.Write(
+           "hover.demo.yaml",
+           "roboflow_demo: 1\nname: hover\nscenario: demo.scenario.yaml\nsteps:\n"
+           "  - look_at: {pan: 1.2, tilt: 0.9}\n"
+           "  - demonstrate:\n      action: hover\n      arm: right\n      poses:\n"
+           "        - {relative_to: b1, position: [-0.08, 0.0, 0.18], rpy: [0, 1.0, 0], gripper: open}\n"),
+       std::nullopt});
+  EXPECT_EQ(report.exit_code, core::kExitBadInput);
+  EXPECT_THAT(
+      report.diagnostics.FormatAll(),
+      StartsWith((dir_ / "hover.demo.yaml").string() +
+                 ":10:11: error[demo]: relative_to names 'b1', which the robot does not perceive at the "
+                 "start of action 'hover' (it perceives: "));
   EXPECT_TRUE(report.written.empty());
 }
 
@@ -248,6 +287,110 @@ TEST_F(DemoRecorderTest, ImagesWriteATraceAndThePicturesOfRun) {
     for (const nlohmann::json& image : line["images"])
       EXPECT_TRUE(fs::is_regular_file(dir_ / image.get<std::string>())) << image;
   }
+}
+
+// Markers, drawers and the base as anchors, in the drawer example: marker 7
+// on the top drawer's front (object m7), the bottom drawer's own marker 0.
+class DemoAnchorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::copy_file(fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "examples" / "drawer.scenario.yaml",
+                  dir_ / "drawer.scenario.yaml");
+  }
+
+  DemoReport Record(const std::string& look, const std::string& poses) {
+    return RecordDemo({dir_.Write("reach.demo.yaml",
+                                  "roboflow_demo: 1\nname: reach\nscenario: drawer.scenario.yaml\nsteps:\n"
+                                  "  - look_at: " +
+                                      look +
+                                      "\n  - demonstrate:\n      action: reach\n      arm: right\n      "
+                                      "poses:\n" +
+                                      poses),
+                       std::nullopt});
+  }
+
+  test_support::TempDir dir_;
+};
+
+// In front of a marker, the hand pointing at it: marker frame z is out of
+// the marker, so the tool's x (its approach) is -z: pitch +90 degrees.
+TEST_F(DemoAnchorTest, MarkerDrawerAndBasePosesAreStoredAgainstWhatTheyName) {
+  // Tilted so that both drawer fronts are in view.
+  const DemoReport report = Record(
+      "{pan: 0.0, tilt: 0.75}",
+      "        - {relative_to: m7, position: [0.0, 0.0, 0.15], rpy: [0, 1.5708, 0], gripper: open}\n"
+      "        - {relative_to: {marker: 0}, position: [0.0, 0.0, 0.15], rpy: [0, 1.5708, 0], gripper: open}\n"
+      "        - {relative_to: cabinet.drawer_1, position: [0.15, 0.0, 0.0], rpy: [0, 0, 3.14159265], "
+      "gripper: "
+      "open}\n"
+      "        - {relative_to: base, position: [0.5, -0.3, 0.9], rpy: [0, 0, 0], gripper: open}\n");
+  ASSERT_EQ(report.exit_code, core::kExitOk) << report.diagnostics.FormatAll();
+  EXPECT_EQ(report.diagnostics.FormatAll(), "");
+  ASSERT_EQ(report.actions.size(), 1u);
+  const actions::Action& action = report.actions[0];
+  ASSERT_EQ(action.landmarks.size(), 2u);
+  EXPECT_EQ(action.landmarks[0].name, "m7");
+  EXPECT_EQ(action.landmarks[0].marker, 7);
+  EXPECT_EQ(action.landmarks[1].name, "marker_0");
+  EXPECT_EQ(action.landmarks[1].marker, 0);
+  ASSERT_EQ(action.steps.size(), 4u);
+  EXPECT_EQ(action.steps[0].frame, "m7");
+  EXPECT_EQ(action.steps[1].frame, "marker_0");
+  // The top drawer is seen through its marker, m7.
+  EXPECT_EQ(action.steps[2].frame, "m7");
+  EXPECT_EQ(action.steps[3].frame, "base");
+  // As measured relative to the perceived marker: 15 cm out of it, to within
+  // the arm's tracking and the marker's perceived pose (1 cm, 3 degrees).
+  for (int i : {0, 1}) {
+    EXPECT_NEAR(action.steps[i].position[0], 0.0, 0.015) << i;
+    EXPECT_NEAR(action.steps[i].position[1], 0.0, 0.015) << i;
+    EXPECT_NEAR(action.steps[i].position[2], 0.15, 0.015) << i;
+  }
+  // 15 cm out of the top drawer's front, which is the plane of its marker
+  // (the marker sits 4.8 cm above the drawer's middle).
+  EXPECT_NEAR(action.steps[2].position[2], 0.15, 0.015);
+  EXPECT_NEAR(action.steps[3].position[0], 0.5, 0.01);
+  EXPECT_NEAR(action.steps[3].position[1], -0.3, 0.01);
+  EXPECT_NEAR(action.steps[3].position[2], 0.9, 0.01);
+  ASSERT_EQ(report.storage.size(), 4u);
+  EXPECT_EQ(report.storage[0], "reach pose 1 stored against landmark 'm7': relative_to names marker 7");
+  EXPECT_EQ(
+      report.storage[2],
+      "reach pose 3 stored against landmark 'm7': relative_to names 'cabinet.drawer_1', perceived through "
+      "its marker 7");
+  EXPECT_EQ(report.storage[3], "reach pose 4 stored against the base: relative_to: base");
+  const actions::ActionLoadResult written = actions::LoadAction(dir_ / "actions" / "reach.action.yaml");
+  ASSERT_TRUE(written.action) << written.diagnostics.FormatAll();
+  EXPECT_EQ(written.action->landmarks[0].marker, 7);
+}
+
+TEST_F(DemoAnchorTest, ANamedLandmarkThatIsNotPerceivedIsRefusedAtThePose) {
+  const std::string where = (dir_ / "reach.demo.yaml").string() + ":10:11: error[demo]: ";
+  // The head turned away from the cabinet.
+  DemoReport report = Record("{pan: 1.2, tilt: 0.6}",
+                             "        - {relative_to: {marker: 7}, position: [0.0, 0.0, 0.15], rpy: [0, "
+                             "1.5708, 0], gripper: open}\n");
+  EXPECT_EQ(report.exit_code, core::kExitBadInput);
+  EXPECT_THAT(
+      report.diagnostics.FormatAll(),
+      StartsWith(where + "relative_to names marker 7, which the robot does not perceive at the start of "
+                         "action 'reach' (it perceives: "));
+  EXPECT_TRUE(report.written.empty());
+  report = Record("{pan: 0.0, tilt: 0.6}",
+                  "        - {relative_to: {marker: 9}, position: [0.0, 0.0, 0.15], rpy: [0, 1.5708, 0], "
+                  "gripper: open}\n");
+  EXPECT_EQ(
+      report.diagnostics.FormatAll(),
+      where + "relative_to names marker 9, but the scenario has no marker with id 9 (its markers: 0, 7)\n");
+  // The cabinet itself carries no marker (a drawer's moves with the drawer).
+  report = Record("{pan: 0.0, tilt: 0.6}",
+                  "        - {relative_to: cabinet, position: [0.4, 0.0, 0.8], rpy: [0, 0, 3.14159265], "
+                  "gripper: open}\n");
+  EXPECT_EQ(
+      report.diagnostics.FormatAll(),
+      where +
+          "relative_to names 'cabinet': the robot perceives furniture only through the markers fixed to "
+          "it, and none is (attach one to a drawer, or put a marker card on its top)\n");
 }
 
 TEST(DemoRecorder, AMissingDemonstrationIsBadInput) {

@@ -72,10 +72,51 @@ TEST(InvalidDemoTest, UnknownObjectAndLocation) {
                      "      poses:\n"
                      "        - {relative_to: b9, position: [0, 0, 0], rpy: [0, 0, 0], gripper: open}\n")),
       "x.demo.yaml:8:25: error[demo]: relative_to names 'b9', which is not an object of scenario "
-      "'one_block'\n");
+      "'one_block' (nor a furniture item, a drawer, {marker: ID} or base)\n");
   EXPECT_EQ(Diagnose(Steps("  - navigate: {to: kitchen}\n")),
             "x.demo.yaml:5:20: error[demo]: navigate.to names 'kitchen', which is not a location of scenario "
             "'one_block'\n");
+}
+
+// What a pose can be relative to besides an object: a marker by id, a
+// furniture item (or a drawer of a cabinet), the robot's base.
+TEST(LoadDemoTest, PosesRelativeToMarkersFurnitureAndTheBase) {
+  DemoLoadResult result = ParseDemo(
+      Steps("  - demonstrate:\n"
+            "      action: grab\n"
+            "      poses:\n"
+            "        - {relative_to: {marker: 7}, position: [0, 0, 0.1], rpy: [0, 0, 0], gripper: open}\n"
+            "        - {relative_to: table_1, position: [0, 0, 0.9], rpy: [0, 0, 0], gripper: open}\n"
+            "        - {relative_to: base, position: [0.5, 0, 0.9], rpy: [0, 0, 0], gripper: open}\n"
+            "        - {relative_to: b1, position: [0, 0, 0.1], rpy: [0, 0, 0], gripper: open}\n"),
+      kDemoFile);
+  ASSERT_TRUE(result.demo.has_value()) << result.diagnostics.FormatAll();
+  const auto& poses = std::get<DemoDemonstrate>(result.demo->steps[0].spec).poses;
+  ASSERT_EQ(poses.size(), 4u);
+  EXPECT_EQ(poses[0].anchor, DemoAnchor::kMarker);
+  EXPECT_EQ(poses[0].marker_id, 7);
+  EXPECT_EQ(poses[0].relative_to, "marker 7");
+  EXPECT_EQ(poses[1].anchor, DemoAnchor::kFurniture);
+  EXPECT_EQ(poses[1].relative_to, "table_1");
+  EXPECT_EQ(poses[2].anchor, DemoAnchor::kBase);
+  EXPECT_EQ(poses[3].anchor, DemoAnchor::kObject);
+  EXPECT_EQ(poses[3].marker_id, std::nullopt);
+}
+
+TEST(InvalidDemoTest, Anchors) {
+  const auto pose = [](std::string_view relative_to) {
+    return Steps("  - demonstrate:\n      action: grab\n      poses:\n        - {relative_to: " +
+                 std::string(relative_to) + ", position: [0, 0, 0], rpy: [0, 0, 0], gripper: open}\n");
+  };
+  EXPECT_EQ(Diagnose(pose("{marker: 1024}")),
+            "x.demo.yaml:8:34: error[demo]: marker id must be within 0..1023, not 1024\n");
+  EXPECT_EQ(Diagnose(pose("{marker: 3, id: 4}")),
+            "x.demo.yaml:8:37: error[demo]: unknown key 'id' in relative_to "
+            "(expected one of: marker)\n");
+  // A table has no drawers.
+  EXPECT_EQ(Diagnose(pose("table_1.drawer_1")),
+            "x.demo.yaml:8:25: error[demo]: relative_to names 'table_1.drawer_1', which is not an object of "
+            "scenario 'one_block' (nor a furniture item, a drawer, {marker: ID} or base)\n");
 }
 
 TEST(InvalidDemoTest, StepShape) {

@@ -127,6 +127,9 @@ void CheckActionFile(const std::filesystem::path& file, std::string_view text, c
 // The action as a *.action.yaml file: keys in the order of actions.md §1,
 // steps in flow style, numbers in their shortest exact form, so that
 // ParseAction of the text gives back an equal action.
-std::string WriteActionYaml(const Action& action);
+// `step_comments`, when given, has one entry per step: written as a comment
+// line over the step (what the demonstration recorder says of it), "" for
+// none. Comments are not read back.
+std::string WriteActionYaml(const Action& action, const std::vector<std::string>& step_comments = {});
 
 }  // namespace roboflow::actions

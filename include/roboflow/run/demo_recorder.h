@@ -17,14 +17,17 @@
 // records what it showed: one action file per `demonstrate` step and the
 // default program (docs/semantics.md).
 //
-// The teacher knows where the scenario's objects are (ground truth is allowed
+// The teacher knows where the scenario's things are (ground truth is allowed
 // for the teacher, not for the robot): each pose is reached by moving the arm
-// to the teacher's pose relative to the named object. What is stored is what
-// the robot perceived and measured: the pose, read back from the arm's
-// joints, relative to the nearest landmark the robot perceived at the start
-// of the demonstration (by x-y distance from the tool frame, within
+// to the teacher's pose relative to the anchor it names (an object, a marker,
+// a furniture item or drawer, or the base). What is stored is what the robot
+// perceived and measured: the pose, read back from the arm's joints,
+// relative to a landmark the robot perceived at the start of the
+// demonstration: for a marker or furniture anchor that marker (furniture is
+// seen through the markers fixed to it), for an object anchor the nearest
+// perceived landmark (by x-y distance from the tool frame, within
 // kLandmarkRadius), else the base; the landmark's perceived dims; the joints
-// as the IK seed.
+// as the IK seed. A pose whose named anchor is not perceived is refused.
 namespace roboflow::run {
 
 inline constexpr double kLandmarkRadius = 0.3;  // m
@@ -49,10 +52,13 @@ struct DemoRequest {
 struct DemoReport {
   int exit_code = 0;  // 0 recorded; 3 bad demonstration; 4 internal error
   core::DiagnosticSink diagnostics;
-  std::vector<actions::Action> actions;          // as written
-  std::filesystem::path program_file;            // written program
-  std::optional<std::filesystem::path> trace;    // with images: trace.jsonl
-  std::vector<std::filesystem::path> written;    // every program and action file written
+  std::vector<actions::Action> actions;        // as written
+  std::filesystem::path program_file;          // written program
+  std::optional<std::filesystem::path> trace;  // with images: trace.jsonl
+  std::vector<std::filesystem::path> written;  // every program and action file written
+  // Per recorded pose, in order: "ACTION pose N stored against ...: why"
+  // (what `roboflow demo` prints; also the action file's comments).
+  std::vector<std::string> storage;
   nlohmann::json log = nlohmann::json::array();  // what each step did (perception, IK, moves)
   double sim_time = 0.0;
 };

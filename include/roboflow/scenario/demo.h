@@ -35,10 +35,20 @@ struct DemoCall {
 using core::pr2::Arm;
 using GripperState = core::pr2::Gripper;
 
-// One gripper pose the teacher moved the arm to, relative to a scenario
-// object's frame (actions.md §2).
+// What a teacher's pose is relative to (docs/scenarios.md §2): a scenario
+// object, a fiducial marker (`{marker: ID}`, or a marker object's name), a
+// furniture item or drawer (`cabinet`, `cabinet.drawer_1`), or the robot's
+// base (`base`).
+enum class DemoAnchor { kObject, kMarker, kFurniture, kBase };
+
+// One gripper pose the teacher moved the arm to, relative to its anchor's
+// frame (actions.md §2).
 struct DemoPose {
-  std::string relative_to;  // a scenario object
+  DemoAnchor anchor = DemoAnchor::kObject;
+  // The anchor as the teacher named it: the object, furniture or drawer
+  // name, "base", or for `{marker: ID}` "marker ID".
+  std::string relative_to;
+  std::optional<int> marker_id;  // kMarker: the fiducial's id
   std::array<double, 3> position{};
   std::array<double, 3> rpy{};
   GripperState gripper = GripperState::kOpen;
