@@ -5,3 +5,10 @@ roboflow_add_test(tasks_e2e_test
   SOURCES tasks_e2e_test.cc
   DEPS roboflow::run
   TIMEOUT 600)
+
+# The paper's Fig. 7(a) trash clean-up (scenarios/trash_cleanup): three runs,
+# about a minute of simulation, checked against the goal's ground truth.
+roboflow_add_test(trash_cleanup_e2e_test
+  SOURCES trash_cleanup_e2e_test.cc
+  DEPS roboflow::run
+  TIMEOUT 600)
