@@ -19,6 +19,8 @@ world:
 locations:
   table_1: [0.0, 0.0, 0.0]
   table_2: [0.0, 2.6, 0.0]
+randomize:
+  bottle: {at: [0.02, 0.02]}
 goal:
   - {upright: bottle}
   - {not_moved: bottle}

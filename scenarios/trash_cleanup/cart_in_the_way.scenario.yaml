@@ -20,6 +20,9 @@ world:
 locations:
   table_1: [0.0, 0.0, 0.0]
   table_2: [0.0, 2.6, 0.0]
+randomize:
+  c1: {at: [0.02, 0.02]}
+  c2: {at: [0.02, 0.02]}
 events:
   - {after_node: {node: clear_table/cleared}, place: {type: obstacle, name: cart, pos: [0.0, 1.3], size: [0.5, 0.6, 0.9], color: orange}}
 goal:

@@ -20,6 +20,9 @@ world:
 locations:
   table_1: [0.0, 0.0, 0.0]
   table_2: [0.0, 2.6, 0.0]
+randomize:
+  c1: {at: [0.02, 0.02]}
+  c2: {at: [0.02, 0.02]}
 goal:
   - {inside: [c1, trash_2]}
   - {inside: [c2, trash_2]}

@@ -20,6 +20,8 @@ world:
 locations:
   table_1: [0.0, 0.0, 0.0]
   table_2: [0.0, 2.6, 0.0]
+randomize:
+  c2: {at: [0.02, 0.02]}
 goal:
   - {not_moved: c1}
   - {inside: [c2, trash_2]}
