@@ -88,3 +88,15 @@ entries:
       - supported_grasp/out_of_reach.scenario.yaml
       - supported_grasp/no_push.scenario.yaml
     seeds: 2
+  # The paper's Fig. 7(a) trash clean-up over two tables, a trash can beside
+  # each: the bottle that must stay (the pictures contract runs this one: the
+  # loader sorts the entry's scenarios), the cart between the tables, the cup
+  # out of reach that is skipped. Seed 0 each. Not here: both_tables (the e2e
+  # test runs it; the cart scenario has its cups and more) and one_table,
+  # whose seed 0 slips (scenarios/trash_cleanup/README.md).
+  - program: trash_cleanup/trash_cleanup.flow.yaml
+    scenarios:
+      - trash_cleanup/bottle_only.scenario.yaml
+      - trash_cleanup/cart_in_the_way.scenario.yaml
+      - trash_cleanup/out_of_reach.scenario.yaml
+    seeds: 1
