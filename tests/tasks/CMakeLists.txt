@@ -5,3 +5,10 @@ roboflow_add_test(tasks_e2e_test
   SOURCES tasks_e2e_test.cc
   DEPS roboflow::run
   TIMEOUT 600)
+
+# The user study's search and pick (scenarios/search_and_pick): found to the
+# left, at the second place, nowhere.
+roboflow_add_test(search_and_pick_e2e_test
+  SOURCES search_and_pick_e2e_test.cc
+  DEPS roboflow::run
+  TIMEOUT 600)
