@@ -88,3 +88,16 @@ entries:
       - supported_grasp/out_of_reach.scenario.yaml
       - supported_grasp/no_push.scenario.yaml
     seeds: 2
+  # The user study's search and pick (issue 13): look ahead, left, right
+  # (not_found takes the next look), drive to the second place and look
+  # around again; pick the block once found. One seed: seeds 0-2 give the
+  # same outcomes (scenarios/search_and_pick/README.md), the ~16 s of job
+  # time is mostly the two drives of second_place and nowhere.
+  - program: search_and_pick/search_and_pick.flow.yaml
+    scenarios:
+      - search_and_pick/found_ahead.scenario.yaml
+      - search_and_pick/found_left.scenario.yaml
+      - search_and_pick/found_right.scenario.yaml
+      - search_and_pick/second_place.scenario.yaml
+      - search_and_pick/nowhere.scenario.yaml
+    seeds: [1]
