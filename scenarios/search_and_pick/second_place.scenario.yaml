@@ -30,4 +30,4 @@ goal:
 expect: {program: success, goal: pass}
 limits: {sim_time: 300, transitions: 40}
 cameras:
-  - {name: overview, pos: [1.2, -2.4, 2.6], lookat: [-0.2, 0.6, 0.6]}
+  - {name: overview, pos: [2.4, -1.3, 2.6], lookat: [0.0, 0.4, 0.5]}
