@@ -1,7 +1,7 @@
 roboflow_scenario: 1
 name: found_left
 description: >
-  The block far to the robot's left (y +0.68 m, out of the first look's
+  The block far to the robot's left (y +0.72 m, out of the first look's
   view): the look ahead does not find it, the look left does, and the left
   arm picks it. A bottle stands ahead and must stay upright where it was.
 seed: 110
@@ -15,7 +15,7 @@ world:
     - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.6, 0.74]}
     - {type: table, name: table_2, pos: [-1.0, 1.55], size: [1.6, 0.6, 0.74]}
   objects:
-    - {type: block, name: b1, surface: table_1, at: [-0.16, 0.70], size: [0.05, 0.05, 0.05], color: red}
+    - {type: block, name: b1, surface: table_1, at: [-0.16, 0.72], size: [0.05, 0.05, 0.05], color: red}
     - {type: bottle, name: bottle, surface: table_1, at: [0.05, 0.1], radius: 0.035, height: 0.2, color: green}
 locations:
   place_1: [0.0, 0.0, 0.0]

@@ -1,7 +1,7 @@
 roboflow_scenario: 1
 name: found_right
 description: >
-  The block far to the robot's right (y -0.68 m, out of the first look's
+  The block far to the robot's right (y -0.70 m, out of the first look's
   view): the looks ahead and left do not find it, the look right does, and
   the right arm picks it. A bottle stands ahead and must stay upright where
   it was.
