@@ -90,9 +90,9 @@ entries:
     seeds: 2
   # The user study's search and pick (issue 13): look ahead, left, right
   # (not_found takes the next look), drive to the second place and look
-  # around again; pick the block once found. One seed: seeds 0-2 give the
-  # same outcomes (scenarios/search_and_pick/README.md), the ~16 s of job
-  # time is mostly the two drives of second_place and nowhere.
+  # around again; pick the block once found. One seed: seeds 0-9 give the
+  # same outcomes (scenarios/search_and_pick/README.md); the entry's ~15 s
+  # of wall time is mostly the drives of second_place and nowhere.
   - program: search_and_pick/search_and_pick.flow.yaml
     scenarios:
       - search_and_pick/found_ahead.scenario.yaml

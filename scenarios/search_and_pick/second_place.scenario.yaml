@@ -8,7 +8,9 @@ seed: 130
 robot:
   base: [0.0, 0.0, 0.0]
   torso: 0.2
-  arms: untucked
+  # The untucked arms swung out (shoulder pan ±1.2): untucked, the grippers
+  # hide 0.45 < |y| < 0.65 m of the table from the head camera (README.md).
+  arms: {left: [1.2, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0], right: [-1.2, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0]}
   head: [0.0, 0.0]
 world:
   furniture:
