@@ -100,3 +100,16 @@ entries:
       - trash_cleanup/cart_in_the_way.scenario.yaml
       - trash_cleanup/out_of_reach.scenario.yaml
     seeds: 1
+  # The user study's search and pick (issue 13): look ahead, left, right
+  # (not_found takes the next look), drive to the second place and look
+  # around again; pick the block once found. One seed: seeds 0-9 give the
+  # same outcomes (scenarios/search_and_pick/README.md); the entry's ~15 s
+  # of wall time is mostly the drives of second_place and nowhere.
+  - program: search_and_pick/search_and_pick.flow.yaml
+    scenarios:
+      - search_and_pick/found_ahead.scenario.yaml
+      - search_and_pick/found_left.scenario.yaml
+      - search_and_pick/found_right.scenario.yaml
+      - search_and_pick/second_place.scenario.yaml
+      - search_and_pick/nowhere.scenario.yaml
+    seeds: [1]
