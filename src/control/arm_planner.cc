@@ -29,9 +29,30 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 constexpr unsigned char kNone = 0, kLink = 1, kHand = 2, kFurniture = 3, kRobotBody = 4;
+// A jointed part of the furniture (a drawer on its slide): an obstacle for
+// the arm's links like the furniture, but the hand may touch it, because
+// pushing and pulling it is what a hand does with it. The goal of a push
+// that shuts a drawer lies inside the drawer as it stands: with the part an
+// obstacle for the hand, the push could never be planned. The arm's contact
+// sensing judges such contacts (a drawer that does not give stops the hand).
+constexpr unsigned char kPart = 5;
+// The hand is handling a part when it is this close to it at the start of a
+// move: a drawer pushed along coasts a few millimetres ahead of the hand
+// when the hand stops.
+constexpr double kPartHandlingDistance = 0.01;  // m
 
 // Whether `body` or one of its ancestors has a free joint (or is mocap):
 // a movable object and what it carries.
+// A body on a hinge or slide joint (not the robot's: the caller knows those).
+bool Articulated(const mjModel* model, int body) {
+  for (int b = body; b > 0; b = model->body_parentid[b]) {
+    for (int j = model->body_jntadr[b]; j >= 0 && j < model->body_jntadr[b] + model->body_jntnum[b]; ++j) {
+      if (model->jnt_type[j] == mjJNT_SLIDE || model->jnt_type[j] == mjJNT_HINGE) return true;
+    }
+  }
+  return false;
+}
+
 bool Movable(const mjModel* model, int body) {
   for (int b = body; b > 0; b = model->body_parentid[b]) {
     if (model->body_mocapid[b] >= 0) return true;
@@ -177,20 +198,21 @@ ArmPlanner::ArmPlanner(const mjModel* model, ArmLayout arm, PlannerOptions optio
         // the way is not planned here. The trunk, head and base are rigid.
         kind = other_arm_root > 0 && InSubtreeOf(m, body, other_arm_root) ? kNone : kRobotBody;
       } else if (!Movable(m, body)) {
-        kind = kFurniture;
+        kind = Articulated(m, body) ? kPart : kFurniture;
       }
     }
     kind_[static_cast<size_t>(g)] = kind;
     // Only (arm geom, obstacle) pairs collide in the copy: arm geoms have
     // type bit 1 and no affinity, obstacles affinity 1 and no type.
     const bool arm_geom = kind == kLink || kind == kHand;
-    const bool obstacle = kind == kFurniture || kind == kRobotBody;
+    const bool obstacle = kind == kFurniture || kind == kRobotBody || kind == kPart;
     m->geom_contype[g] = arm_geom ? 1 : 0;
     m->geom_conaffinity[g] = obstacle ? 1 : 0;
     // MuJoCo reports a pair once it is closer than the larger of the two
     // margins: the arm's geoms carry the clearance, the obstacles none.
     m->geom_margin[g] = kind == kLink   ? options_.link_clearance
                         : kind == kHand ? std::max(0.0, options_.hand_clearance)
+                        : kind == kPart ? kPartHandlingDistance
                                         : 0.0;
     m->geom_gap[g] = 0.0;
     if (arm_geom) arm_geoms_.push_back(g);
@@ -266,7 +288,11 @@ std::optional<ArmCollision> ArmPlanner::CollisionAtLoaded(const ArmJoints& joint
     const int other = first_is_arm ? contact.geom2 : contact.geom1;
     const unsigned char arm_kind = first_is_arm ? k1 : k2;
     const unsigned char other_kind = first_is_arm ? k2 : k1;
-    if (other_kind != kFurniture && other_kind != kRobotBody) continue;
+    if (other_kind != kFurniture && other_kind != kRobotBody && other_kind != kPart) continue;
+    if (other_kind == kPart && arm_kind == kHand) continue;
+    if (other_kind == kPart && std::find(ignored_part_bodies_.begin(), ignored_part_bodies_.end(),
+                                         m->geom_bodyid[other]) != ignored_part_bodies_.end())
+      continue;
     const double clearance = other_kind == kRobotBody ? options_.self_clearance
                              : arm_kind == kHand      ? options_.hand_clearance
                                                       : options_.link_clearance;
@@ -373,6 +399,32 @@ ArmPlan ArmPlanner::Plan(const mjData* reference, const ArmJoints& start, const 
   for (size_t k = 0; k < proxies_.size(); ++k) {
     proxies_[k].active = !touched[k];
     if (touched[k]) plan.ignored_obstacles.push_back(proxies_[k].name);
+  }
+  // A drawer the hand touches (within kPartHandlingDistance) at the start
+  // is being pushed or pulled: it
+  // moves with the hand, so it is left out of this plan (for the links too,
+  // which follow the hand into where the drawer stands now).
+  ignored_part_bodies_.clear();
+  {
+    const mjModel* m = model_.get();
+    mjData* d = scratch_.get();
+    for (size_t i = 0; i < start.size(); ++i) d->qpos[arm_.joints[i].qpos] = start[i];
+    mj_kinematics(m, d);
+    mj_collision(m, d);
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& contact = d->contact[c];
+      const unsigned char k1 = kind_[static_cast<size_t>(contact.geom1)];
+      const unsigned char k2 = kind_[static_cast<size_t>(contact.geom2)];
+      const int part = k1 == kPart ? contact.geom1 : k2 == kPart ? contact.geom2 : -1;
+      const unsigned char arm_kind = k1 == kPart ? k2 : k1;
+      if (part < 0 || arm_kind != kHand || contact.dist >= kPartHandlingDistance) continue;
+      const int body = m->geom_bodyid[part];
+      if (std::find(ignored_part_bodies_.begin(), ignored_part_bodies_.end(), body) !=
+          ignored_part_bodies_.end())
+        continue;
+      ignored_part_bodies_.push_back(body);
+      plan.ignored_obstacles.push_back(GeomOwnerName(m, part));
+    }
   }
   if (std::optional<ArmCollision> hit = CollisionAtLoaded(start)) {
     plan.status = PlanStatus::kStartInCollision;

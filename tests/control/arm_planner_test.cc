@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -260,6 +261,75 @@ TEST_F(ArmPlannerTest, AGoalInsideAnObstacleOrOutOfBudgetHasNoPath) {
   SetArm(into_post);
   const ArmPlan stuck = planner_->Plan(data_.get(), into_post, kSweepGoal);
   EXPECT_EQ(stuck.status, PlanStatus::kStartInCollision);
+}
+
+// A jointed part of the furniture (a drawer on its slide) is an obstacle
+// for the links, but the hand may touch it: pushing and pulling it is what a
+// hand does with it. Here a thin slab on a slide joint stands where the hand
+// is halfway through the sweep, its top above the palm; the same slab welded
+// to the world is an obstacle for the hand too.
+TEST_F(ArmPlannerTest, TheHandMayTouchAJointedPartAndTheLinksMayNot) {
+  SetUpScene("", 0.1);
+  ArmJoints mid = kSweepStart;
+  mid[0] = 0.5 * (kSweepStart[0] + kSweepGoal[0]);
+  SetArm(mid);
+  // Between the fingers, 10 cm out from the palm link's origin along the
+  // arm (the forearm's capsule reaches into the wrist, not out there).
+  const int palm = mj_name2id(model_.get(), mjOBJ_BODY, "r_gripper_palm_link");
+  const int pan = mj_name2id(model_.get(), mjOBJ_BODY, "r_shoulder_pan_link");
+  ASSERT_GE(palm, 0);
+  const Eigen::Map<const Eigen::Vector3d> p_palm(data_->xpos + 3 * palm);
+  const Eigen::Map<const Eigen::Vector3d> p_pan(data_->xpos + 3 * pan);
+  Eigen::Vector3d out = p_palm - p_pan;
+  out.z() = 0.0;
+  const Eigen::Vector3d p_fingers = p_palm + 0.1 * out.normalized();
+  const auto slab = [&](bool jointed) {
+    return fmt::format(
+        "<body name=\"slab\" pos=\"{} {} {}\">{}<geom name=\"slab_geom\" type=\"box\" size=\"0.005 0.01 "
+        "0.03\"/></body>",
+        p_fingers.x(), p_fingers.y(), p_fingers.z(),
+        jointed ? "<joint type=\"slide\" axis=\"1 0 0\" range=\"0 0.3\"/>" : "");
+  };
+  for (bool jointed : {false, true}) {
+    SetUpScene(slab(jointed), 0.1);
+    SetArm(kSweepStart);
+    HoldCurrentPosture(model_.get(), data_.get(), robot_);
+    ArmPlanner planner(model_.get(), robot_.arm(Arm::kRight));
+    const ArmPlan plan = planner.Plan(data_.get(), kSweepStart, mid);
+    if (jointed) {
+      EXPECT_TRUE(plan.found()) << (plan.collision ? DescribeCollision(*plan.collision) : "");
+    } else {
+      EXPECT_EQ(plan.status, PlanStatus::kGoalInCollision);
+      ASSERT_TRUE(plan.collision.has_value());
+      EXPECT_EQ(plan.collision->other, "slab");
+      EXPECT_THAT(plan.collision->link, ::testing::StartsWith("r_gripper"));
+    }
+  }
+  // The links keep their clearance to it: the jointed slab under the
+  // forearm (as the post of the tests above) blocks the sweep's goal there.
+  MeasureSweep();
+  const std::string post = fmt::format(
+      "<body name=\"slab\" pos=\"{} {} {}\"><joint type=\"slide\" axis=\"1 0 0\" range=\"0 0.3\"/><geom "
+      "type=\"box\" size=\"{} {} {}\"/></body>",
+      post_xy_.x(), post_xy_.y(), 0.5 * (forearm_bottom_ + 0.22), kPostHalfWidth, kPostHalfWidth,
+      0.5 * (forearm_bottom_ + 0.22));
+  SetUpScene(post, 0.1);
+  SetArm(kSweepStart);
+  HoldCurrentPosture(model_.get(), data_.get(), robot_);
+  ArmPlanner planner(model_.get(), robot_.arm(Arm::kRight));
+  const ArmPlan into = planner.Plan(data_.get(), kSweepStart, mid);
+  EXPECT_EQ(into.status, PlanStatus::kGoalInCollision);
+  ASSERT_TRUE(into.collision.has_value());
+  EXPECT_EQ(into.collision->link, "r_forearm_link");
+  // And a part the hand touches at the start is being pushed or pulled: it
+  // moves with the hand, so it is left out of that plan, for every link.
+  SetUpScene(slab(true), 0.1);
+  SetArm(mid);
+  HoldCurrentPosture(model_.get(), data_.get(), robot_);
+  ArmPlanner handling(model_.get(), robot_.arm(Arm::kRight));
+  const ArmPlan away = handling.Plan(data_.get(), mid, kSweepGoal);
+  EXPECT_TRUE(away.found());
+  EXPECT_EQ(away.ignored_obstacles, (std::vector<std::string>{"slab"}));
 }
 
 TEST(ArmPlannerOptions, BadOptionsAreRefused) {

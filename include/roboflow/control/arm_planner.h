@@ -102,7 +102,9 @@ struct ArmPlan {
   int checked_configurations = 0;
   // Obstacles left out because the arm already touched them (or broke its
   // clearance to them) at the start: the object the hand holds or is
-  // handling, or one it rests against. Nothing can be planned from inside
+  // handling, or one it rests against; a drawer the hand is pushing or
+  // pulling (it moves with the hand, so where it stands now says nothing of
+  // where it will be). Nothing can be planned from inside
   // an obstacle, and the arm's contact sensing judges such contacts.
   std::vector<std::string> ignored_obstacles;
 
@@ -183,6 +185,9 @@ class ArmPlanner {
   std::vector<Proxy> proxies_;    // assigned, in SetObstacles' order
   std::vector<int> arm_geoms_;    // this arm's collidable geoms (links and hand)
   bool proxies_only_ = false;     // CollisionAtLoaded: only the active proxies
+  // Bodies of jointed furniture parts (drawers) the hand touches at the
+  // start of the current plan: left out of it for the whole arm.
+  std::vector<int> ignored_part_bodies_;
 };
 
 }  // namespace roboflow::control
