@@ -410,7 +410,10 @@ GoalCheckResult Drawer(const world::ComposedWorld& world, const mjData* data,
     return Fail(check, fmt::format("no drawer '{}' in the world", name));
   const double opening = data->qpos[drawer->qpos_adr];
   const bool open = opening > kDrawerOpenThreshold;
-  return {check, open == want_open, fmt::format("{} is open by {:.3f} m", name, opening)};
+  // A drawer pushed shut rests a fraction of a millimetre past its stop
+  // (the joint limit is soft): no "-0.000 m" in the reason.
+  const double shown = std::abs(opening) < 0.0005 ? 0.0 : opening;
+  return {check, open == want_open, fmt::format("{} is open by {:.3f} m", name, shown)};
 }
 
 }  // namespace

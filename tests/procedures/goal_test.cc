@@ -120,6 +120,12 @@ TEST_F(GoalTest, DrawerOpensBeyondTwoCentimetres) {
   mj_forward(world_->model.get(), data_.get());
   EXPECT_EQ(Passes()[6], true);
   EXPECT_EQ(last_.checks[6].reason, "cabinet.drawer_1 is open by 0.021 m");
+  // Pushed shut, a drawer rests a fraction of a millimetre past its (soft)
+  // stop: shut, and said so without a minus sign.
+  data_->qpos[drawer->qpos_adr] = -0.0003;
+  mj_forward(world_->model.get(), data_.get());
+  EXPECT_TRUE(Passes()[5]);
+  EXPECT_EQ(last_.checks[5].reason, "cabinet.drawer_1 is open by 0.000 m");
 }
 
 TEST_F(GoalTest, NoGoalIsNoVerdict) {
