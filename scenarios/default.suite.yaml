@@ -113,3 +113,21 @@ entries:
       - search_and_pick/second_place.scenario.yaml
       - search_and_pick/nowhere.scenario.yaml
     seeds: [1]
+  # The paper's Fig. 6, partial: open the top drawer by its handle (taught
+  # against the drawer's marker), push it shut (taught against the
+  # cabinet's marker card, so that it ends shut from any opening). One seed:
+  # nothing is randomized and the camera noise the seed drives changed
+  # nothing over seeds 0 and 1 (scenarios/drawer/README.md).
+  - program: drawer/open_drawer.flow.yaml
+    scenarios:
+      - drawer/closed.scenario.yaml
+      - drawer/half_open.scenario.yaml
+      - drawer/robot_shifted.scenario.yaml
+      - drawer/marker_hidden.scenario.yaml
+      - drawer/too_far.scenario.yaml
+    seeds: [1]
+  - program: drawer/close_drawer.flow.yaml
+    scenarios:
+      - drawer/close_fully_open.scenario.yaml
+      - drawer/close_no_card.scenario.yaml
+    seeds: [1]

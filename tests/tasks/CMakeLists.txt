@@ -1,4 +1,4 @@
-# The paper's tabletop tasks end to end (scenarios/stack_cups,
+# The paper's tabletop and drawer tasks end to end (scenarios/stack_cups,
 # scenarios/adaptive_grasp): a few runs on the real simulation whose
 # outcomes and reasons are checked against the goal's ground truth.
 roboflow_add_test(tasks_e2e_test

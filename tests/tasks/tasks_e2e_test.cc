@@ -1,4 +1,4 @@
-// The paper's tabletop tasks on the real simulation, few and purposeful (each
+// The paper's tabletop and drawer tasks on the real simulation, few and purposeful (each
 // run costs seconds): the adaptive grasp takes the side when it can and the
 // top when the side is blocked by a fixed object, and fails (the cup not
 // held) when the cup is out of reach; three cups end as one upright stack;
@@ -180,6 +180,63 @@ TEST(SupportedGrasp, TheRightPickHoldsTheBottleAndOutOfReachItIsNotHeld) {
   const json& held = GoalCheck(far, "held bottle");
   EXPECT_EQ(held["pass"], false);
   EXPECT_THAT(held["reason"].get<std::string>(), HasSubstr("touches table_1"));
+}
+
+// How far the drawer is open at the end, as the goal check measured it
+// (ground truth: the slide joint).
+double DrawerOpening(const Ran& ran, const std::string& state) {
+  const std::string reason = GoalCheck(ran, "drawer cabinet.drawer_1 " + state)["reason"];
+  EXPECT_THAT(reason, HasSubstr("cabinet.drawer_1 is open by "));
+  return std::stod(reason.substr(reason.find(" by ") + 4));
+}
+
+// The pull taught on a closed drawer, from 10 cm open: the handle is taken
+// where the perceived marker says the drawer is, and the drawer ends
+// further open (the goal's "open" held at the start already: the opening
+// is what shows the pull).
+TEST(Drawer, TheTaughtPullOpensAHalfOpenDrawerFurther) {
+  const Ran ran = RunTask("drawer", "open_drawer.flow.yaml", "half_open", 0);
+  EXPECT_EQ(ran.result["result"], "success");
+  EXPECT_EQ(ran.result["expected"], true);
+  const json& pull = Transition(ran, "open");
+  EXPECT_EQ(pull["output"], "success");
+  EXPECT_EQ(pull["details"]["moves"][2]["grasp"]["outcome"], "object");
+  EXPECT_GT(DrawerOpening(ran, "open"), 0.18);
+  EXPECT_EQ(GoalCheck(ran, "not_moved b1")["pass"], true);
+}
+
+// Marker 7 behind a card: the pull's landmark is not found, the arm does
+// not move, the drawer stays shut.
+TEST(Drawer, AHiddenMarkerIsNotFoundAndNothingIsPulled) {
+  const Ran ran = RunTask("drawer", "open_drawer.flow.yaml", "marker_hidden", 0);
+  EXPECT_EQ(ran.result["result"], "failure");
+  EXPECT_EQ(ran.result["expected"], true);
+  const json& pull = Transition(ran, "open");
+  EXPECT_EQ(pull["output"], "not_found");
+  EXPECT_THAT(pull["details"]["reason"].get<std::string>(), HasSubstr("no marker with id 7 perceived"));
+  EXPECT_FALSE(pull["details"].contains("moves"));
+  EXPECT_LT(DrawerOpening(ran, "closed"), 0.002);
+}
+
+// The push taught from 20 cm open, relative to the cabinet (its marker
+// card): as taught and from the slide's full travel it ends with the drawer
+// shut, not a fixed distance further in (the hand pushes the drawer along,
+// which the arm's planner leaves out of the push's moves: without that the
+// forearm "collides" with the drawer where it stands before the push). The near miss: without the card
+// nothing is pushed and the closed check fails, the drawer 20 cm open.
+TEST(Drawer, ThePushShutsAFullyOpenDrawerAndWithoutItsLandmarkTheCheckFails) {
+  for (const char* scenario : {"close_demo", "close_fully_open"}) {
+    const Ran shut = RunTask("drawer", "close_drawer.flow.yaml", scenario, 0);
+    EXPECT_EQ(shut.result["result"], "success") << scenario;
+    EXPECT_EQ(shut.result["goal"], "pass") << scenario;
+    EXPECT_LT(DrawerOpening(shut, "closed"), 0.005) << scenario;
+  }
+  const Ran open = RunTask("drawer", "close_drawer.flow.yaml", "close_no_card", 0);
+  EXPECT_EQ(open.result["result"], "failure");
+  EXPECT_EQ(Transition(open, "close")["output"], "not_found");
+  EXPECT_EQ(open.result["goal"], "fail");
+  EXPECT_EQ(open.result["expected"], true);
+  EXPECT_NEAR(DrawerOpening(open, "closed"), 0.2, 0.005);
 }
 
 }  // namespace

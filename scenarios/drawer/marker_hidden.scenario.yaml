@@ -1,0 +1,28 @@
+roboflow_scenario: 1
+name: marker_hidden
+description: >
+  A card hangs in front of the top drawer's marker (a fixed thin block):
+  the landmark is not found, nothing is pulled, the drawer stays closed.
+seed: 0
+robot:
+  base: [0.0, 0.0, 0.0]
+  torso: 0.1
+  arms: untucked
+  head: [0.0, 0.6]
+world:
+  furniture:
+    - {type: cabinet, name: cabinet, pos: [1.05, 0.0], yaw: 3.14159265, size: [0.5, 0.45, 0.75], drawers: 2}
+  objects:
+    - {type: marker, name: m7, id: 7, size: 0.06, attach: cabinet.drawer_1}
+    - {type: block, name: b1, surface: cabinet, at: [0.0, 0.1], size: [0.05, 0.05, 0.05], color: red}
+    # Just in front of marker 7 (its centre at 0.67 m), above the handle (0.58 m).
+    - {type: block, name: card, pos: [0.79, 0.0, 0.64], size: [0.008, 0.14, 0.15], fixed: true, color: white}
+locations:
+  cabinet: [0.2, 0.0, 0.0]
+goal:
+  - {drawer: cabinet.drawer_1, state: closed}
+  - {not_moved: b1}
+expect: {program: failure, goal: pass}
+limits: {sim_time: 60, transitions: 10}
+cameras:
+  - {name: overview, pos: [0.4, -0.85, 1.3], lookat: [0.85, 0.0, 0.45]}
