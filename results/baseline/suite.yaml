@@ -72,6 +72,33 @@ entries:
       - supported_grasp/no_push.scenario.yaml
       - supported_grasp/out_of_reach.scenario.yaml
     seeds: [0, 1]
+  - program: trash_cleanup/trash_cleanup.flow.yaml
+    scenarios:
+      - trash_cleanup/bottle_only.scenario.yaml
+      - trash_cleanup/cart_in_the_way.scenario.yaml
+      - trash_cleanup/out_of_reach.scenario.yaml
+    seeds: [0]
+  - program: search_and_pick/search_and_pick.flow.yaml
+    scenarios:
+      - search_and_pick/found_ahead.scenario.yaml
+      - search_and_pick/found_left.scenario.yaml
+      - search_and_pick/found_right.scenario.yaml
+      - search_and_pick/nowhere.scenario.yaml
+      - search_and_pick/second_place.scenario.yaml
+    seeds: [1]
+  - program: drawer/open_drawer.flow.yaml
+    scenarios:
+      - drawer/closed.scenario.yaml
+      - drawer/half_open.scenario.yaml
+      - drawer/marker_hidden.scenario.yaml
+      - drawer/robot_shifted.scenario.yaml
+      - drawer/too_far.scenario.yaml
+    seeds: [1]
+  - program: drawer/close_drawer.flow.yaml
+    scenarios:
+      - drawer/close_fully_open.scenario.yaml
+      - drawer/close_no_card.scenario.yaml
+    seeds: [1]
 batch:
   suite_file: /work/main/scenarios/default.suite.yaml
   shard: 1/1
@@ -156,3 +183,18 @@ batch:
     - {job: "5770d635457f", index: 77, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/no_push.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "7e0ffc199a94", index: 78, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "164809009499", index: 79, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/out_of_reach.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "361fb982479f", index: 80, entry: 12, program: trash_cleanup/trash_cleanup.flow.yaml, scenario: trash_cleanup/bottle_only.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "dec3666deea0", index: 81, entry: 12, program: trash_cleanup/trash_cleanup.flow.yaml, scenario: trash_cleanup/cart_in_the_way.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "f1059a3df6ed", index: 82, entry: 12, program: trash_cleanup/trash_cleanup.flow.yaml, scenario: trash_cleanup/out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "f9f05111fbec", index: 83, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/found_ahead.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "f038ea88b618", index: 84, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/found_left.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "8ef0fb5859e4", index: 85, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/found_right.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "789e5c739f44", index: 86, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/nowhere.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "e6a5576c0731", index: 87, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/second_place.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "686825c994b2", index: 88, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/closed.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "bb59f91a3b2b", index: 89, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/half_open.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "f53dc9edeff6", index: 90, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/marker_hidden.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "7939c626ed3e", index: 91, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/robot_shifted.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "1ed7e94f9e2e", index: 92, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/too_far.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "b2fd6072edc6", index: 93, entry: 15, program: drawer/close_drawer.flow.yaml, scenario: drawer/close_fully_open.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "8eb045e93c13", index: 94, entry: 15, program: drawer/close_drawer.flow.yaml, scenario: drawer/close_no_card.scenario.yaml, seed: 1, sweep: {}, expect: true}
