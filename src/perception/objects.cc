@@ -103,6 +103,7 @@ struct Cluster {
   std::array<int, 4> box{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), -1, -1};
   std::array<double, 3> rgb_sum{};
   int occluded_pixels = 0;
+  int side_face_hidden_pixels = 0;  // occluded below the top (side_face_occlusion_keeps_outline)
   int boundary_pixels = 0;
   std::vector<int> boundary;  // its pixels with a 4-neighbour outside it, in scan order
   bool border = false;
@@ -177,7 +178,8 @@ Eigen::Isometry3d LandmarkFrame(const Eigen::Vector3d& p_B, const Eigen::Vector2
 
 ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::RgbImage& rgb,
                                   const SupportSurface& surface, const ObjectParams& params,
-                                  SegmentationWorkspace* workspace) {
+                                  SegmentationWorkspace* workspace,
+                                  const std::vector<const SupportSurface*>& higher) {
   if (rgb.width != cloud.width || rgb.height != cloud.height ||
       rgb.pixels.size() != static_cast<std::size_t>(cloud.width) * cloud.height * 3) {
     throw std::invalid_argument(fmt::format("colour image {}x{} does not match the depth image {}x{}",
@@ -186,7 +188,29 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
   const int w = cloud.width, h = cloud.height;
   const std::size_t n = static_cast<std::size_t>(w) * h;
   const HalfPlanes footprint(surface.hull_B);
+  const HalfPlanes& support_footprint = footprint;  // where the clusters' own footprints shadow the name
   const Eigen::Vector3d& up = surface.normal_B;
+  struct Higher {
+    const SupportSurface* surface;
+    HalfPlanes footprint;
+  };
+  std::vector<Higher> above_supports;
+  for (const SupportSurface* other : higher) {
+    if (other != nullptr && other->hull_B.size() >= 3)
+      above_supports.push_back({other, HalfPlanes(other->hull_B)});
+  }
+  // Whether a point belongs to a higher support: at or above its plane (by
+  // more than noise below it) and over its footprint.
+  constexpr double kOnHigherTolerance = 0.008;
+  auto on_higher = [&](const Eigen::Vector3d& p) {
+    for (const Higher& other : above_supports) {
+      const double above = other.surface->HeightAbove(p);
+      if (above < -kOnHigherTolerance) continue;
+      const Eigen::Vector3d on_plane = p - above * other.surface->normal_B;
+      if (other.footprint.Inside(on_plane.head<2>()) >= -params.hull_margin) return true;
+    }
+    return false;
+  };
 
   // Heights above the support of every pixel with a surface (NaN: none), and
   // the candidates: valid points within the height band over the support.
@@ -215,7 +239,7 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     if (!cloud.valid[i] || above_f <= band_low || above_f > band_high) continue;
     const Eigen::Vector3d p = cloud.p_B[i].cast<double>();
     const Eigen::Vector3d on_plane = p - surface.HeightAbove(p) * up;
-    if (footprint.Inside(on_plane.head<2>()) >= -params.hull_margin) {
+    if (footprint.Inside(on_plane.head<2>()) >= -params.hull_margin && !on_higher(p)) {
       ws.candidate[i] = 1;
       sets.MakeSet(static_cast<int>(i));
     }
@@ -296,7 +320,12 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
       const int id = cluster_of[i];
       if (id == kNone) continue;
       const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
-      bool boundary = false, occluded = false;
+      bool boundary = false, occluded = false, side_face = false;
+      Cluster& cluster = clusters[static_cast<std::size_t>(id)];
+      // Below the top by the margin: on a side face (a box's top face is
+      // what gives its outline from above).
+      const bool below_top = params.side_face_occlusion_keeps_outline &&
+                             height[i] < static_cast<float>(cluster.max_height - params.side_face_margin);
       for (int k = 0; k < 4; ++k) {
         const int nu = u + du[k], nv = v + dv[k];
         if (nu < 0 || nv < 0 || nu >= w || nv >= h) continue;
@@ -306,11 +335,15 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
         if (cloud.depth[j] <= 0.0f) continue;
         if (cloud.depth[j] < cloud.depth[i] - static_cast<float>(params.occlusion_depth_step) &&
             !(height[j] <= static_cast<float>(params.min_height))) {
+          if (below_top && cluster_of[j] == kNone) {
+            side_face = true;
+            continue;
+          }
           if (!occluded) occlusions.push_back({id, cluster_of[j], static_cast<int>(i)});
           occluded = true;
         }
       }
-      Cluster& cluster = clusters[static_cast<std::size_t>(id)];
+      cluster.side_face_hidden_pixels += (side_face && !occluded) ? 1 : 0;
       cluster.boundary_pixels += boundary ? 1 : 0;
       if (boundary) cluster.boundary.push_back(static_cast<int>(i));
       cluster.occluded_pixels += occluded ? 1 : 0;
@@ -378,6 +411,19 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     }
     const Eigen::Vector2d long_axis = e1.norm() >= e2.norm() ? e1 : e2;
     f.long_axis = long_axis.normalized();
+    if (params.max_span_fraction > 0 && surface.hull_B.size() >= 3) {
+      // The support's own walls span it (a drawer's sides and back).
+      double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+      for (const Eigen::Vector2d& corner : surface.hull_B) {
+        lowest = std::min(lowest, corner.dot(f.long_axis));
+        highest = std::max(highest, corner.dot(f.long_axis));
+      }
+      if (f.long_side >= params.max_span_fraction * (highest - lowest)) continue;
+      // ... or stand at its edge, over none of it (a wall's face seen at
+      // the edge of the floor it bounds).
+      if (support_footprint.Inside(Eigen::Vector2d(p0.x() + rect.center.x, p0.y() + rect.center.y)) < 0)
+        continue;
+    }
     f.centre_xy = Eigen::Vector2d(p0.x() + rect.center.x, p0.y() + rect.center.y);
     fitted_of_cluster[c] = static_cast<int>(fitted.size());
     fitted.push_back(std::move(f));
@@ -438,7 +484,9 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
       }
     }
     if (base[f] == Base::kUnknown) {
-      base[f] = (!neighbours.empty() || cluster.occluded_pixels > 0) ? Base::kHidden : Base::kDropped;
+      base[f] = (!neighbours.empty() || cluster.occluded_pixels > 0 || cluster.side_face_hidden_pixels > 0)
+                    ? Base::kHidden
+                    : Base::kDropped;
     }
   }
   // Stacks resolve bottom-up; a cycle or a dropped object underneath drops.
@@ -533,7 +581,19 @@ ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::Rgb
     object.occluded_fraction = cluster.boundary_pixels > 0 ? static_cast<double>(occluded_pixels[f].size()) /
                                                                  static_cast<double>(cluster.boundary_pixels)
                                                            : 0.0;
-    object.occluded = base[f] == Base::kHidden || cut_side[f] != 0;
+    // A bottom hidden only behind a rim lower than the object's top
+    // (side_face_occlusion_keeps_outline) leaves the box whole: it stands on
+    // the support, whose height is known, and its top face gave the outline.
+    const bool hidden_by_rim_only = base[f] == Base::kHidden && fit.touching.empty() &&
+                                    fit.occluders.empty() && cluster.occluded_pixels == 0;
+    object.occluded = (base[f] == Base::kHidden && !hidden_by_rim_only) || cut_side[f] != 0;
+    // With that rule, any part of its top hidden (by another object or the
+    // furniture above, a cabinet's top over a drawer) leaves the box unsure.
+    if (params.side_face_occlusion_keeps_outline &&
+        static_cast<int>(occluded_pixels[f].size()) >= params.occlusion_min_pixels) {
+      object.occluded = true;
+    }
+    object.support_height = surface.height;
     placed.push_back({static_cast<int>(f), centre.head<2>().norm(), std::atan2(centre.y(), centre.x())});
   }
   std::sort(placed.begin(), placed.end(), [](const Placed& a, const Placed& b) {

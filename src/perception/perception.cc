@@ -24,6 +24,71 @@ const char* ToString(PerceptionStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// Whether a plane is the top of an object already perceived (a box's lid,
+// a bin's floor): its footprint's centre over the object's box and its
+// height within the object's vertical extent.
+bool IsObjectTop(const SupportSurface& plane, const std::vector<PerceivedObject>& objects) {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& corner : plane.hull_B) centre += corner;
+  centre /= static_cast<double>(plane.hull_B.size());
+  constexpr double kMargin = 0.01;
+  for (const PerceivedObject& object : objects) {
+    const Eigen::Vector3d c_L = object.X_BL.inverse() * Eigen::Vector3d(centre.x(), centre.y(), plane.height);
+    if (std::abs(c_L.x()) <= object.dims[1] / 2 + kMargin &&
+        std::abs(c_L.y()) <= object.dims[1] / 2 + kMargin &&
+        std::abs(c_L.z()) <= object.dims[2] / 2 + kMargin) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+void Perceiver::AddFurtherSupports(SurfaceSearch& search, const render::RgbImage& colour,
+                                   Perception& result) {
+  ObjectParams further = params_.objects;
+  further.max_span_fraction = params_.further_span_fraction;
+  further.side_face_occlusion_keeps_outline = true;
+  for (int index : search.further) {
+    const SupportSurface& plane = search.planes[static_cast<std::size_t>(index)];
+    if (IsObjectTop(plane, result.objects)) continue;
+    std::vector<const SupportSurface*> higher;
+    for (const SupportSurface& other : result.supports) {
+      if (other.height > plane.height) higher.push_back(&other);
+    }
+    for (int other : search.further) {
+      const SupportSurface& candidate = search.planes[static_cast<std::size_t>(other)];
+      if (other != index && candidate.height > plane.height) higher.push_back(&candidate);
+    }
+    ObjectSegmentation segmentation = SegmentObjects(cloud_, colour, plane, further, &workspace_, higher);
+    const int support = static_cast<int>(result.supports.size());
+    result.supports.push_back(plane);
+    for (std::size_t k = 0; k < segmentation.objects.size(); ++k) {
+      // A cluster already an object of an earlier support (a plane over
+      // the same region) is not a second object.
+      int shared = 0, pixels = 0;
+      for (std::size_t i = 0; i < segmentation.labels.size(); ++i) {
+        if (segmentation.labels[i] != static_cast<int>(k)) continue;
+        ++pixels;
+        if (result.object_labels[i] >= 0) ++shared;
+      }
+      if (2 * shared > pixels) continue;
+      const int label = static_cast<int>(result.objects.size());
+      for (std::size_t i = 0; i < segmentation.labels.size(); ++i) {
+        if (segmentation.labels[i] == static_cast<int>(k) && result.object_labels[i] < 0) {
+          result.object_labels[i] = label;
+        }
+      }
+      PerceivedObject object = std::move(segmentation.objects[k]);
+      object.support = support;
+      result.objects.push_back(std::move(object));
+    }
+  }
+}
+
 Perception Perceiver::Perceive(const render::RgbdFrame& frame, const Eigen::Isometry3d& X_WB,
                                const cv::Mat& ignore_mask) {
   const PerceptionParams& params = params_;
@@ -66,6 +131,8 @@ Perception Perceiver::Perceive(const render::RgbdFrame& frame, const Eigen::Isom
         SegmentObjects(cloud, *colour, *result.surface, params.objects, &workspace_);
     result.objects = std::move(segmentation.objects);
     result.object_labels = std::move(segmentation.labels);
+    result.supports.push_back(*result.surface);
+    if (params.further_supports) AddFurtherSupports(search, *colour, result);
   } catch (const std::exception& error) {
     result = Perception{};
     result.status = PerceptionStatus::kInvalidInput;

@@ -144,6 +144,16 @@ double SupportSurface::InsideDistance(const Eigen::Vector2d& xy_B) const {
   return inside;
 }
 
+double SupportSurface::FootprintArea() const {
+  double twice_area = 0.0;
+  for (std::size_t i = 0; i < hull_B.size(); ++i) {
+    const Eigen::Vector2d& a = hull_B[i];
+    const Eigen::Vector2d& b = hull_B[(i + 1) % hull_B.size()];
+    twice_area += a.x() * b.y() - b.x() * a.y();
+  }
+  return std::abs(twice_area) / 2;
+}
+
 SurfaceSearch FindSupportSurface(const OrganizedCloud& cloud, const SurfaceParams& params) {
   const double min_cos_tilt = std::cos(params.max_tilt_deg * std::numbers::pi / 180.0);
   const int stride = std::max(1, params.sample_stride);
@@ -240,6 +250,27 @@ SurfaceSearch FindSupportSurface(const OrganizedCloud& cloud, const SurfaceParam
     SupportSurface& chosen = search.planes[static_cast<std::size_t>(search.chosen)];
     chosen.hull_B = Footprint(cloud, chosen, params, min_cos_tilt);
     if (chosen.hull_B.size() < 3) search.chosen = -1;
+  }
+  if (search.chosen < 0) return search;
+  // Further supports: the chosen plane stays what it always was (the
+  // objects on it do not depend on what else is in view); every other plane
+  // high enough, big enough and at a height of its own is a support too.
+  std::vector<double> taken{search.planes[static_cast<std::size_t>(search.chosen)].height};
+  for (std::size_t i = 0; i < search.planes.size(); ++i) {
+    if (static_cast<int>(i) == search.chosen) continue;
+    SupportSurface& plane = search.planes[i];
+    if (plane.height < params.min_height) continue;
+    const bool separate = std::all_of(taken.begin(), taken.end(), [&](double height) {
+      return std::abs(height - plane.height) >= params.min_support_separation;
+    });
+    if (!separate) continue;
+    plane.hull_B = Footprint(cloud, plane, params, min_cos_tilt);
+    if (plane.hull_B.size() < 3 || plane.FootprintArea() < params.min_support_area) {
+      plane.hull_B.clear();
+      continue;
+    }
+    taken.push_back(plane.height);
+    search.further.push_back(static_cast<int>(i));
   }
   return search;
 }

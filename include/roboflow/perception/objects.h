@@ -54,6 +54,17 @@ struct ObjectParams {
   double round_min_arc_deg = 120.0;
   int round_samples = 72;
   double symmetry_ratio = 0.85;  // actions.md §2: min/max above this is symmetric about z
+  // For further supports (a drawer's floor between its walls): a cluster
+  // whose long side spans at least this fraction of the support's footprint
+  // along it is the support's own wall or rim, not an object; 0: off.
+  double max_span_fraction = 0.0;
+  // For further supports: an occluded boundary pixel more than
+  // side_face_margin below the object's top is on a side face behind a rim
+  // in front (a drawer's front): the top face's edge above it is still the
+  // outline, so that side is not cut and a bottom hidden only this way does
+  // not make the object occluded; false: every occluded pixel counts.
+  bool side_face_occlusion_keeps_outline = false;
+  double side_face_margin = 0.01;
 };
 
 // One object standing on the support surface, as actions.md §2 describes a
@@ -77,6 +88,10 @@ struct PerceivedObject {
   // in front (objects stacked on it or touching it not counted).
   double occluded_fraction = 0.0;
   bool on_support = true;  // false: stands on another object (bottom = its lowest point)
+  // Which support it is over: 0 the support surface, k > 0 the k-th further
+  // support (Perception::supports), and that plane's height (B's z).
+  int support = 0;
+  double support_height = 0.0;
 
   bool complete() const { return !cut_by_border && !occluded; }
 };
@@ -99,10 +114,15 @@ struct SegmentationWorkspace {
 
 // Clusters the points above the support surface into objects and fits each
 // one's box (docs/perception.md: clustering, footprint, height, frame).
+// `higher`: other supports above this one; a point at or above one of them
+// and over its footprint is that support's, not a candidate here (a drawer
+// floor's segmentation leaves the cabinet top and what stands on it out).
+// Objects get support index 0 and the surface's height.
 // Throws std::invalid_argument when the colour image does not match the cloud.
 ObjectSegmentation SegmentObjects(const OrganizedCloud& cloud, const render::RgbImage& rgb,
                                   const SupportSurface& surface, const ObjectParams& params = {},
-                                  SegmentationWorkspace* workspace = nullptr);
+                                  SegmentationWorkspace* workspace = nullptr,
+                                  const std::vector<const SupportSurface*>& higher = {});
 
 // The landmark frame of actions.md §2 for a box with horizontal centre p_B,
 // long side along `long_axis_B` (any sign, horizontal), given the sorted

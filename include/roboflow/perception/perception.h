@@ -32,6 +32,12 @@ struct PerceptionParams {
   int colour_median = 3;
   SurfaceParams surface;
   ObjectParams objects;
+  // Objects on the further supports (an open drawer's floor, a second
+  // table): `objects` with the support's own walls dropped and a rim in
+  // front handled (docs/perception.md, several supports); false: only the
+  // support surface is segmented.
+  bool further_supports = true;
+  double further_span_fraction = 0.8;  // ObjectParams::max_span_fraction for them
   MarkerParams markers;
 };
 
@@ -48,6 +54,11 @@ struct Perception {
   PerceptionStatus status = PerceptionStatus::kOk;
   std::string message;  // why, when status is not kOk
   std::optional<SupportSurface> surface;
+  // Every support objects were looked for on: supports[0] is `surface`, then
+  // the further supports (PerceivedObject::support indexes this).
+  std::vector<SupportSurface> supports;
+  // Those on the support surface first, nearest first, then those on each
+  // further support in turn, nearest first.
   std::vector<PerceivedObject> objects;
   std::vector<PerceivedMarker> markers;
   // Per pixel: index into objects or -1 (for debugging pictures and tests).
@@ -77,6 +88,10 @@ class Perceiver {
   const PerceptionParams& params() const { return params_; }
 
  private:
+  // Objects on search.further's planes into result (after the support
+  // surface's objects, labels and supports are in it).
+  void AddFurtherSupports(SurfaceSearch& search, const render::RgbImage& colour, Perception& result);
+
   PerceptionParams params_;
   render::DepthImage smoothed_;  // the frame's depth after params_.smoothing
   render::RgbImage median_;      // the frame's colour after params_.colour_median
