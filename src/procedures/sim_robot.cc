@@ -194,6 +194,11 @@ PerceptionResult SimRobot::Perceive() {
                     {"markers", MarkersJson(p.markers)}};
   if (!p.message.empty()) result.details["message"] = p.message;
   if (p.surface) result.details["support_height"] = Round(p.surface->height, 4);
+  if (!p.supports.empty()) {
+    nlohmann::json heights = nlohmann::json::array();
+    for (const perception::SupportSurface& support : p.supports) heights.push_back(Round(support.height, 4));
+    result.details["supports"] = heights;
+  }
   last_perception_ = result;
   last_labels_.assign(p.objects.size(), "");
   ++perception_count_;

@@ -37,6 +37,8 @@ json ObjectsJson(const std::vector<perception::PerceivedObject>& objects) {
                     {"symmetric", o.symmetric},
                     {"complete", o.complete()},
                     {"on_support", o.on_support},
+                    {"support", o.support},
+                    {"support_height", Round(o.support_height, 4)},
                     {"color", Rounded(o.mean_rgb, 3)},
                     {"pixels", o.pixel_count}});
   }

@@ -39,11 +39,14 @@ TEST(ObjectsJson, ListsEachObjectInTheBaseFrame) {
   block.mean_rgb = {0.8123, 0.1, 0.1};
   block.pixel_count = 420;
   block.occluded = true;
+  block.support = 1;
+  block.support_height = 0.53214;
   const json objects = ObjectsJson({block});
   ASSERT_EQ(objects.size(), 1u);
   EXPECT_EQ(objects[0], json::parse(R"({"index": 0, "dims": [0.0501, 0.0503, 0.0499],
       "position": [0.6123, -0.1, 0.76], "yaw": 0.5, "symmetric": false, "complete": false,
-      "on_support": true, "color": [0.812, 0.1, 0.1], "pixels": 420})"));
+      "on_support": true, "support": 1, "support_height": 0.5321, "color": [0.812, 0.1, 0.1],
+      "pixels": 420})"));
 }
 
 TEST(MarkersJson, ListsIdPositionAndDistance) {
