@@ -16,6 +16,8 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -25,6 +27,8 @@
 #include "roboflow/perception/sensor_noise.h"
 #include "roboflow/render/gl_context.h"
 #include "roboflow/render/offscreen_renderer.h"
+#include "roboflow/scenario/scenario.h"
+#include "roboflow/world/compose.h"
 #include "scene.h"
 
 namespace {
@@ -164,6 +168,81 @@ void Processing(benchmark::State& state, Stage stage, render::ImageSize size) {
   }
 }
 
+// What the further supports (docs/perception.md, several supports) cost:
+// the same Kinect frame perceived with only the support surface segmented
+// (`before`) and with every support (`after`), alternating in one loop.
+// Scenes: the bench's table (no further support) and a cabinet with its top
+// drawer open 0.2 m, a block on the drawer's floor and one on the top (one
+// further support), composed from a scenario as a run composes it.
+void FurtherSupports(benchmark::State& state, bool drawer) {
+  render::RgbdFrame frame;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  if (drawer) {
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / "roboflow_bench_drawer.scenario.yaml";
+    std::ofstream(path) << R"(roboflow_scenario: 1
+name: bench_drawer
+robot: {base: [0.0, 0.0, 0.0], torso: 0.1, arms: tucked, head: [0.0, 0.6]}
+world:
+  furniture:
+    - {type: cabinet, name: cabinet, pos: [1.05, 0.0], yaw: 3.14159265, size: [0.5, 0.45, 0.75],
+       drawers: {drawer_1: 0.2, drawer_2: 0}}
+  objects:
+    - {type: block, name: in_drawer, surface: cabinet.drawer_1, at: [0.04, 0.0], size: [0.05, 0.05, 0.05], color: red}
+    - {type: block, name: on_top, surface: cabinet, at: [-0.12, 0.12], size: [0.05, 0.05, 0.05], color: blue}
+)";
+    const auto loaded = roboflow::scenario::LoadScenario(path);
+    std::filesystem::remove(path);
+    if (!loaded.scenario) {
+      state.SkipWithError("cannot load the drawer scenario");
+      return;
+    }
+    auto composed = roboflow::world::ComposeWorld(*loaded.scenario);
+    if (!composed.world) {
+      state.SkipWithError("cannot compose the drawer scenario");
+      return;
+    }
+    roboflow::core::DataPtr data = roboflow::core::MakeData(composed.world->model.get());
+    roboflow::world::ResetToInitialState(*composed.world, data.get());
+    X_WB = perception::testing::BasePose(*composed.world->model, *data);
+    perception::testing::AimHead(*composed.world->model, *data, {0.845, 0.0, 0.55});
+    render::OffscreenRenderer renderer(*composed.world->model);
+    frame = renderer.Render(*data, kHead, {640, 480});
+  } else {
+    Bench bench;
+    frame = bench.renderer.Render(*bench.loaded.data, kHead, {640, 480});
+    X_WB = bench.X_WB;
+  }
+  perception::KinectNoise(1).Apply(frame);
+  perception::PerceptionParams only_surface, every_support;
+  only_surface.further_supports = false;
+  perception::Perceiver before(only_surface), after(every_support);
+  const perception::Perception check = after.Perceive(frame, X_WB);
+  if (check.status != perception::PerceptionStatus::kOk) {
+    state.SkipWithError(("perception failed: " + check.message).c_str());
+    return;
+  }
+  benchmark::DoNotOptimize(before.Perceive(frame, X_WB));
+  double before_seconds = 0.0, after_seconds = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(before.Perceive(frame, X_WB));
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(after.Perceive(frame, X_WB));
+    const auto t2 = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(t2 - t1).count();
+    state.SetIterationTime(seconds);
+    after_seconds += seconds;
+    before_seconds += std::chrono::duration<double>(t1 - t0).count();
+  }
+  const auto frames = static_cast<double>(state.iterations());
+  state.counters["before_ms"] = 1000 * before_seconds / frames;
+  state.counters["after_ms"] = 1000 * after_seconds / frames;
+  state.counters["x_before"] = after_seconds / before_seconds;
+  state.counters["supports"] = static_cast<double>(check.supports.size());
+  state.counters["objects"] = static_cast<double>(check.objects.size());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -189,6 +268,12 @@ int main(int argc, char** argv) {
         Processing(state, stage, size);
       })->Unit(benchmark::kMillisecond);
     }
+  }
+  for (bool drawer : {false, true}) {
+    benchmark::RegisterBenchmark(drawer ? "FurtherSupports/drawer" : "FurtherSupports/table",
+                                 [drawer](benchmark::State& state) { FurtherSupports(state, drawer); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime();
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -93,6 +93,52 @@ TEST(PerceiveTest, OneFrameGivesTheTableTheObjectsAndTheMarkerInTheBaseFrame) {
   EXPECT_LT(assignment.total_dissimilarity, 0.02);
 }
 
+// A low side table beside the table: the table is the support surface
+// (bigger in view), the side table a further support, and each block is
+// reported on its own support with its height; without further supports
+// the side table's block is not seen, the rest is the same.
+TEST(PerceiveTest, ObjectsOnALowerSideTableAreOnAFurtherSupport) {
+  Scene scene;
+  scene.table.xy_W = {1.25, 0.25};
+  scene.table.size = {0.7, 0.9, 0.75};
+  scene.extra_worldbody =
+      R"(<body name="side_table" pos="0.95 -0.45 0"><geom type="box" size="0.25 0.25 0.225" pos="0 0 0.225"
+           rgba="0.45 0.45 0.5 1"/></body>)";
+  scene.objects.push_back(
+      {ObjectKind::kBlock, "on_table", {0.05, 0.05, 0.05}, {1.05, 0.2}, 0.3, 0.0, "0.8 0.1 0.1 1"});
+  scene.objects.push_back(
+      {ObjectKind::kBlock, "on_side", {0.04, 0.08, 0.06}, {0.95, -0.42}, -0.4, 0.45, "0.1 0.7 0.15 1"});
+  const Shot shot = Take(scene, {1.0, -0.1, 0.6});
+  const Perception perception = Perceive(shot.rgbd, shot.X_WB, Params());
+  ASSERT_EQ(perception.status, PerceptionStatus::kOk) << perception.message;
+  EXPECT_NEAR(perception.surface->height, 0.75, 0.002);
+  ASSERT_EQ(perception.supports.size(), 2u);
+  EXPECT_NEAR(perception.supports[1].height, 0.45, 0.002);
+  ASSERT_EQ(perception.objects.size(), 2u);
+  const PerceivedObject &on_table = perception.objects[0], &on_side = perception.objects[1];
+  EXPECT_EQ(on_table.support, 0);
+  EXPECT_NEAR(on_table.support_height, 0.75, 0.002);
+  EXPECT_LT((on_table.X_BL.translation() - Eigen::Vector3d(1.05, 0.2, 0.775)).norm(), 0.015);
+  EXPECT_EQ(on_side.support, 1);
+  EXPECT_NEAR(on_side.support_height, 0.45, 0.002);
+  EXPECT_LT((on_side.X_BL.translation() - Eigen::Vector3d(0.95, -0.42, 0.48)).norm(), 0.015);
+  EXPECT_NEAR(on_side.dims[0], 0.04, 0.015);
+  EXPECT_NEAR(on_side.dims[1], 0.08, 0.015);
+  EXPECT_NEAR(on_side.dims[2], 0.06, 0.015);
+  EXPECT_TRUE(on_side.complete());
+  // Labels: each object's own pixels.
+  int side_pixels = 0;
+  for (int label : perception.object_labels) side_pixels += label == 1 ? 1 : 0;
+  EXPECT_EQ(side_pixels, on_side.pixel_count);
+
+  PerceptionParams only_surface = Params();
+  only_surface.further_supports = false;
+  const Perception before = Perceive(shot.rgbd, shot.X_WB, only_surface);
+  ASSERT_EQ(before.objects.size(), 1u);
+  EXPECT_EQ(before.objects[0].dims, on_table.dims);
+  EXPECT_EQ(before.supports.size(), 1u);
+}
+
 TEST(PerceiveTest, SameFrameSameResultBitForBit) {
   const Shot shot = Take(TabletopScene(), {0.95, 0.0, 0.75});
   const Perception a = Perceive(shot.rgbd, shot.X_WB, Params());
