@@ -45,13 +45,33 @@ bool IsObjectTop(const SupportSurface& plane, const std::vector<PerceivedObject>
   return false;
 }
 
+// Whether `upper` lies over part of `lower` and reaches beyond it: a
+// cabinet's top over its open drawer's floor, a shelf over another; not the
+// top of an object standing on `lower` (inside lower's footprint).
+bool Over(const SupportSurface& upper, const SupportSurface& lower) {
+  constexpr double kBeyond = 0.02;
+  bool overlaps = false, beyond = false;
+  for (const Eigen::Vector2d& corner : upper.hull_B) {
+    const double inside = lower.InsideDistance(corner);
+    overlaps = overlaps || inside > 0;
+    beyond = beyond || inside < -kBeyond;
+  }
+  for (const Eigen::Vector2d& corner : lower.hull_B) overlaps = overlaps || upper.InsideDistance(corner) > 0;
+  return overlaps && beyond;
+}
+
 }  // namespace
 
-void Perceiver::AddFurtherSupports(SurfaceSearch& search, const render::RgbImage& colour,
-                                   Perception& result) {
+ObjectParams Perceiver::FurtherObjectParams() const {
   ObjectParams further = params_.objects;
   further.max_span_fraction = params_.further_span_fraction;
   further.side_face_occlusion_keeps_outline = true;
+  return further;
+}
+
+void Perceiver::AddFurtherSupports(SurfaceSearch& search, const render::RgbImage& colour,
+                                   Perception& result) {
+  const ObjectParams further = FurtherObjectParams();
   for (int index : search.further) {
     const SupportSurface& plane = search.planes[static_cast<std::size_t>(index)];
     if (IsObjectTop(plane, result.objects)) continue;
@@ -127,8 +147,21 @@ Perception Perceiver::Perceive(const render::RgbdFrame& frame, const Eigen::Isom
       cv::medianBlur(frame.rgb.AsMat(), out, params.colour_median);
       colour = &median_;
     }
+    // A support surface under another support (an open drawer's floor
+    // bigger in view than the cabinet top over it) is segmented as a further
+    // support is: the points of the one above are left to it, its walls
+    // dropped. Any other support surface is segmented as it always was.
+    std::vector<const SupportSurface*> over;
+    if (params.further_supports) {
+      for (int index : search.further) {
+        const SupportSurface& plane = search.planes[static_cast<std::size_t>(index)];
+        if (plane.height > result.surface->height && Over(plane, *result.surface)) over.push_back(&plane);
+      }
+    }
     ObjectSegmentation segmentation =
-        SegmentObjects(cloud, *colour, *result.surface, params.objects, &workspace_);
+        over.empty()
+            ? SegmentObjects(cloud, *colour, *result.surface, params.objects, &workspace_)
+            : SegmentObjects(cloud, *colour, *result.surface, FurtherObjectParams(), &workspace_, over);
     result.objects = std::move(segmentation.objects);
     result.object_labels = std::move(segmentation.labels);
     result.supports.push_back(*result.surface);

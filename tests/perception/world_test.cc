@@ -199,7 +199,11 @@ TEST(WorldPerceptionTest, TableScenesGiveTheSameObjectsWithFurtherSupports) {
 // drawer's floor at `at` (the floor's frame: x out of the front) with `yaw`,
 // another on the cabinet top; written to a temporary scenario file.
 std::filesystem::path DrawerScenario(double opening, const std::array<double, 2>& at, double yaw,
-                                     const std::array<double, 3>& size) {
+                                     const std::array<double, 3>& size,
+                                     const std::string& on_top =
+                                         "{type: block, name: on_top, surface: cabinet, "
+                                         "at: [-0.12, 0.12], size: [0.05, 0.05, 0.05], "
+                                         "color: blue}") {
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      fmt::format("roboflow_perception_drawer_{}.scenario.yaml", getpid());
   std::ofstream out(path);
@@ -213,9 +217,9 @@ world:
        drawers: {{drawer_1: {}, drawer_2: 0}}}}
   objects:
     - {{type: block, name: in_drawer, surface: cabinet.drawer_1, at: [{}, {}], yaw: {}, size: [{}, {}, {}], color: red}}
-    - {{type: block, name: on_top, surface: cabinet, at: [-0.12, 0.12], size: [0.05, 0.05, 0.05], color: blue}}
+    - {}
 )",
-                     opening, at[0], at[1], yaw, size[0], size[1], size[2]);
+                     opening, at[0], at[1], yaw, size[0], size[1], size[2], on_top);
   return path;
 }
 
@@ -290,6 +294,38 @@ TEST(WorldPerceptionTest, BlocksInAnOpenDrawerAreFoundOnTheDrawerFloor) {
     }
     EXPECT_EQ(on_drawer, 1);
   }
+}
+
+// A 22x30 cm bin covering most of the cabinet top: the open drawer's floor
+// is then the biggest plane in view and the support surface, the cabinet top
+// over it a further support. The block in the drawer and the bin are found
+// on their own supports; the drawer's walls and the cabinet's top are no
+// objects.
+TEST(WorldPerceptionTest, ADrawerFloorBiggerInViewThanTheCabinetTopUnderIt) {
+  const double opening = 0.25, floor_x_W = 1.05 - (0.005 + opening);
+  const std::filesystem::path path =
+      DrawerScenario(opening, {floor_x_W - 0.72, 0.0}, 0.0, {0.05, 0.05, 0.05},
+                     "{type: box, name: on_top, surface: cabinet, at: [0.12, 0.0], size: [0.22, 0.30, 0.12], "
+                     "color: blue}");
+  const WorldShot shot = ShootScenarioFile(path, {floor_x_W, 0.0, 0.55});
+  std::filesystem::remove(path);
+  ASSERT_EQ(shot.perception.status, PerceptionStatus::kOk) << shot.perception.message;
+  EXPECT_NEAR(shot.perception.surface->height, 0.532, 0.01);
+  ASSERT_EQ(shot.perception.objects.size(), 2u);
+  const int block = NearestObject(shot.perception, TrueCentre_B(shot, "in_drawer"), 0.015);
+  const int bin = NearestObject(shot.perception, TrueCentre_B(shot, "on_top"), 0.015);
+  ASSERT_GE(block, 0);
+  ASSERT_GE(bin, 0);
+  const PerceivedObject &b = shot.perception.objects[static_cast<std::size_t>(block)],
+                        &box = shot.perception.objects[static_cast<std::size_t>(bin)];
+  EXPECT_NEAR(b.support_height, 0.532, 0.01);
+  EXPECT_TRUE(b.complete());
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(b.dims[k], 0.05, 0.015);
+  EXPECT_NEAR(box.support_height, 0.75, 0.01);
+  EXPECT_GT(box.support, 0);
+  EXPECT_NEAR(box.dims[0], 0.22, 0.015);
+  EXPECT_NEAR(box.dims[1], 0.30, 0.015);
+  EXPECT_NEAR(box.dims[2], 0.12, 0.015);
 }
 
 // Blocks where the camera cannot see all of the top face: in the band

@@ -91,6 +91,8 @@ class Perceiver {
   // Objects on search.further's planes into result (after the support
   // surface's objects, labels and supports are in it).
   void AddFurtherSupports(SurfaceSearch& search, const render::RgbImage& colour, Perception& result);
+  // params_.objects with the further supports' rules (walls, a rim in front).
+  ObjectParams FurtherObjectParams() const;
 
   PerceptionParams params_;
   render::DepthImage smoothed_;  // the frame's depth after params_.smoothing
