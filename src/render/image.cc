@@ -1,12 +1,16 @@
 #include "roboflow/render/image.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <limits>
+#include <stdexcept>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "roboflow/render/png.h"
 #include "roboflow/render/render_error.h"
 
 namespace roboflow::render {
@@ -77,17 +81,16 @@ void WritePng(const RgbImage& image, const std::filesystem::path& path) {
   if (path.extension() != ".png") {
     throw RenderError(fmt::format("cannot write {}: the file name must end in .png", path.string()));
   }
-  cv::Mat bgr;
-  cv::cvtColor(image.AsMat(), bgr, cv::COLOR_RGB2BGR);
-  bool written = false;
+  std::string bytes;
   try {
-    written = cv::imwrite(path.string(), bgr);
-  } catch (const cv::Exception& error) {
+    bytes = EncodePng(image.pixels.data(), image.width, image.height, 3);
+  } catch (const std::runtime_error& error) {
     throw RenderError(fmt::format("cannot write {}: {}", path.string(), error.what()));
   }
-  if (!written) {
-    throw RenderError(fmt::format("cannot write {}: OpenCV could not write the file", path.string()));
-  }
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  if (file) file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (file) file.close();
+  if (!file) throw RenderError(fmt::format("cannot write {}: {}", path.string(), std::strerror(errno)));
 }
 
 }  // namespace roboflow::render

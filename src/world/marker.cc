@@ -8,6 +8,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "roboflow/render/png.h"
+
 namespace roboflow::world {
 namespace {
 
@@ -31,10 +33,15 @@ cv::Mat MarkerImage(int id, int pixels_per_cell) {
   return image;
 }
 
+// Through libpng (render/png.h): cv::imencode's first call would initialise
+// every OpenCV codec, GDAL's drivers among them, in each batch worker.
 std::string EncodePng(const cv::Mat& image) {
-  std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("PNG encoding failed");
-  return {bytes.begin(), bytes.end()};
+  if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3)) {
+    throw std::runtime_error("PNG encoding needs an 8-bit gray or BGR image");
+  }
+  cv::Mat pixels = image.isContinuous() ? image : image.clone();
+  if (pixels.channels() == 3) cv::cvtColor(image, pixels, cv::COLOR_BGR2RGB);
+  return render::EncodePng(pixels.ptr<std::uint8_t>(), pixels.cols, pixels.rows, pixels.channels());
 }
 
 cv::Mat DecodeImage(const std::string& bytes) {

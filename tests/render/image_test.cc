@@ -5,7 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "roboflow/render/png.h"
 #include "roboflow/render/render_error.h"
 
 namespace roboflow::render {
@@ -86,7 +88,7 @@ TEST(WritePngTest, BadTargetsAreClearErrors) {
     WritePng(TwoByTwo(), "/nonexistent-dir/x.png");
     FAIL() << "expected RenderError";
   } catch (const RenderError& error) {
-    EXPECT_THAT(error.what(), HasSubstr("cannot write /nonexistent-dir/x.png"));
+    EXPECT_THAT(error.what(), HasSubstr("cannot write /nonexistent-dir/x.png: No such file or directory"));
   }
   try {
     WritePng(TwoByTwo(), std::filesystem::path(testing::TempDir()) / "x.jpg");
@@ -103,4 +105,26 @@ TEST(WritePngTest, BadTargetsAreClearErrors) {
 }
 
 }  // namespace
+// libpng with OpenCV's default settings: the bytes cv::imencode writes, so
+// trace images and marker textures did not change when imgcodecs left the
+// workers' path (render/png.h).
+TEST(EncodePngTest, GivesOpenCvsBytesForRgbAndGray) {
+  cv::Mat rgb(37, 53, CV_8UC3);
+  cv::Mat gray(37, 53, CV_8UC1);
+  cv::randu(rgb, 0, 256);
+  cv::randu(gray, 0, 256);
+  rgb(cv::Rect(0, 0, 20, 10)).setTo(cv::Scalar(10, 200, 30));  // runs, for the RLE strategy
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  std::vector<unsigned char> expected;
+  ASSERT_TRUE(cv::imencode(".png", bgr, expected));
+  EXPECT_EQ(EncodePng(rgb.ptr<std::uint8_t>(), rgb.cols, rgb.rows, 3),
+            std::string(expected.begin(), expected.end()));
+  ASSERT_TRUE(cv::imencode(".png", gray, expected));
+  EXPECT_EQ(EncodePng(gray.ptr<std::uint8_t>(), gray.cols, gray.rows, 1),
+            std::string(expected.begin(), expected.end()));
+  EXPECT_THROW(EncodePng(gray.ptr<std::uint8_t>(), 0, 1, 1), std::runtime_error);
+  EXPECT_THROW(EncodePng(gray.ptr<std::uint8_t>(), 1, 1, 4), std::runtime_error);
+}
+
 }  // namespace roboflow::render
