@@ -299,23 +299,32 @@ class Coordinator {
     return JobsPath() / fmt::format("{}{}-{}", kTempPrefix, job.id, ::getpid());
   }
 
+  // Starts workers for pending jobs until every slot is busy.
+  void FillSlots(ProcessPool& pool, const std::vector<const Job*>& pending, size_t& next) {
+    while (pool.running() < static_cast<size_t>(std::max(options_.jobs, 1)) && next < pending.size()) {
+      const Job& job = *pending[next];
+      const fs::path folder = TemporaryFolder(job);
+      fs::remove_all(folder);
+      fs::create_directories(folder);
+      ProcessSpec spec{WorkerArguments(job, folder), folder, folder / "worker.log", options_.memory_limit_mb};
+      started_[pending[next]->id] = UtcNow();
+      if (std::optional<std::string> error = pool.Start(static_cast<int>(next), spec, options_.worker_main))
+        throw std::runtime_error(*error);
+      ++next;
+    }
+  }
+
   void RunPending(const std::vector<const Job*>& pending) {
     ProcessPool pool(options_.timeout_s);
     size_t next = 0;
     while (next < pending.size() || pool.running() > 0) {
-      while (pool.running() < static_cast<size_t>(std::max(options_.jobs, 1)) && next < pending.size()) {
-        const Job& job = *pending[next];
-        const fs::path folder = TemporaryFolder(job);
-        fs::remove_all(folder);
-        fs::create_directories(folder);
-        ProcessSpec spec{WorkerArguments(job, folder), folder, folder / "worker.log",
-                         options_.memory_limit_mb};
-        started_[pending[next]->id] = UtcNow();
-        if (std::optional<std::string> error = pool.Start(static_cast<int>(next), spec, options_.worker_main))
-          throw std::runtime_error(*error);
-        ++next;
-      }
+      FillSlots(pool, pending, next);
       const std::vector<ProcessExit> ended = pool.Wait(kTick);
+      // The freed slots get their next jobs before the ended ones are made
+      // durable: Finish waits ~15 fsyncs per job (~85 ms on this disk), time
+      // in which a worker can already run. A kill in between leaves the
+      // states a kill anywhere leaves (docs/batch.md "The output folder").
+      if (!ended.empty() && !pool.interrupted()) FillSlots(pool, pending, next);
       for (const ProcessExit& exit : ended) Finish(*pending[static_cast<size_t>(exit.tag)], exit);
       if (pool.interrupted()) Stop(pool, pending);
       if (ended.empty()) Report(nullptr, nullptr);
