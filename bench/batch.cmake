@@ -1,7 +1,7 @@
 # Jobs per minute of `roboflow batch` with 1 and 2 workers: on the test
 # worker of tests/batch (only built with the tests), and on the real default
-# suite with forked workers against fork + exec ones (ROBOFLOW_BATCH_EXEC=1)
-# in the same run.
+# suite: this build against a baseline binary (ROBOFLOW_BENCH_BASELINE_BIN)
+# or against fork + exec workers (ROBOFLOW_BATCH_EXEC=1), in the same run.
 if(TARGET batch_test_worker)
   roboflow_add_bench(batch_bench
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/batch_bench.cc

@@ -1,17 +1,23 @@
 // BM_DefaultSuite: the real default suite (scenarios/default.suite.yaml, 33
 // `roboflow run` jobs with trace images, as scripts/run runs it) through the
 // `roboflow` binary with 1 and 2 workers, each iteration twice from an empty
-// folder: workers forked from the coordinator (the default) and, as the
-// baseline in the same run, fork + exec of `roboflow run` per job
+// folder, alternated so that both see the same machine load: this build's
+// binary, and as the baseline in the same run either another `roboflow`
+// binary (ROBOFLOW_BENCH_BASELINE_BIN=PATH, e.g. a copy of the binary built
+// from the commit before a change: "before" against "after") or, without
+// it, this binary with fork + exec of `roboflow run` per job
 // (ROBOFLOW_BATCH_EXEC=1). Counters: jobs_per_min, baseline_jobs_per_min,
-// speedup_vs_exec = baseline time / time, fixed_ms_per_job and
+// speedup_vs_baseline = baseline time / time, fixed_ms_per_job and
 // baseline_fixed_ms_per_job = (batch time x workers - the jobs' own
 // wall_time) / jobs: worker-slot time per job beyond the job itself
-// (process start-up, exit, the coordinator's records), and
-// max_rss_mb / baseline_max_rss_mb: the largest max_rss_mb of any job.
-// ROBOFLOW_BENCH_SUITE=PATH runs another suite instead; with
-// ROBOFLOW_BENCH_KEEP=DIR the batch folders stay in DIR/{fork,exec}-<workers>
-// (e.g. for `roboflow compare results/baseline DIR/fork-2`).
+// (process start-up and exit, the coordinator's start, planning, records
+// and report, amortised), and max_rss_mb / baseline_max_rss_mb: the largest
+// max_rss_mb of any job. ROBOFLOW_BENCH_SUITE=PATH runs another suite
+// instead; ROBOFLOW_BENCH_SHARD=K/N runs only that shard of it (`batch
+// --shard`, a documented subset when the whole suite is too slow); with
+// ROBOFLOW_BENCH_KEEP=DIR the batch folders stay in
+// DIR/{new,baseline}-<workers> (e.g. for `roboflow compare results/baseline
+// DIR/new-2`).
 //
 // Throughput of the batch coordinator (batch::RunBatch) running a 16-job
 // suite with the tests' worker double, with 1 and 2 workers, against a
@@ -149,12 +155,21 @@ struct SuiteRun {
   int exit_code = 0;
 };
 
-SuiteRun RunSuite(const fs::path& suite, const fs::path& out, int workers, bool exec) {
+const char* NonEmptyEnv(const char* name) {
+  const char* value = std::getenv(name);
+  return value != nullptr && *value != '\0' ? value : nullptr;
+}
+
+// `exec`: ROBOFLOW_BATCH_EXEC=1 (fork + exec workers) instead of forked ones.
+SuiteRun RunSuite(const std::string& binary, const fs::path& suite, const fs::path& out, int workers,
+                  bool exec) {
   fs::remove_all(out);
+  const char* shard = NonEmptyEnv("ROBOFLOW_BENCH_SHARD");
   const std::string command = std::string(exec ? "ROBOFLOW_BATCH_EXEC=1 " : "ROBOFLOW_BATCH_EXEC= ") +
-                              "LP_NUM_THREADS=1 '" + ROBOFLOW_BIN + "' batch '" + suite.string() +
-                              "' --jobs " + std::to_string(workers) + " --out '" + out.string() + "' > '" +
-                              out.string() + ".log' 2>&1";
+                              "LP_NUM_THREADS=1 '" + binary + "' batch '" + suite.string() + "' --jobs " +
+                              std::to_string(workers) +
+                              (shard != nullptr ? std::string(" --shard ") + shard : "") + " --out '" +
+                              out.string() + "' > '" + out.string() + ".log' 2>&1";
   SuiteRun run;
   const auto start = std::chrono::steady_clock::now();
   const int status = std::system(command.c_str());
@@ -172,30 +187,31 @@ SuiteRun RunSuite(const fs::path& suite, const fs::path& out, int workers, bool 
 
 void BM_DefaultSuite(benchmark::State& state) {
   const int workers = static_cast<int>(state.range(0));
-  const char* other = std::getenv("ROBOFLOW_BENCH_SUITE");
-  const fs::path suite = other != nullptr && *other != '\0'
-                             ? fs::absolute(other)
-                             : fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios/default.suite.yaml";
-  const char* keep = std::getenv("ROBOFLOW_BENCH_KEEP");
-  const bool kept = keep != nullptr && *keep != '\0';
+  const char* other = NonEmptyEnv("ROBOFLOW_BENCH_SUITE");
+  const fs::path suite =
+      other != nullptr ? fs::absolute(other) : fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios/default.suite.yaml";
+  const char* baseline_bin = NonEmptyEnv("ROBOFLOW_BENCH_BASELINE_BIN");
+  const char* keep = NonEmptyEnv("ROBOFLOW_BENCH_KEEP");
   const fs::path dir =
-      kept ? fs::absolute(keep)
-           : fs::temp_directory_path() / ("roboflow_suite_bench_" + std::to_string(::getpid()));
+      keep != nullptr ? fs::absolute(keep)
+                      : fs::temp_directory_path() / ("roboflow_suite_bench_" + std::to_string(::getpid()));
   const std::string suffix = "-" + std::to_string(workers);
   fs::create_directories(dir);  // the batches' logs go next to their folders
-  SuiteRun forked, exec;
+  SuiteRun current, baseline;
   int runs = 0;
   for (auto _ : state) {
     // Alternated so that both see the same machine load.
-    const SuiteRun a = RunSuite(suite, dir / ("fork" + suffix), workers, false);
-    const SuiteRun b = RunSuite(suite, dir / ("exec" + suffix), workers, true);
+    const SuiteRun a = RunSuite(ROBOFLOW_BIN, suite, dir / ("new" + suffix), workers, false);
+    const SuiteRun b = baseline_bin != nullptr
+                           ? RunSuite(baseline_bin, suite, dir / ("baseline" + suffix), workers, false)
+                           : RunSuite(ROBOFLOW_BIN, suite, dir / ("baseline" + suffix), workers, true);
     // Exit 1 is a job that did not meet its expectation: an outcome, which
-    // both paths must share; 2-4 is a batch that could not run.
+    // both must share; 2-4 is a batch that could not run.
     if (a.exit_code > 1 || b.exit_code != a.exit_code || a.jobs == 0 || a.jobs != b.jobs) {
-      state.SkipWithError(("a batch failed; see " + (dir / ("fork" + suffix + ".log")).string()).c_str());
+      state.SkipWithError(("a batch failed; see " + (dir / ("new" + suffix + ".log")).string()).c_str());
       return;  // the folder stays for a look
     }
-    for (auto [total, one] : {std::pair{&forked, &a}, std::pair{&exec, &b}}) {
+    for (auto [total, one] : {std::pair{&current, &a}, std::pair{&baseline, &b}}) {
       total->seconds += one->seconds;
       total->jobs += one->jobs;
       total->job_seconds += one->job_seconds;
@@ -203,19 +219,21 @@ void BM_DefaultSuite(benchmark::State& state) {
     }
     ++runs;
   }
-  if (!kept) fs::remove_all(dir);
+  if (keep == nullptr) fs::remove_all(dir);
   if (runs == 0) return;
   auto fixed_ms = [workers](const SuiteRun& run) {
     return 1000.0 * (run.seconds * workers - run.job_seconds) / run.jobs;
   };
-  state.counters["jobs"] = static_cast<double>(forked.jobs) / runs;
-  state.counters["jobs_per_min"] = 60.0 * forked.jobs / forked.seconds;
-  state.counters["baseline_jobs_per_min"] = 60.0 * exec.jobs / exec.seconds;
-  state.counters["speedup_vs_exec"] = exec.seconds / forked.seconds;
-  state.counters["fixed_ms_per_job"] = fixed_ms(forked);
-  state.counters["baseline_fixed_ms_per_job"] = fixed_ms(exec);
-  state.counters["max_rss_mb"] = forked.max_rss_mb;
-  state.counters["baseline_max_rss_mb"] = exec.max_rss_mb;
+  state.counters["jobs"] = static_cast<double>(current.jobs) / runs;
+  state.counters["jobs_per_min"] = 60.0 * current.jobs / current.seconds;
+  state.counters["baseline_jobs_per_min"] = 60.0 * baseline.jobs / baseline.seconds;
+  state.counters["speedup_vs_baseline"] = baseline.seconds / current.seconds;
+  state.counters["fixed_ms_per_job"] = fixed_ms(current);
+  state.counters["baseline_fixed_ms_per_job"] = fixed_ms(baseline);
+  state.counters["job_s_per_job"] = current.job_seconds / current.jobs;
+  state.counters["baseline_job_s_per_job"] = baseline.job_seconds / baseline.jobs;
+  state.counters["max_rss_mb"] = current.max_rss_mb;
+  state.counters["baseline_max_rss_mb"] = baseline.max_rss_mb;
 }
 
 BENCHMARK(BM_DefaultSuite)
