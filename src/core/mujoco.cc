@@ -1,6 +1,11 @@
 #include "roboflow/core/mujoco.h"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <mutex>
 
@@ -83,10 +88,31 @@ ModelPtr LoadModelFromFile(const std::string& path) {
   return CheckedLoad(path.c_str(), nullptr, path);
 }
 
+namespace {
+
+// Gives the whole pages inside [begin, begin + bytes) back to the kernel.
+// For private anonymous memory (malloc's) their contents stay what they
+// were if they were zeros: the next touch maps a fresh zero page.
+void ReleaseZeroPages(void* begin, std::size_t bytes) {
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto start = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) / page * page;
+  const auto end = (reinterpret_cast<std::uintptr_t>(begin) + bytes) / page * page;
+  if (end > start) ::madvise(reinterpret_cast<void*>(start), end - start, MADV_DONTNEED);
+}
+
+}  // namespace
+
 DataPtr MakeData(const mjModel* model) {
   InstallMujocoHandlers();
   mjData* data = mj_makeData(model);
   if (data == nullptr) throw MujocoError("mj_makeData failed (out of memory?)");
+  // efc_AR is njmax x njmax numbers (~55 MB in a four-cup scene, and a run
+  // holds ~10 mjData: the simulation's, the planners' and IK's scratch, the
+  // pictures' snapshot), written only by the PGS solver and noslip, which
+  // pr2.xml does not use. mj_makeData zeroes the whole arena, making every
+  // page of it resident; released, the pages read back as the zeros they
+  // held, and cost no memory until something writes them.
+  ReleaseZeroPages(data->efc_AR, sizeof(mjtNum) * static_cast<std::size_t>(model->njmax) * model->njmax);
   return DataPtr(data);
 }
 
