@@ -1,5 +1,12 @@
 #include "roboflow/core/mujoco.h"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "roboflow/core/version.h"
@@ -24,6 +31,29 @@ TEST(MujocoTest, LoadsFromMemoryAndSteps) {
   for (int i = 0; i < 500; ++i) mj_step(model.get(), data.get());
   EXPECT_NEAR(data->qpos[2], 0.05, 2e-3);  // the box has come to rest on the plane
   EXPECT_FALSE(DescribeDataWarnings(data.get()).has_value());
+}
+
+// efc_AR (njmax x njmax numbers) is not resident after MakeData, still
+// reads as mj_makeData's zeros, and the simulation steps as before.
+TEST(MujocoTest, MakeDataLeavesTheSolverMatrixOutOfMemory) {
+  const std::string xml =
+      std::string(kFallingBox)
+          .replace(std::string(kFallingBox).find("<worldbody>"), 11, "<size njmax=\"1500\"/><worldbody>");
+  ModelPtr model = LoadModelFromXml(xml);
+  ASSERT_EQ(model->njmax, 1500);
+  DataPtr data = MakeData(model.get());
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const std::size_t bytes = sizeof(mjtNum) * 1500 * 1500;  // 18 MB
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data->efc_AR) + page - 1) / page * page;
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data->efc_AR) + bytes) / page * page;
+  std::vector<unsigned char> resident((end - begin) / page);
+  ASSERT_EQ(::mincore(reinterpret_cast<void*>(begin), end - begin, resident.data()), 0);
+  std::size_t resident_pages = 0;
+  for (unsigned char flags : resident) resident_pages += flags & 1;
+  EXPECT_EQ(resident_pages, 0u) << "of " << resident.size();
+  for (std::size_t i = 0; i < std::size_t{1500} * 1500; ++i) ASSERT_EQ(data->efc_AR[i], 0.0) << i;
+  for (int i = 0; i < 500; ++i) mj_step(model.get(), data.get());
+  EXPECT_NEAR(data->qpos[2], 0.05, 2e-3);
 }
 
 TEST(MujocoTest, InMemoryIncludesResolve) {
