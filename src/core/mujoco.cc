@@ -106,12 +106,13 @@ DataPtr MakeData(const mjModel* model) {
   InstallMujocoHandlers();
   mjData* data = mj_makeData(model);
   if (data == nullptr) throw MujocoError("mj_makeData failed (out of memory?)");
-  // efc_AR is njmax x njmax numbers (~55 MB in a four-cup scene, and a run
-  // holds ~10 mjData: the simulation's, the planners' and IK's scratch, the
-  // pictures' snapshot), written only by the PGS solver and noslip, which
-  // pr2.xml does not use. mj_makeData zeroes the whole arena, making every
-  // page of it resident; released, the pages read back as the zeros they
-  // held, and cost no memory until something writes them.
+  // efc_AR is njmax x njmax numbers (over 32 MB in a four-cup scene, and a
+  // run holds ~10 mjData: the simulation's, the planners' and IK's scratch,
+  // the pictures' snapshot). MuJoCo writes at most its first nefc x nefc
+  // numbers (nefc: the constraint rows in use, a small fraction of the
+  // scene's bound njmax), but mj_makeData zeroes the whole arena, making
+  // every page resident. Released, the pages read back as the zeros they
+  // held and cost no memory until something writes them.
   ReleaseZeroPages(data->efc_AR, sizeof(mjtNum) * static_cast<std::size_t>(model->njmax) * model->njmax);
   return DataPtr(data);
 }
