@@ -63,7 +63,7 @@ struct SegmentationImage {
 // depths.
 RgbImage ColorizeDepth(const DepthImage& depth, float near_m = 0.0f, float far_m = 0.0f);
 
-// Writes the image as a PNG file (OpenCV imgcodecs). Throws RenderError when
+// Writes the image as a PNG file (libpng, render/png.h). Throws RenderError when
 // the image is empty or the file cannot be written.
 void WritePng(const RgbImage& image, const std::filesystem::path& path);
 
