@@ -15,9 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "../run/run_files.h"
-#include "roboflow/core/exit_codes.h"
-#include "roboflow/run/job.h"
+#include "task_run.h"
 
 namespace roboflow::run {
 namespace {
@@ -28,22 +26,14 @@ using ::testing::HasSubstr;
 
 const fs::path kTask = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "search_and_pick";
 
-struct Ran {
-  json result;
-  std::vector<json> trace;
-};
+using Ran = testing::TaskRun;
+using testing::GoalCheck;
+using testing::Transition;
 
 // Seed 1, as the default suite runs these scenarios.
 Ran RunSearch(const std::string& scenario) {
-  RunRequest request;
-  request.program = kTask / "search_and_pick.flow.yaml";
-  request.scenario = kTask / (scenario + ".scenario.yaml");
-  request.seed = 1;
-  const fs::path out = testing::FreshFolder("scratch_search_and_pick", scenario);
-  request.out = out;
-  const RunReport report = RunJob(request);
-  EXPECT_EQ(report.exit_code, core::kExitOk) << report.diagnostics.FormatAll() << report.result.dump(2);
-  return {report.result, testing::TraceLines(out / "trace.jsonl")};
+  return testing::RunTaskJob(kTask / "search_and_pick.flow.yaml", kTask / (scenario + ".scenario.yaml"), 1,
+                             "scratch_search_and_pick", scenario);
 }
 
 // The manipulate nodes the run went through, with their outputs, in order.
@@ -55,24 +45,6 @@ std::vector<std::string> Picks(const Ran& ran) {
     }
   }
   return picks;
-}
-
-const json& Transition(const Ran& ran, const std::string& node) {
-  for (const json& line : ran.trace) {
-    if (line["node"] == node) return line;
-  }
-  static const json kNone;
-  ADD_FAILURE() << "no transition through " << node;
-  return kNone;
-}
-
-const json& GoalCheck(const Ran& ran, const std::string& check) {
-  for (const json& entry : ran.result["goal_checks"]) {
-    if (entry["check"] == check) return entry;
-  }
-  static const json kNone;
-  ADD_FAILURE() << "no goal check " << check << " in " << ran.result["goal_checks"];
-  return kNone;
 }
 
 // The perceived box a successful pick matched its landmark to, in the base

@@ -15,9 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "../run/run_files.h"
-#include "roboflow/core/exit_codes.h"
-#include "roboflow/run/job.h"
+#include "task_run.h"
 
 namespace roboflow::run {
 namespace {
@@ -28,41 +26,14 @@ using ::testing::HasSubstr;
 
 const fs::path kScenarios = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios";
 
-struct Ran {
-  json result;
-  std::vector<json> trace;
-};
+using Ran = testing::TaskRun;
+using testing::GoalCheck;
+using testing::Transition;
 
 Ran RunTask(const std::string& task, const std::string& program, const std::string& scenario,
             std::uint64_t seed) {
-  RunRequest request;
-  request.program = kScenarios / task / program;
-  request.scenario = kScenarios / task / (scenario + ".scenario.yaml");
-  request.seed = seed;
-  const fs::path out = testing::FreshFolder("scratch_tasks", scenario);
-  request.out = out;
-  const RunReport report = RunJob(request);
-  EXPECT_EQ(report.exit_code, core::kExitOk) << report.diagnostics.FormatAll() << report.result.dump(2);
-  return {report.result, testing::TraceLines(out / "trace.jsonl")};
-}
-
-// The trace line of the first transition through `node`.
-const json& Transition(const Ran& ran, const std::string& node) {
-  for (const json& line : ran.trace) {
-    if (line["node"] == node) return line;
-  }
-  static const json kNone;
-  ADD_FAILURE() << "no transition through " << node;
-  return kNone;
-}
-
-const json& GoalCheck(const Ran& ran, const std::string& check) {
-  for (const json& entry : ran.result["goal_checks"]) {
-    if (entry["check"] == check) return entry;
-  }
-  static const json kNone;
-  ADD_FAILURE() << "no goal check " << check << " in " << ran.result["goal_checks"];
-  return kNone;
+  return testing::RunTaskJob(kScenarios / task / program, kScenarios / task / (scenario + ".scenario.yaml"),
+                             seed, "scratch_tasks", scenario);
 }
 
 // Side works: one pick, from the side, and the cup is between the fingers off

@@ -16,9 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "../run/run_files.h"
-#include "roboflow/core/exit_codes.h"
-#include "roboflow/run/job.h"
+#include "task_run.h"
 
 namespace roboflow::run {
 namespace {
@@ -30,22 +28,13 @@ using ::testing::HasSubstr;
 
 const fs::path kTask = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "trash_cleanup";
 
-struct Ran {
-  json result;
-  std::vector<json> trace;
-};
+using Ran = testing::TaskRun;
+using testing::GoalCheck;
 
 // Runs the task's program on `scenario_file` with seed 0.
 Ran RunScenario(const fs::path& scenario_file, const std::string& name) {
-  RunRequest request;
-  request.program = kTask / "trash_cleanup.flow.yaml";
-  request.scenario = scenario_file;
-  request.seed = 0;
-  const fs::path out = testing::FreshFolder("scratch_trash_cleanup", name);
-  request.out = out;
-  const RunReport report = RunJob(request);
-  EXPECT_EQ(report.exit_code, core::kExitOk) << report.diagnostics.FormatAll() << report.result.dump(2);
-  return {report.result, testing::TraceLines(out / "trace.jsonl")};
+  return testing::RunTaskJob(kTask / "trash_cleanup.flow.yaml", scenario_file, 0, "scratch_trash_cleanup",
+                             name);
 }
 
 // The task's scenario with `extra_check` put first in its goal and its
@@ -83,15 +72,6 @@ const json& ThrowDetails(const Ran& ran, std::size_t index) {
   }
   static const json kNone;
   ADD_FAILURE() << "no throw_cup number " << index;
-  return kNone;
-}
-
-const json& GoalCheck(const Ran& ran, const std::string& check) {
-  for (const json& entry : ran.result["goal_checks"]) {
-    if (entry["check"] == check) return entry;
-  }
-  static const json kNone;
-  ADD_FAILURE() << "no goal check " << check << " in " << ran.result["goal_checks"];
   return kNone;
 }
 
