@@ -459,6 +459,13 @@ class Recorder {
     return name;
   }
 
+  // How the recorder speaks of a perceived landmark: "marker 7", or the
+  // scenario object it stands for.
+  std::string LabelOf(const Candidate& candidate, const control::Pose& X_WB) const {
+    return candidate.is_marker ? fmt::format("marker {}", candidate.marker_id)
+                               : ObjectSeenAs(candidate, X_WB);
+  }
+
   // The ids of the markers a furniture anchor is seen through: those
   // attached to the drawer it names, or for a whole furniture item the
   // marker cards resting on it (a drawer's marker moves with the drawer, not
@@ -484,14 +491,12 @@ class Recorder {
   std::optional<int> NamedLandmark(const scenario::DemoPose& pose, const std::vector<Candidate>& candidates,
                                    const std::string& action) const {
     const control::Pose X_WB = sim_->robot().BasePose();
-    std::string seen;
-    for (const Candidate& candidate : candidates) {
-      const std::string label =
-          candidate.is_marker ? fmt::format("marker {}", candidate.marker_id) : ObjectSeenAs(candidate, X_WB);
-      seen += fmt::format("{}{}", seen.empty() ? "" : ", ", label);
-    }
-    if (seen.empty()) seen = "nothing";
+    // What the robot does perceive, for the refusal only.
     const auto refuse = [&](const std::string& what) {
+      std::string seen;
+      for (const Candidate& candidate : candidates)
+        seen += fmt::format("{}{}", seen.empty() ? "" : ", ", LabelOf(candidate, X_WB));
+      if (seen.empty()) seen = "nothing";
       return DemoError{fmt::format("{}, which the robot does not perceive at the start of action '{}' (it "
                                    "perceives: {}); point the head at it first (look_at)",
                                    what, action, seen),
@@ -585,8 +590,7 @@ class Recorder {
           true};
     }
     const Candidate& chosen = candidates[best];
-    const std::string label =
-        chosen.is_marker ? fmt::format("marker {}", chosen.marker_id) : ObjectSeenAs(chosen, X_WB);
+    const std::string label = LabelOf(chosen, X_WB);
     if (label == pose.relative_to) {
       return {
           best, best_distance,
