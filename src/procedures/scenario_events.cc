@@ -26,6 +26,9 @@ std::string ActionText(const scenario::EventAction& action) {
         std::visit([](const auto& item) -> const std::string& { return item.name; }, place->item);
     return "place " + name;
   }
+  if (const auto* drawer = std::get_if<scenario::SetDrawerAction>(&action)) {
+    return fmt::format("set_drawer {}.{} to {} m", drawer->furniture, drawer->part, drawer->opening);
+  }
   return "move " + std::get<scenario::MoveAction>(action).object;
 }
 

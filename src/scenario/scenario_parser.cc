@@ -136,6 +136,9 @@ class ScenarioParser {
   // scenario (an error is reported when not).
   std::optional<bool> CheckDrawerName(const std::string& name, const SourceLocation& where);
   void CheckAttached(const std::string& marker, const Attached& attached);
+  // `furniture.part` names a drawer of this scenario; `role` starts the error.
+  void CheckDrawerPart(std::string_view role, const std::string& furniture, const std::string& part,
+                       const SourceLocation& where);
   // Unknown names in goal checks and move events are warnings: the run can
   // still go ahead (a check on an absent object simply does not hold).
   const NameEntry* LookUpObject(const std::string& name, const SourceLocation& where, std::string_view role,
@@ -856,6 +859,7 @@ std::optional<Event> ScenarioParser::ParseEvent(const YAML::Node& node) {
   std::optional<YAML::Node> after_node = reader.Optional("after_node");
   std::optional<YAML::Node> place = reader.Optional("place");
   std::optional<YAML::Node> move = reader.Optional("move");
+  std::optional<YAML::Node> set_drawer = reader.Optional("set_drawer");
   reader.Finish();
   bool ok = true;
   if (!at_time && !after_node) {
@@ -915,15 +919,54 @@ std::optional<Event> ScenarioParser::ParseEvent(const YAML::Node& node) {
     event.trigger = after;
   }
 
-  if (!place && !move) {
-    context_.Error(node, "an event needs an action: place or move");
+  const int actions = (place ? 1 : 0) + (move ? 1 : 0) + (set_drawer ? 1 : 0);
+  if (actions == 0) {
+    context_.Error(node, "an event needs an action: place, move or set_drawer");
     return std::nullopt;
   }
-  if (place && move) {
-    context_.Error(*reader.KeyNode("move"), "an event has one action: place or move, not both");
+  if (actions > 1) {
+    const char* second = set_drawer ? "set_drawer" : "move";
+    context_.Error(*reader.KeyNode(second), "an event has one action: place, move or set_drawer, not two");
     return std::nullopt;
   }
-  if (place) {
+  if (set_drawer) {
+    MapReader action(*set_drawer, context_, "set_drawer");
+    if (!action.ok()) return std::nullopt;
+    SetDrawerAction drawer;
+    drawer.drawer_location = context_.Where(*set_drawer);
+    if (auto value = action.Required("drawer")) {
+      drawer.drawer_location = context_.Where(*value);
+      std::optional<std::string> text = yaml::ReadString(*value, context_, "drawer");
+      const size_t dot = text ? text->find('.') : std::string::npos;
+      if (!text) {
+        ok = false;
+      } else if (dot == std::string::npos || !yaml::IsIdentifier(text->substr(0, dot)) ||
+                 !yaml::IsIdentifier(text->substr(dot + 1))) {
+        context_.Error(*value, fmt::format("drawer must be 'cabinet.drawer_N', not '{}'", *text));
+        ok = false;
+      } else {
+        drawer.furniture = text->substr(0, dot);
+        drawer.part = text->substr(dot + 1);
+      }
+    } else {
+      ok = false;
+    }
+    if (auto value = action.Required("opening")) {
+      std::optional<double> opening = yaml::ReadDouble(*value, context_, "opening");
+      if (!opening) {
+        ok = false;
+      } else if (!(*opening >= 0.0 && *opening <= 1.0)) {
+        context_.Error(*value, fmt::format("opening must be within 0..1 m (0 = closed), not {}", *opening));
+        ok = false;
+      } else {
+        drawer.opening = *opening;
+      }
+    } else {
+      ok = false;
+    }
+    action.Finish();
+    event.action = drawer;
+  } else if (place) {
     std::optional<PlacedItem> item = ParseItem(*place, true, true, true);
     if (!item) return std::nullopt;
     event.action = PlaceAction{std::move(*item)};
@@ -1442,24 +1485,29 @@ void ScenarioParser::CheckGoalCheck(const GoalCheck& check, const std::vector<So
       }
     }
   } else if (const auto* drawer = std::get_if<DrawerCheck>(&check.spec)) {
-    const Furniture* furniture = FindFurniture(scenario_, drawer->furniture);
-    if (furniture == nullptr) {
-      sink_.Error("scenario",
-                  fmt::format("goal check drawer names '{}', which is not a furniture item of this scenario",
-                              drawer->furniture),
-                  where[0]);
-      return;
-    }
-    const std::vector<std::string> parts = PartsOf(*furniture);
-    if (std::find(parts.begin(), parts.end(), drawer->part) == parts.end()) {
-      std::string list;
-      for (const std::string& part : parts) list += fmt::format("{}{}", list.empty() ? "" : ", ", part);
-      sink_.Error("scenario",
-                  fmt::format("{} '{}' has no drawer '{}' ({})", FurnitureTypeName(furniture->type()),
-                              furniture->name, drawer->part,
-                              parts.empty() ? "it has no drawers" : "its drawers: " + list),
-                  where[0]);
-    }
+    CheckDrawerPart("goal check drawer", drawer->furniture, drawer->part, where[0]);
+  }
+}
+
+void ScenarioParser::CheckDrawerPart(std::string_view role, const std::string& furniture_name,
+                                     const std::string& part, const SourceLocation& where) {
+  const Furniture* furniture = FindFurniture(scenario_, furniture_name);
+  if (furniture == nullptr) {
+    sink_.Error(
+        "scenario",
+        fmt::format("{} names '{}', which is not a furniture item of this scenario", role, furniture_name),
+        where);
+    return;
+  }
+  const std::vector<std::string> parts = PartsOf(*furniture);
+  if (std::find(parts.begin(), parts.end(), part) == parts.end()) {
+    std::string list;
+    for (const std::string& name : parts) list += fmt::format("{}{}", list.empty() ? "" : ", ", name);
+    sink_.Error(
+        "scenario",
+        fmt::format("{} '{}' has no drawer '{}' ({})", FurnitureTypeName(furniture->type()), furniture->name,
+                    part, parts.empty() ? "it has no drawers" : "its drawers: " + list),
+        where);
   }
 }
 
@@ -1477,6 +1525,8 @@ void ScenarioParser::CheckReferences() {
           CheckAttached(object->name, *attached);
         }
       }
+    } else if (const auto* drawer = std::get_if<SetDrawerAction>(&event.action)) {
+      CheckDrawerPart("set_drawer", drawer->furniture, drawer->part, drawer->drawer_location);
     } else {
       const auto& move = std::get<MoveAction>(event.action);
       if (const NameEntry* entry = LookUpObject(move.object, move.object_location, "move", false)) {

@@ -104,6 +104,9 @@ Json EventJson(const Event& event) {
     json["place"] = std::holds_alternative<Object>(place->item)
                         ? ObjectJson(std::get<Object>(place->item))
                         : FurnitureJson(std::get<Furniture>(place->item));
+  } else if (const auto* drawer = std::get_if<SetDrawerAction>(&event.action)) {
+    json["set_drawer"] =
+        Json{{"drawer", drawer->furniture + "." + drawer->part}, {"opening", drawer->opening}};
   } else {
     const auto& move = std::get<MoveAction>(event.action);
     Json moved;

@@ -1,5 +1,6 @@
 #include "roboflow/world/changes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -73,28 +74,59 @@ constexpr double kRobotOverlap = 0.005;  // m
 // The robot link deepest inside `body` in `state`, e.g. "base_link (0.212 m
 // deep)"; empty when none is. On a copy: kinematics normalizes the free
 // joints' quaternions, and the caller's state must stay as it set it.
-std::string RobotLinkInside(const ComposedWorld& world, const mjData* state, int body) {
-  if (world.robot_body_count == 0) return "";
+// The body among `others` that `body` overlaps deepest (more than
+// kRobotOverlap) in `state`, as "name (0.012 m deep)"; "" when none does.
+template <typename IsOther>
+std::string DeepestOverlap(const ComposedWorld& world, const mjData* state, int body, IsOther is_other) {
   const mjModel* m = world.model.get();
   core::DataPtr scratch = core::MakeData(m);
   mjData* data = mj_copyData(scratch.get(), m, state);
   mj_kinematics(m, data);
   mj_collision(m, data);
   double deepest = -kRobotOverlap;
-  int link = -1;
+  int hit = -1;
   for (int i = 0; i < data->ncon; ++i) {
     const mjContact& contact = data->contact[i];
     const int b1 = m->geom_bodyid[contact.geom1], b2 = m->geom_bodyid[contact.geom2];
     const int other = b1 == body ? b2 : (b2 == body ? b1 : -1);
-    if (other < 1 || other > world.robot_body_count) continue;
+    if (other < 0 || !is_other(other)) continue;
     if (contact.dist < deepest) {
       deepest = contact.dist;
-      link = other;
+      hit = other;
     }
   }
-  if (link < 0) return "";
-  const char* name = mj_id2name(m, mjOBJ_BODY, link);
-  return fmt::format("{} ({:.3f} m deep)", name != nullptr ? name : "a robot link", -deepest);
+  if (hit < 0) return "";
+  const char* name = mj_id2name(m, mjOBJ_BODY, hit);
+  return fmt::format("{} ({:.3f} m deep)", name != nullptr ? name : "a body", -deepest);
+}
+
+std::string RobotLinkInside(const ComposedWorld& world, const mjData* state, int body) {
+  if (world.robot_body_count == 0) return "";
+  return DeepestOverlap(world, state, body,
+                        [&world](int other) { return other >= 1 && other <= world.robot_body_count; });
+}
+
+// Whether an object's centre lies in a drawer as it is now: within the
+// floor's usable area, above the floor and below the cabinet's top or the
+// floor of the drawer above (the rule of the `inside` goal check).
+bool LiesInDrawer(const ComposedWorld& world, const mjData* data, const DrawerEntry& drawer,
+                  const std::array<double, 3>& p_W) {
+  const SurfaceEntry* floor = world.index.FindSurface(drawer.name);
+  if (floor == nullptr) return false;
+  const SurfaceGeometry& g = floor->geometry;
+  const PlanarPose frame = CurrentFrame(world, data, *floor);
+  const double c = std::cos(frame.yaw), s = std::sin(frame.yaw);
+  const double dx = p_W[0] - frame.x, dy = p_W[1] - frame.y;
+  const double local_x = c * dx + s * dy - g.center[0], local_y = -s * dx + c * dy - g.center[1];
+  double top = g.top_z + 1.0;
+  if (const FurnitureEntry* cabinet = world.index.FindFurniture(drawer.furniture)) top = cabinet->size[2];
+  for (const DrawerEntry& other : world.index.drawers) {
+    if (other.furniture != drawer.furniture || other.name == drawer.name) continue;
+    const SurfaceEntry* above = world.index.FindSurface(other.name);
+    if (above != nullptr && above->geometry.top_z > g.top_z) top = std::min(top, above->geometry.top_z);
+  }
+  return std::abs(local_x) <= g.half[0] && std::abs(local_y) <= g.half[1] && p_W[2] >= g.top_z &&
+         p_W[2] <= top;
 }
 
 }  // namespace
@@ -168,9 +200,74 @@ ChangeResult MoveObject(const ComposedWorld& world, mjData* data, std::string_vi
   return {};
 }
 
+ChangeResult SetDrawerOpening(const ComposedWorld& world, mjData* data, std::string_view name,
+                              double opening) {
+  const DrawerEntry* drawer = world.index.FindDrawer(name);
+  if (drawer == nullptr || drawer->qpos_adr < 0) {
+    return Fail(ChangeStatus::kUnknownItem, fmt::format("no drawer '{}' in the world", name));
+  }
+  if (opening < 0.0 || opening > drawer->travel + 1e-9) {
+    return Fail(ChangeStatus::kDoesNotFit,
+                fmt::format("{} opens 0..{:.3f} m, not {}", name, drawer->travel, opening));
+  }
+  // What lies in the drawer goes with it, as when a person pulls it.
+  std::vector<const ObjectEntry*> carried;
+  for (const ObjectEntry& object : world.index.objects) {
+    if (object.fixed || IsOffStage(world, data, object.name)) continue;
+    if (LiesInDrawer(world, data, *drawer, CurrentPose(data, object).p_W)) carried.push_back(&object);
+  }
+  const double before = data->qpos[drawer->qpos_adr];
+  const double delta = opening - before;
+  const PlanarPose frame = CurrentFrame(world, data, *world.index.FindSurface(drawer->name));
+  std::vector<ObjectPose> carried_before;
+  data->qpos[drawer->qpos_adr] = opening;
+  data->qvel[drawer->dof_adr] = 0.0;
+  for (const ObjectEntry* object : carried) {
+    const ObjectPose pose = CurrentPose(data, *object);
+    carried_before.push_back(pose);
+    SetPose(
+        data, *object,
+        {pose.p_W[0] + delta * std::cos(frame.yaw), pose.p_W[1] + delta * std::sin(frame.yaw), pose.p_W[2]},
+        pose.q_W);
+  }
+  auto undo = [&] {
+    data->qpos[drawer->qpos_adr] = before;
+    for (size_t i = 0; i < carried.size(); ++i)
+      SetPose(data, *carried[i], carried_before[i].p_W, carried_before[i].q_W);
+  };
+  // The drawer and what it carries must not end inside the robot, nor the
+  // drawer inside another object (one standing in front of it).
+  std::vector<int> moved_bodies{drawer->body_id};
+  for (const ObjectEntry* object : carried) moved_bodies.push_back(object->body_id);
+  for (const int body : moved_bodies) {
+    if (const std::string link = RobotLinkInside(world, data, body); !link.empty()) {
+      undo();
+      return Fail(ChangeStatus::kOccupied,
+                  fmt::format("{} cannot open to {} m: the robot is in the way, its {} would be inside it",
+                              name, opening, link));
+    }
+  }
+  const std::string blocker = DeepestOverlap(world, data, drawer->body_id, [&](int other) {
+    for (const ObjectEntry& object : world.index.objects) {
+      if (object.body_id != other) continue;
+      return std::none_of(carried.begin(), carried.end(), [&](const ObjectEntry* c) { return c == &object; });
+    }
+    return false;
+  });
+  if (!blocker.empty()) {
+    undo();
+    return Fail(ChangeStatus::kOccupied,
+                fmt::format("{} cannot open to {} m: {} is in the way", name, opening, blocker));
+  }
+  return {};
+}
+
 ChangeResult ApplyEventAction(const ComposedWorld& world, mjData* data, const scenario::EventAction& action) {
   if (const auto* move = std::get_if<scenario::MoveAction>(&action)) {
     return MoveObject(world, data, move->object, move->placement, move->yaw);
+  }
+  if (const auto* drawer = std::get_if<scenario::SetDrawerAction>(&action)) {
+    return SetDrawerOpening(world, data, drawer->furniture + "." + drawer->part, drawer->opening);
   }
   const auto& place = std::get<scenario::PlaceAction>(action);
   if (const auto* object = std::get_if<Object>(&place.item)) {

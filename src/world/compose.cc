@@ -174,6 +174,7 @@ class Composer {
   void CollectMarkers();
   void CollectObjects();
   void CheckEvents();
+  void CheckDrawerEvent(const scenario::SetDrawerAction& event);
   std::optional<PlacedObject> Describe(const Object& object);
   // Where an object rests for `placement`; reports errors at `where`.
   bool Place(PlacedObject& placed, const scenario::Placement& placement, double yaw,
@@ -576,6 +577,10 @@ void Composer::CollectObjects() {
 
 void Composer::CheckEvents() {
   for (const scenario::Event& event : scenario_.events) {
+    if (const auto* drawer = std::get_if<scenario::SetDrawerAction>(&event.action)) {
+      CheckDrawerEvent(*drawer);
+      continue;
+    }
     const auto* move = std::get_if<scenario::MoveAction>(&event.action);
     if (move == nullptr) continue;
     const core::SourceLocation& where =
@@ -592,6 +597,24 @@ void Composer::CheckEvents() {
     copy.reserved = true;  // may go to surfaces of furniture placed by earlier events
     Place(copy, move->placement, move->yaw, event.location, false);
   }
+}
+
+// A drawer event's opening is within the slide (the parser has checked that
+// the drawer exists).
+void Composer::CheckDrawerEvent(const scenario::SetDrawerAction& event) {
+  const std::string name = event.furniture + "." + event.part;
+  for (const PlacedFurniture& furniture : furniture_) {
+    for (const DrawerGeometry& drawer : furniture.geometry.drawers) {
+      if (drawer.name != name) continue;
+      if (event.opening > drawer.travel + 1e-9) {
+        Error(event.drawer_location,
+              fmt::format("{} opens at most {:.3f} m, not {}", name, drawer.travel, event.opening));
+      }
+      return;
+    }
+  }
+  Error(event.drawer_location,
+        fmt::format("set_drawer names '{}', which is not a drawer of the world", name));
 }
 
 int Composer::ContactsBound() const {

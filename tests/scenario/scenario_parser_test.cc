@@ -239,7 +239,52 @@ TEST(InvalidScenarioTest, BadEventTrigger) {
       "not 'Put'\n"
       "bad.scenario.yaml:10:37: error[scenario]: count must be within 1..1000000, not 0\n");
   EXPECT_EQ(Diagnose(WithBase("events:\n  - {at_time: 3}\n")),
-            "bad.scenario.yaml:10:5: error[scenario]: an event needs an action: place or move\n");
+            "bad.scenario.yaml:10:5: error[scenario]: an event needs an action: place, move or set_drawer\n");
+  EXPECT_EQ(
+      Diagnose(WithBase("events:\n  - {at_time: 3, move: {object: b1, pos: [0, 0, 0]}, set_drawer: {drawer: "
+                        "cab.drawer_1, opening: 0.1}}\n")),
+      "bad.scenario.yaml:10:54: error[scenario]: an event has one action: place, move or set_drawer, not "
+      "two\n");
+}
+
+TEST(LoadScenarioTest, SetDrawerEvent) {
+  const ScenarioLoadResult result = ParseScenario(
+      WithBase("events:\n  - {at_time: 2, set_drawer: {drawer: cab.drawer_2, opening: 0.15}}\n"),
+      "ok.scenario.yaml");
+  ASSERT_TRUE(result.scenario) << result.diagnostics.FormatAll();
+  ASSERT_EQ(result.scenario->events.size(), 1u);
+  const auto& drawer = std::get<SetDrawerAction>(result.scenario->events[0].action);
+  EXPECT_EQ(drawer.furniture, "cab");
+  EXPECT_EQ(drawer.part, "drawer_2");
+  EXPECT_DOUBLE_EQ(drawer.opening, 0.15);
+  EXPECT_EQ(drawer.drawer_location.line, 10);
+  EXPECT_EQ(drawer.drawer_location.column, 39);
+}
+
+TEST(InvalidScenarioTest, SetDrawerEvent) {
+  auto event = [](std::string_view action) {
+    return WithBase(std::string("events:\n  - {at_time: 2, set_drawer: ") + std::string(action) + "}\n");
+  };
+  EXPECT_EQ(Diagnose(event("{drawer: cab.drawer_3, opening: 0.1}")),
+            "bad.scenario.yaml:10:39: error[scenario]: cabinet 'cab' has no drawer 'drawer_3' (its drawers: "
+            "drawer_1, drawer_2)\n");
+  EXPECT_EQ(Diagnose(event("{drawer: table_1.drawer_1, opening: 0.1}")),
+            "bad.scenario.yaml:10:39: error[scenario]: table 'table_1' has no drawer 'drawer_1' (it has no "
+            "drawers)\n");
+  EXPECT_EQ(
+      Diagnose(event("{drawer: shelf.drawer_1, opening: 0.1}")),
+      "bad.scenario.yaml:10:39: error[scenario]: set_drawer names 'shelf', which is not a furniture item "
+      "of this scenario\n");
+  EXPECT_EQ(Diagnose(event("{drawer: cab, opening: 0.1}")),
+            "bad.scenario.yaml:10:39: error[scenario]: drawer must be 'cabinet.drawer_N', not 'cab'\n");
+  EXPECT_EQ(
+      Diagnose(event("{drawer: cab.drawer_1, opening: -0.1}")),
+      "bad.scenario.yaml:10:62: error[scenario]: opening must be within 0..1 m (0 = closed), not -0.1\n");
+  EXPECT_EQ(Diagnose(event("{drawer: cab.drawer_1}")),
+            "bad.scenario.yaml:10:30: error[scenario]: missing key 'opening' in set_drawer\n");
+  EXPECT_EQ(Diagnose(event("{drawer: cab.drawer_1, opening: 0.1, speed: 2}")),
+            "bad.scenario.yaml:10:67: error[scenario]: unknown key 'speed' in set_drawer (expected one of: "
+            "drawer, opening)\n");
 }
 
 TEST(InvalidScenarioTest, GoalReferences) {

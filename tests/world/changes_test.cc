@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "roboflow/world/compose.h"
@@ -201,6 +203,97 @@ world:
       MoveObject(world, data.get(), "b1", scenario::OnSurface{"cabinet.drawer_1", {0.1, 0.05}, {}}, 0.0);
   ASSERT_TRUE(again.ok()) << again.message;
   EXPECT_NEAR(GetObjectPose(world, data.get(), "b1")->p_W[0], before.p_W[0] - opening, 0.001);
+}
+
+TEST(ChangesTest, SetDrawerEventCarriesWhatLiesInIt) {
+  ComposedWorld world = ComposeOrFail(R"(roboflow_scenario: 1
+name: drawer_event
+world:
+  furniture:
+    - {type: cabinet, name: cabinet, pos: [1.0, 0.0], yaw: 3.14159265, size: [0.5, 0.45, 0.75], drawers: 2}
+  objects:
+    - {type: block, name: in_drawer, surface: cabinet.drawer_1, at: [0.05, 0.05], size: [0.05, 0.05, 0.05]}
+    - {type: block, name: on_top, surface: cabinet, at: [0.0, 0.0], size: [0.05, 0.05, 0.05]}
+    - {type: block, name: below, surface: cabinet.drawer_2, at: [0.0, 0.0], size: [0.05, 0.05, 0.05]}
+)",
+                                      false);
+  const mjModel* m = world.model.get();
+  core::DataPtr data = core::MakeData(m);
+  ResetToInitialState(world, data.get());
+  Simulate(m, data.get(), 0.3);
+  const DrawerEntry* drawer = world.index.FindDrawer("cabinet.drawer_1");
+  const auto in_before = *GetObjectPose(world, data.get(), "in_drawer");
+  const auto top_before = *GetObjectPose(world, data.get(), "on_top");
+  const auto below_before = *GetObjectPose(world, data.get(), "below");
+  const scenario::SetDrawerAction open{"cabinet", "drawer_1", 0.2, {}};
+  const ChangeResult result = ApplyEventAction(world, data.get(), open);
+  ASSERT_TRUE(result.ok()) << result.message;
+  mj_forward(m, data.get());
+  EXPECT_DOUBLE_EQ(data->qpos[drawer->qpos_adr], 0.2);
+  // The drawer's front faces -x in W: what lies in it moved 0.2 m that way,
+  // what lies on the cabinet and in the drawer below did not.
+  const auto in_after = *GetObjectPose(world, data.get(), "in_drawer");
+  EXPECT_NEAR(in_after.p_W[0], in_before.p_W[0] - 0.2, 1e-9);
+  EXPECT_NEAR(in_after.p_W[1], in_before.p_W[1], 1e-9);
+  EXPECT_EQ(GetObjectPose(world, data.get(), "on_top")->p_W, top_before.p_W);
+  EXPECT_EQ(GetObjectPose(world, data.get(), "below")->p_W, below_before.p_W);
+  // And it stays there: the drawer holds its opening, the block its floor.
+  Simulate(m, data.get(), 0.5);
+  EXPECT_NEAR(data->qpos[drawer->qpos_adr], 0.2, 0.002);
+  const auto settled = *GetObjectPose(world, data.get(), "in_drawer");
+  EXPECT_NEAR(settled.p_W[0], in_after.p_W[0], 0.002);
+  EXPECT_NEAR(settled.p_W[2], in_before.p_W[2], 0.002);
+  // Closing it again brings the block back.
+  ASSERT_TRUE(SetDrawerOpening(world, data.get(), "cabinet.drawer_1", 0.0).ok());
+  EXPECT_NEAR(GetObjectPose(world, data.get(), "in_drawer")->p_W[0], settled.p_W[0] + 0.2, 1e-9);
+  // Past the slide, or a drawer that is not there: refused, nothing changed.
+  ChangeResult refused = SetDrawerOpening(world, data.get(), "cabinet.drawer_1", drawer->travel + 0.01);
+  EXPECT_EQ(refused.status, ChangeStatus::kDoesNotFit);
+  EXPECT_EQ(refused.message,
+            fmt::format("cabinet.drawer_1 opens 0..{:.3f} m, not {}", drawer->travel, drawer->travel + 0.01));
+  refused = SetDrawerOpening(world, data.get(), "cabinet.drawer_7", 0.1);
+  EXPECT_EQ(refused.status, ChangeStatus::kUnknownItem);
+  EXPECT_EQ(refused.message, "no drawer 'cabinet.drawer_7' in the world");
+  EXPECT_DOUBLE_EQ(data->qpos[drawer->qpos_adr], 0.0);
+}
+
+TEST(ChangesTest, SetDrawerEventIsRefusedWhenSomethingStandsInFront) {
+  // A crate stands on the floor in front of the drawers of `side`; the
+  // robot stands 0.55 m from the front of `cabinet`.
+  ComposedWorld world = ComposeOrFail(R"(roboflow_scenario: 1
+name: drawer_blocked
+robot: {base: [0.0, 0.0, 0.0]}
+world:
+  furniture:
+    - {type: cabinet, name: cabinet, pos: [0.8, 0.0], yaw: 3.14159265, size: [0.5, 0.45, 0.75], drawers: 1}
+    - {type: cabinet, name: side, pos: [0.8, 1.5], yaw: 3.14159265, size: [0.5, 0.45, 0.75], drawers: 2}
+  objects:
+    - {type: block, name: crate, pos: [0.35, 1.5, 0.0], size: [0.1, 0.1, 0.5]}
+)",
+                                      true);
+  const mjModel* m = world.model.get();
+  core::DataPtr data = core::MakeData(m);
+  ResetToInitialState(world, data.get());
+  const DrawerEntry* side = world.index.FindDrawer("side.drawer_2");
+  ChangeResult refused = SetDrawerOpening(world, data.get(), "side.drawer_2", 0.2);
+  EXPECT_EQ(refused.status, ChangeStatus::kOccupied);
+  EXPECT_THAT(refused.message,
+              ::testing::MatchesRegex("side.drawer_2 cannot open to 0.2 m: crate \\(0.0[0-9]+ m "
+                                      "deep\\) is in the way"));
+  EXPECT_DOUBLE_EQ(data->qpos[side->qpos_adr], 0.0);
+  ChangeResult opened = SetDrawerOpening(world, data.get(), "side.drawer_2", 0.03);
+  EXPECT_TRUE(opened.ok()) << opened.message;
+  // Into the robot: refused, the drawer left as it was.
+  const DrawerEntry* front = world.index.FindDrawer("cabinet.drawer_1");
+  refused = SetDrawerOpening(world, data.get(), "cabinet.drawer_1", front->travel);
+  EXPECT_EQ(refused.status, ChangeStatus::kOccupied);
+  EXPECT_THAT(refused.message, ::testing::MatchesRegex(fmt::format(
+                                   "cabinet.drawer_1 cannot open to {} m: the robot is in the way, "
+                                   "its r_[a-z_]+ \\(0.0[0-9]+ m deep\\) would be inside it",
+                                   front->travel)));
+  EXPECT_DOUBLE_EQ(data->qpos[front->qpos_adr], 0.0);
+  opened = SetDrawerOpening(world, data.get(), "cabinet.drawer_1", 0.1);
+  EXPECT_TRUE(opened.ok()) << opened.message;
 }
 
 TEST(ChangesTest, StandaloneFilesLoadFromDisk) {

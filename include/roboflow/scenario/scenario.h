@@ -212,7 +212,15 @@ struct MoveAction {
   double yaw = 0.0;
   SourceLocation object_location;
 };
-using EventAction = std::variant<PlaceAction, MoveAction>;
+// Sets how far a drawer is open, as a person pulling or pushing it would;
+// what lies in the drawer moves with it.
+struct SetDrawerAction {
+  std::string furniture;  // a cabinet
+  std::string part;       // "drawer_N"
+  double opening = 0.0;   // m, 0 = closed, at most the slide's travel
+  SourceLocation drawer_location;
+};
+using EventAction = std::variant<PlaceAction, MoveAction, SetDrawerAction>;
 
 struct Event {
   Trigger trigger;

@@ -49,9 +49,15 @@ struct ChangeResult {
 // robot acting.
 ChangeResult MoveObject(const ComposedWorld& world, mjData* data, std::string_view object,
                         const scenario::Placement& placement, double yaw);
+// Sets a drawer's opening (m, 0 = closed, within its slide), as a person
+// would; the objects lying in it (the `inside` rule) move with it. Refused,
+// and nothing changed, when the drawer or what it carries would end inside
+// the robot, or the drawer inside another object. Its velocity is zeroed.
+ChangeResult SetDrawerOpening(const ComposedWorld& world, mjData* data, std::string_view drawer,
+                              double opening);
 // Carries out a scenario event's action: a `place` brings its reserved item
 // on stage (objects onto their surface, furniture to its pose); a `move`
-// teleports an object.
+// teleports an object; a `set_drawer` sets a drawer's opening.
 ChangeResult ApplyEventAction(const ComposedWorld& world, mjData* data, const scenario::EventAction& action);
 
 // ------------------------------------------------------ ground truth
