@@ -130,4 +130,8 @@ entries:
     scenarios:
       - drawer/close_fully_open.scenario.yaml
       - drawer/close_no_card.scenario.yaml
+      # Opened by a set_drawer event once the robot has begun: pushed shut.
+      - drawer/close_opened_by_event.scenario.yaml
+      # Re-opened while the hand backs off: the push's effect check fails it.
+      - drawer/close_reopened.scenario.yaml
     seeds: [1]

@@ -241,6 +241,22 @@ class Parser {
     auto read_landmark = [&](std::string_view key, std::string& out) {
       std::optional<YAML::Node> value = reader.Required(key);
       if (!value) return false;
+      if (key == "object" && value->IsMap()) {
+        // `{marker: ID}`: a marker that no step is relative to, looked for
+        // only after the steps (a drawer's front, out of view before a push).
+        MapReader marker(*value, context_, "effect object");
+        std::optional<YAML::Node> id_node = marker.Required("marker");
+        marker.Finish();
+        if (!id_node) return false;
+        std::optional<long long> id = yaml::ReadInt(*id_node, context_, "marker");
+        if (!id) return false;
+        if (*id < 0 || *id > kMaxMarkerId) {
+          context_.Error(*id_node, fmt::format("marker ids are 0..{}, not {}", kMaxMarkerId, *id));
+          return false;
+        }
+        effect.object_marker = static_cast<int>(*id);
+        return true;
+      }
       std::optional<std::string> name = yaml::ReadString(*value, context_, key);
       if (!name) return false;
       const Landmark* landmark = action_.FindLandmark(*name);
@@ -251,22 +267,11 @@ class Parser {
         }
         return false;
       }
-      if (key == "object" && landmark->is_marker()) {
-        context_.Error(*value, fmt::format("effect object: '{}' is a marker; the moved object must be a "
-                                           "perceived object (a dims landmark)",
-                                           *name));
-        return false;
-      }
       out = *name;
       return true;
     };
     ok = read_landmark("object", effect.object) && ok;
     ok = read_landmark("relative_to", effect.relative_to) && ok;
-    if (ok && effect.object == effect.relative_to) {
-      context_.Error(*reader.KeyNode("relative_to"),
-                     fmt::format("effect: the object '{}' cannot be relative to itself", effect.object));
-      ok = false;
-    }
     if (auto value = reader.Required("position")) {
       auto position = yaml::ReadArray<3>(*value, context_, "effect position");
       ok = ok && position.has_value();
@@ -410,6 +415,10 @@ class Parser {
 };
 
 }  // namespace
+
+std::string Effect::ObjectLabel() const {
+  return object_marker ? fmt::format("marker {}", *object_marker) : object;
+}
 
 std::string_view GraspName(Grasp grasp) { return grasp == Grasp::kObject ? "object" : "none"; }
 

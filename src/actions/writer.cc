@@ -37,8 +37,11 @@ std::string WriteActionYaml(const Action& action, const std::vector<std::string>
   // as they were.
   if (action.verify) out += "verify: true\n";
   if (action.effect) {
-    out += fmt::format("effect: {{object: {}, relative_to: {}, position: {}}}\n", action.effect->object,
-                       action.effect->relative_to, List(action.effect->position));
+    const actions::Effect& effect = *action.effect;
+    const std::string object =
+        effect.object_marker ? fmt::format("{{marker: {}}}", *effect.object_marker) : effect.object;
+    out += fmt::format("effect: {{object: {}, relative_to: {}, position: {}}}\n", object, effect.relative_to,
+                       List(effect.position));
   }
   if (action.landmarks.empty()) {
     out += "landmarks: {}\n";

@@ -363,10 +363,16 @@ EffectSighting SightEffect(const perception::Perception& p, const actions::Actio
                            const std::optional<Eigen::Vector3d>& near_B) {
   EffectSighting seen;
   const actions::Landmark* target = action.FindLandmark(effect.relative_to);
-  const actions::Landmark* object = action.FindLandmark(effect.object);
-  if (target == nullptr || object == nullptr || !object->dims) return seen;
+  const actions::Landmark* object = effect.object_marker ? nullptr : action.FindLandmark(effect.object);
+  if (target == nullptr || (object == nullptr && !effect.object_marker)) return seen;
   std::optional<size_t> skip;
-  if (target->marker) {
+  if (effect.relative_to_start()) {
+    // A push: the target is the object itself where it stood when the
+    // action began, not found again.
+    seen.target_found = true;
+    seen.target_is_start = true;
+    seen.X_BL = X_BL_before;
+  } else if (target->marker) {
     double best = 0.0;
     for (size_t i = 0; i < p.markers.size(); ++i) {
       if (p.markers[i].id != *target->marker) continue;
@@ -391,21 +397,49 @@ EffectSighting SightEffect(const perception::Perception& p, const actions::Actio
   if (!seen.target_found) return seen;
   const Eigen::Vector3d p_LO_expected(effect.position[0], effect.position[1], effect.position[2]);
   const Eigen::Vector3d near = near_B ? *near_B : Eigen::Vector3d(seen.X_BL * p_LO_expected);
-  seen.object = NearestAlike(p.objects, *object->dims, threshold, near, skip);
+  const std::optional<int> marker_id = effect.object_marker ? effect.object_marker : object->marker;
+  Eigen::Vector3d p_BO = Eigen::Vector3d::Zero();
+  if (marker_id) {
+    seen.object_is_marker = true;
+    double best = 0.0;
+    for (size_t i = 0; i < p.markers.size(); ++i) {
+      if (p.markers[i].id != *marker_id || (seen.target_is_marker && i == seen.target)) continue;
+      const double distance = (p.markers[i].X_BM.translation() - near).norm();
+      if (!seen.object || distance < best) {
+        seen.object = i;
+        best = distance;
+      }
+    }
+    if (seen.object) p_BO = p.markers[*seen.object].X_BM.translation();
+  } else {
+    seen.object = NearestAlike(p.objects, *object->dims, threshold, near, skip);
+    if (seen.object) p_BO = p.objects[*seen.object].X_BL.translation();
+  }
   if (seen.object) {
-    seen.p_LO = seen.X_BL.inverse() * p.objects[*seen.object].X_BL.translation();
+    seen.p_LO = seen.X_BL.inverse() * p_BO;
     seen.distance = (seen.p_LO - p_LO_expected).norm();
   }
   return seen;
 }
 
+double EffectTolerance(const actions::Action& action, const actions::Effect& effect) {
+  if (effect.object_marker) return actions::kMarkerEffectTolerance;
+  const actions::Landmark* object = action.FindLandmark(effect.object);
+  return object != nullptr && object->marker ? actions::kMarkerEffectTolerance : actions::kEffectTolerance;
+}
+
 std::string CheckEffect(SimRobot& robot, const actions::Action& action, double threshold,
                         const LandmarkFrames& X_BL_before, json& d) {
   const actions::Effect& effect = *action.effect;
-  json e = {{"object", effect.object},
+  const std::string object = effect.ObjectLabel();
+  const double tolerance = EffectTolerance(action, effect);
+  const std::string target_text = effect.relative_to_start()
+                                      ? fmt::format("where '{}' stood when the action began", effect.object)
+                                      : fmt::format("'{}'", effect.relative_to);
+  json e = {{"object", effect.object_marker ? json{{"marker", *effect.object_marker}} : json(effect.object)},
             {"relative_to", effect.relative_to},
             {"expected_position", Rounded(effect.position, 4)},
-            {"tolerance", actions::kEffectTolerance}};
+            {"tolerance", tolerance}};
   auto fail = [&](std::string message) {
     d["effect"] = e;
     d["failed_check"] = failed_check::kEffect;
@@ -427,25 +461,33 @@ std::string CheckEffect(SimRobot& robot, const actions::Action& action, double t
     return fail(
         fmt::format("effect: the target landmark '{}' is not in view after the steps", effect.relative_to));
   }
-  e[seen.target_is_marker ? "target_marker" : "target_object"] = seen.target;
-  if (!seen.target_is_marker) robot.LabelPerceivedObject(seen.target, effect.relative_to);
+  if (!seen.target_is_start) {
+    e[seen.target_is_marker ? "target_marker" : "target_object"] = seen.target;
+    if (!seen.target_is_marker) robot.LabelPerceivedObject(seen.target, effect.relative_to);
+  }
   if (!seen.object) {
+    if (seen.object_is_marker) return fail(fmt::format("effect: {} is not in view after the steps", object));
     return fail(fmt::format("effect: no perceived object is like '{}' (dims within {} m) after the steps",
                             effect.object, threshold));
   }
-  robot.LabelPerceivedObject(*seen.object, effect.object);
-  e["moved_object"] = *seen.object;
+  if (seen.object_is_marker) {
+    e["moved_marker"] = *seen.object;
+  } else {
+    robot.LabelPerceivedObject(*seen.object, effect.object);
+    e["moved_object"] = *seen.object;
+    e["dissimilarity"] = Round(
+        perception::Dissimilarity(p.objects[*seen.object].dims, *action.FindLandmark(effect.object)->dims),
+        4);
+  }
   e["perceived_position"] = Rounded(seen.p_LO, 4);
   e["distance"] = Round(seen.distance, 4);
-  e["dissimilarity"] = Round(
-      perception::Dissimilarity(p.objects[*seen.object].dims, *action.FindLandmark(effect.object)->dims), 4);
-  if (seen.distance > actions::kEffectTolerance) {
+  if (seen.distance > tolerance) {
     return fail(fmt::format(
-        "effect: '{}' is {:.3f} m from where the demonstration left it relative to '{}' (tolerance {} m): "
-        "perceived at [{:.3f}, {:.3f}, {:.3f}], demonstrated [{:.3f}, {:.3f}, {:.3f}] in {}'s frame",
-        effect.object, seen.distance, effect.relative_to, actions::kEffectTolerance, seen.p_LO.x(),
-        seen.p_LO.y(), seen.p_LO.z(), effect.position[0], effect.position[1], effect.position[2],
-        effect.relative_to));
+        "effect: {} is {:.3f} m from where the demonstration left it relative to {} (tolerance {} m): "
+        "perceived at [{:.3f}, {:.3f}, {:.3f}], demonstrated [{:.3f}, {:.3f}, {:.3f}] in {}'s frame{}",
+        effect.object_marker ? object : fmt::format("'{}'", object), seen.distance, target_text, tolerance,
+        seen.p_LO.x(), seen.p_LO.y(), seen.p_LO.z(), effect.position[0], effect.position[1],
+        effect.position[2], effect.relative_to, seen.target_is_start ? " at the start" : ""));
   }
   d["effect"] = e;
   return std::string(output::kSuccess);

@@ -2,6 +2,7 @@
 
 #include "roboflow/run/demo_recorder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -48,6 +49,12 @@ Eigen::Quaterniond FromRpy(const std::array<double, 3>& rpy) {
 std::array<double, 3> Rounded3(const Eigen::Vector3d& v, int digits) {
   return {Round(v.x(), digits), Round(v.y(), digits), Round(v.z(), digits)};
 }
+
+// A push's effect: what moved with the hand moved more than this between
+// the action's start and its end (perception scatters by millimetres); a
+// target landmark must have stayed within kStayedM.
+constexpr double kPushedM = 0.02;
+constexpr double kStayedM = 0.005;
 
 // A perceived landmark the recorder can put poses relative to.
 struct Candidate {
@@ -621,7 +628,15 @@ class Recorder {
       if (grasp_step && !release_step && i > *grasp_step && step.gripper == actions::Gripper::kOpen)
         release_step = i;
     }
-    if (!grasp_step || !release_step) return;  // no pick and place: nothing to record
+    // A push, or a pull by a handle (a grasp on a marker landmark): what
+    // moved with the hand.
+    const actions::Landmark* grasped =
+        grasp_step ? action.FindLandmark(action.steps[*grasp_step].frame) : nullptr;
+    if (!grasp_step || (grasped != nullptr && grasped->is_marker())) {
+      RecordMovedEffect(action, candidates, reached.back().p, show, log);
+      return;
+    }
+    if (!release_step) return;  // picked and held: no end relation to record
     actions::Effect effect;
     effect.object = action.steps[*grasp_step].frame;
     effect.relative_to = action.steps[*release_step].frame;
@@ -656,6 +671,143 @@ class Recorder {
       warn(seen.target_found
                ? fmt::format("after the last pose no perceived object is like '{}'", effect.object)
                : fmt::format("after the last pose '{}' is not in view", effect.relative_to));
+      return;
+    }
+    effect.position = Rounded3(seen.p_LO, 4);
+    effect.location = where;
+    entry["position"] = effect.position;
+    log["effect"] = entry;
+    action.effect = effect;
+  }
+
+  // The end relation of an action whose closes grasped nothing (a push, a
+  // hand moved out of the way) or held a marker (a drawer's handle, pulled
+  // by the marker on its front): the thing that moved with the hand, found
+  // in one fresh frame after the last pose against the frame the action
+  // began with. The object is a landmark of the action that moved (the
+  // furthest), else a marker that moved or came into view (a drawer's front
+  // after a push); the target a landmark that stayed, else the object itself
+  // where it stood at the start. Nothing moved: no effect, and a warning.
+  void RecordMovedEffect(actions::Action& action, const std::vector<Candidate>& candidates,
+                         const Eigen::Vector3d& hand_B, const scenario::DemoDemonstrate& show, json& log) {
+    const core::SourceLocation& where = show.poses.back().location;
+    const procedures::PerceptionResult after = sim_->robot().Perceive();
+    const perception::Perception& p = after.perception;
+    auto marker_near = [&p](int id, const Eigen::Vector3d& p_B) -> std::optional<Eigen::Vector3d> {
+      std::optional<Eigen::Vector3d> best;
+      for (const perception::PerceivedMarker& marker : p.markers) {
+        if (marker.id != id) continue;
+        if (!best || (marker.X_BM.translation() - p_B).norm() < (*best - p_B).norm())
+          best = marker.X_BM.translation();
+      }
+      return best;
+    };
+    // Where a start candidate is now: a marker by its id, an object as the
+    // alike one nearest to where it was.
+    auto now_of = [&](const Candidate& c) -> std::optional<Eigen::Vector3d> {
+      if (c.is_marker) return marker_near(c.marker_id, c.X_BL.translation());
+      const std::optional<size_t> found =
+          procedures::NearestAlike(p.objects, c.dims, action.similarity, c.X_BL.translation());
+      if (!found) return std::nullopt;
+      return p.objects[*found].X_BL.translation();
+    };
+    const Candidate* moved = nullptr;
+    double moved_m = kPushedM;
+    std::vector<const Candidate*> stayed;
+    for (const actions::Landmark& landmark : action.landmarks) {
+      for (const Candidate& c : candidates) {
+        if (c.name != landmark.name) continue;
+        const std::optional<Eigen::Vector3d> now = now_of(c);
+        if (!now) continue;
+        const double distance = (*now - c.X_BL.translation()).norm();
+        if (distance > moved_m) {
+          moved = &c;
+          moved_m = distance;
+        } else if (distance < kStayedM) {
+          stayed.push_back(&c);
+        }
+      }
+    }
+    actions::Effect effect;
+    json entry = {{"perception", after.details}};
+    std::optional<Eigen::Vector3d> near_B;
+    if (moved != nullptr) {
+      effect.object = moved->name;
+      near_B = now_of(*moved);
+    } else {
+      // A marker no step is relative to: the one that moved furthest from
+      // where it was perceived at the start; failing that, one that came
+      // into view (out of view before a push), the nearest to where the hand
+      // ended.
+      double best = kPushedM;
+      std::optional<int> appeared;
+      double appeared_m = 0.0;
+      for (const perception::PerceivedMarker& marker : p.markers) {
+        bool is_landmark = false;
+        for (const actions::Landmark& landmark : action.landmarks)
+          is_landmark = is_landmark || landmark.marker == marker.id;
+        if (is_landmark) continue;
+        std::optional<double> distance;  // from where it was at the start
+        for (const Candidate& c : candidates) {
+          if (!c.is_marker || c.marker_id != marker.id) continue;
+          const double d = (marker.X_BM.translation() - c.X_BL.translation()).norm();
+          if (!distance || d < *distance) distance = d;
+        }
+        if (distance && *distance > best) {
+          best = *distance;
+          effect.object_marker = marker.id;
+          near_B = marker.X_BM.translation();
+        }
+        const double from_hand = (marker.X_BM.translation() - hand_B).norm();
+        if (!distance && (!appeared || from_hand < appeared_m)) {
+          appeared = marker.id;
+          appeared_m = from_hand;
+        }
+      }
+      if (!effect.object_marker && appeared) {
+        effect.object_marker = appeared;
+        near_B = marker_near(*appeared, hand_B);
+      }
+    }
+    auto warn = [&](const std::string& why) {
+      log["effect"] = entry;
+      report_.diagnostics.Warning(
+          "demo",
+          fmt::format("no effect recorded for action '{}' (verify cannot be used with it): {}", action.name,
+                      why),
+          where);
+    };
+    if (moved == nullptr && !effect.object_marker) {
+      // A hand that only moved (no closed step) was not meant to move
+      // anything; a push that moved nothing is worth a word.
+      const bool closes =
+          std::any_of(action.steps.begin(), action.steps.end(),
+                      [](const actions::Step& step) { return step.gripper == actions::Gripper::kClosed; });
+      if (closes) {
+        warn(fmt::format("nothing it perceives moved more than {} m", kPushedM));
+      } else {
+        log["effect"] = entry;
+      }
+      return;
+    }
+    Eigen::Isometry3d X_BL_start = moved != nullptr ? moved->X_BL : Eigen::Isometry3d::Identity();
+    if (!stayed.empty()) {
+      effect.relative_to = stayed.front()->name;
+      X_BL_start = stayed.front()->X_BL;
+    } else if (moved != nullptr) {
+      effect.relative_to = moved->name;  // where it stood when the action began
+    } else {
+      warn(fmt::format("{} moved, but no landmark of the action stayed where it was to say where to",
+                       effect.ObjectLabel()));
+      return;
+    }
+    const procedures::EffectSighting seen =
+        procedures::SightEffect(p, action, effect, action.similarity, X_BL_start, near_B);
+    entry["object"] = effect.object_marker ? json{{"marker", *effect.object_marker}} : json(effect.object);
+    entry["relative_to"] = effect.relative_to;
+    if (!seen.target_found || !seen.object) {
+      warn(seen.target_found ? fmt::format("after the last pose {} is not found again", effect.ObjectLabel())
+                             : fmt::format("after the last pose '{}' is not in view", effect.relative_to));
       return;
     }
     effect.position = Rounded3(seen.p_LO, 4);

@@ -114,6 +114,21 @@ TEST(ActionLoader, ReadsVerifyAndTheEffect) {
   ASSERT_TRUE(result.action.has_value()) << result.diagnostics.FormatAll();
   EXPECT_FALSE(result.action->verify);
   EXPECT_EQ(result.action->effect->relative_to, "handle");
+  // A push's effects: a marker landmark moved, relative to where it stood
+  // when the action began (relative_to itself); a marker that is no
+  // landmark (`{marker: ID}`, a drawer's front).
+  result = Parse(
+      Edit("similarity: 0.075 ", "effect: {object: handle, relative_to: handle, position: [0.15, 0, 0]}\n#"));
+  ASSERT_TRUE(result.action.has_value()) << result.diagnostics.FormatAll();
+  EXPECT_TRUE(result.action->effect->relative_to_start());
+  EXPECT_EQ(result.action->effect->ObjectLabel(), "handle");
+  result = Parse(Edit("similarity: 0.075 ",
+                      "effect: {object: {marker: 9}, relative_to: box, position: [0.1, 0, 0]}\n#"));
+  ASSERT_TRUE(result.action.has_value()) << result.diagnostics.FormatAll();
+  EXPECT_EQ(result.action->effect->object_marker, 9);
+  EXPECT_EQ(result.action->effect->object, "");
+  EXPECT_FALSE(result.action->effect->relative_to_start());
+  EXPECT_EQ(result.action->effect->ObjectLabel(), "marker 9");
 }
 
 TEST(ActionLoader, SimilarityDefaultsTo75Millimetres) {
@@ -236,18 +251,16 @@ INSTANTIATE_TEST_SUITE_P(
             kFile.c_str(),
             "a/block_to_box.action.yaml:4:18: error[action]: effect object: 'cup' is not a landmark of "
             "this action (its landmarks: block, box, handle)"},
-        BadCase{
-            "EffectOfAMarker",
-            Edit("arm: right", "arm: right\neffect: {object: handle, relative_to: box, position: [0, 0, 0]}"),
-            kFile.c_str(),
-            "a/block_to_box.action.yaml:4:18: error[action]: effect object: 'handle' is a marker; the "
-            "moved object must be a perceived object (a dims landmark)"},
-        BadCase{
-            "EffectRelativeToItself",
-            Edit("arm: right", "arm: right\neffect: {object: box, relative_to: box, position: [0, 0, 0]}"),
-            kFile.c_str(),
-            "a/block_to_box.action.yaml:4:23: error[action]: effect: the object 'box' cannot be relative "
-            "to itself"},
+        BadCase{"EffectOfAMarkerIdOutOfRange",
+                Edit("arm: right",
+                     "arm: right\neffect: {object: {marker: 50}, relative_to: box, position: [0, 0, 0]}"),
+                kFile.c_str(),
+                "a/block_to_box.action.yaml:4:27: error[action]: marker ids are 0..49, not 50"},
+        BadCase{"EffectObjectMapWithoutMarker",
+                Edit("arm: right",
+                     "arm: right\neffect: {object: {id: 7}, relative_to: box, position: [0, 0, 0]}"),
+                kFile.c_str(),
+                "a/block_to_box.action.yaml:4:18: error[action]: missing key 'marker' in effect object"},
         BadCase{"EffectWithoutPosition",
                 Edit("arm: right", "arm: right\neffect: {object: block, relative_to: box}"), kFile.c_str(),
                 "a/block_to_box.action.yaml:4:9: error[action]: missing key 'position' in effect"},

@@ -16,6 +16,7 @@ void ExpectEqual(const Action& a, const Action& b) {
   ASSERT_EQ(a.effect.has_value(), b.effect.has_value());
   if (a.effect) {
     EXPECT_EQ(a.effect->object, b.effect->object);
+    EXPECT_EQ(a.effect->object_marker, b.effect->object_marker);
     EXPECT_EQ(a.effect->relative_to, b.effect->relative_to);
     EXPECT_EQ(a.effect->position, b.effect->position);
   }
@@ -78,11 +79,14 @@ TEST(ActionWriter, RandomActionsRoundTripExactly) {
       step.arm = step.arm_given ? (coin(rng) ? Arm::kLeft : Arm::kRight) : action.arm;
       action.steps.push_back(step);
     }
-    // An effect moves a dims landmark (l0) relative to another (l1).
-    if (landmarks == 2 && action.landmarks[0].dims && coin(rng)) {
+    // An effect moves a landmark (l0) relative to another (l1) or to its own
+    // start, or a marker that is no landmark relative to l1.
+    if (landmarks == 2 && coin(rng)) {
       Effect effect;
-      effect.object = "l0";
-      effect.relative_to = "l1";
+      const int kind = static_cast<int>(rng() % 3);
+      effect.object = kind == 2 ? "" : "l0";
+      if (kind == 2) effect.object_marker = static_cast<int>(rng() % 50);
+      effect.relative_to = kind == 1 ? "l0" : "l1";
       effect.position = {any(rng), any(rng) * 1e-5, any(rng)};
       action.effect = effect;
       action.verify = coin(rng) == 1;

@@ -259,5 +259,138 @@ world:
             "effect: no perceived object is like 'p1' (dims within 0.075 m) after the steps");
 }
 
+// A push's effect (docs/procedures.md "manipulate", step 5): the drawer's
+// marker 7, no landmark of the action, relative to the marker card m3 on
+// the cabinet's top, where "the demonstration" left it: shut. The world
+// (a set_drawer change, no arm) leaves the drawer at several openings; the
+// check's verdict is confirmed against the goal `drawer: closed` (ground
+// truth, 2 cm): shut and 5 mm open pass both; 2.5 cm open (the issue's
+// unfinished push) and fully open fail both.
+TEST(EffectOfAPush, TheDrawersMarkerMustEndWhereThePushLeftIt) {
+  testing::Scene scene;
+  scene.Parse(R"(roboflow_scenario: 1
+name: push_effect
+robot: {base: [0.0, 0.0, 0.0], torso: 0.1, arms: untucked}
+world:
+  furniture:
+    - {type: cabinet, name: cabinet, pos: [1.05, 0.0], yaw: 3.14159265, size: [0.5, 0.45, 0.75], drawers: 2}
+  objects:
+    - {type: marker, name: m7, id: 7, size: 0.06, attach: cabinet.drawer_1}
+    - {type: marker, name: m3, id: 3, size: 0.06, surface: cabinet, at: [0.1, -0.1]}
+goal:
+  - {drawer: cabinet.drawer_1, state: closed}
+)");
+  SimRobot robot(*scene.world);
+  robot.head().LookAt(robot.data(), 0.0, 0.75);
+  ASSERT_TRUE(robot.Advance([&] { return robot.head().Settled(robot.data()); }, 3.0));
+  actions::Action action;
+  action.name = "push_drawer";
+  action.verify = true;
+  action.landmarks = {{"m3", std::nullopt, 3, {}}};
+  json details = json::object();
+  const std::optional<LandmarkFrames> before = FindLandmarks(robot, action, action.similarity, details);
+  ASSERT_TRUE(before) << details.dump(2);
+  auto open_to = [&](double opening) {
+    ASSERT_TRUE(world::SetDrawerOpening(*scene.world, robot.data(), "cabinet.drawer_1", opening).ok());
+    mj_forward(robot.model(), robot.data());
+  };
+  open_to(0.0);
+  actions::Effect effect;
+  effect.object_marker = 7;
+  effect.relative_to = "m3";
+  const PerceptionResult shut = robot.Perceive();
+  const EffectSighting seen = SightEffect(shut.perception, action, effect, action.similarity,
+                                          before->at("m3"), Eigen::Vector3d(0.8, 0, 0.6));
+  ASSERT_TRUE(seen.object) << shut.details.dump(2);
+  EXPECT_TRUE(seen.object_is_marker);
+  effect.position = {seen.p_LO.x(), seen.p_LO.y(), seen.p_LO.z()};
+  action.effect = effect;
+  EXPECT_EQ(EffectTolerance(action, effect), actions::kMarkerEffectTolerance);
+  auto closed = [&] { return EvaluateGoal(*scene.world, robot.data(), scene.scenario).pass; };
+
+  for (const double opening : {0.0, 0.005}) {
+    open_to(opening);
+    json d = json::object();
+    EXPECT_EQ(CheckEffect(robot, action, action.similarity, *before, d), "success") << opening << d.dump(2);
+    EXPECT_TRUE(closed()) << opening;
+    EXPECT_LT(std::abs(d["effect"]["distance"].get<double>() - opening), 0.003) << opening;
+    EXPECT_EQ(d["effect"]["object"], json({{"marker", 7}}));
+    EXPECT_TRUE(d["effect"].contains("moved_marker"));
+  }
+  open_to(0.025);
+  json short_push = json::object();
+  EXPECT_EQ(CheckEffect(robot, action, action.similarity, *before, short_push), "failure");
+  EXPECT_FALSE(closed());
+  EXPECT_EQ(short_push["failed_check"], "effect");
+  EXPECT_THAT(
+      short_push["reason"].get<std::string>(),
+      MatchesRegex("effect: marker 7 is 0\\.02[0-9] m from where the demonstration left it relative to "
+                   "'m3' \\(tolerance 0\\.01 m\\): .* in m3's frame"));
+  open_to(0.3);
+  json wide_open = json::object();
+  EXPECT_EQ(CheckEffect(robot, action, action.similarity, *before, wide_open), "failure");
+  EXPECT_FALSE(closed());
+  EXPECT_EQ(wide_open["failed_check"], "effect");
+}
+
+// A push relative to the pushed object itself: the effect is where the block
+// ended in its own frame at the start (`relative_to` = `object`). Pushed
+// as far as "the demonstration" did: success; not moved at all (a push that
+// missed): failure. Ground truth: the block's true displacement.
+TEST(EffectOfAPush, AnObjectPushedRelativeToItselfMustHaveMovedWithTheHand) {
+  testing::Scene scene;
+  scene.Parse(R"(roboflow_scenario: 1
+name: push_block
+robot: {base: [0.0, 0.0, 0.0], torso: 0.2, arms: untucked}
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
+  objects:
+    - {type: block, name: b1, surface: table_1, at: [-0.1, 0.15], size: [0.05, 0.05, 0.05], color: red}
+)");
+  SimRobot robot(*scene.world);
+  robot.head().LookAt(robot.data(), 0.0, 0.9);
+  ASSERT_TRUE(robot.Advance([&] { return robot.head().Settled(robot.data()); }, 3.0));
+  actions::Action action;
+  action.name = "push_block";
+  action.verify = true;
+  action.landmarks = {{"b1", std::array<double, 3>{0.05, 0.05, 0.05}, std::nullopt, {}}};
+  json details = json::object();
+  const std::optional<LandmarkFrames> before = FindLandmarks(robot, action, action.similarity, details);
+  ASSERT_TRUE(before) << details.dump(2);
+  const auto start = *world::GetObjectPose(*scene.world, robot.data(), "b1");
+  // "The demonstration" pushed it 14 cm towards the robot's right (-y).
+  actions::Effect effect;
+  effect.object = "b1";
+  effect.relative_to = "b1";
+  const Eigen::Vector3d pushed_B(0.0, -0.14, 0.0);
+  const Eigen::Vector3d p_LO = before->at("b1").inverse() * (before->at("b1").translation() + pushed_B);
+  effect.position = {p_LO.x(), p_LO.y(), p_LO.z()};
+  action.effect = effect;
+  ASSERT_TRUE(effect.relative_to_start());
+
+  json missed = json::object();
+  EXPECT_EQ(CheckEffect(robot, action, action.similarity, *before, missed), "failure");
+  EXPECT_EQ(missed["failed_check"], "effect");
+  EXPECT_THAT(
+      missed["reason"].get<std::string>(),
+      MatchesRegex("effect: 'b1' is 0\\.1[0-9][0-9] m from where the demonstration left it relative to "
+                   "where 'b1' stood when the action began \\(tolerance 0\\.03 m\\): .* in b1's frame "
+                   "at the start"));
+  EXPECT_FALSE(missed["effect"].contains("target_object"));
+
+  ASSERT_TRUE(world::MoveObject(*scene.world, robot.data(), "b1",
+                                scenario::OnSurface{"table_1", {-0.1, 0.15 - 0.14}, {}}, 0.0)
+                  .ok());
+  mj_forward(robot.model(), robot.data());
+  const double until = robot.time() + 0.5;
+  robot.Advance([&] { return robot.time() >= until; }, 1.0);
+  const auto end = *world::GetObjectPose(*scene.world, robot.data(), "b1");
+  ASSERT_NEAR(start.p_W[1] - end.p_W[1], 0.14, 0.002);  // ground truth: pushed 14 cm
+  json pushed = json::object();
+  EXPECT_EQ(CheckEffect(robot, action, action.similarity, *before, pushed), "success") << pushed.dump(2);
+  EXPECT_LE(pushed["effect"]["distance"].get<double>(), 0.01);
+}
+
 }  // namespace
 }  // namespace roboflow::procedures

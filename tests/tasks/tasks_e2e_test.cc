@@ -8,6 +8,7 @@
 // reason, so that a pass for the wrong world would show.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "roboflow/actions/action.h"
+#include "roboflow/run/demo_recorder.h"
 #include "task_run.h"
 
 namespace roboflow::run {
@@ -201,6 +204,10 @@ TEST(Drawer, ThePushShutsAFullyOpenDrawerAndWithoutItsLandmarkTheCheckFails) {
     EXPECT_EQ(shut.result["result"], "success") << scenario;
     EXPECT_EQ(shut.result["goal"], "pass") << scenario;
     EXPECT_LT(DrawerOpening(shut, "closed"), 0.005) << scenario;
+    // The push's effect check (verify) saw marker 7 where the demonstration
+    // left it.
+    const json& push = Transition(shut, "close");
+    EXPECT_LE(push["details"]["effect"]["distance"].get<double>(), 0.01) << scenario;
   }
   const Ran open = RunTask("drawer", "close_drawer.flow.yaml", "close_no_card", 0);
   EXPECT_EQ(open.result["result"], "failure");
@@ -208,6 +215,67 @@ TEST(Drawer, ThePushShutsAFullyOpenDrawerAndWithoutItsLandmarkTheCheckFails) {
   EXPECT_EQ(open.result["goal"], "fail");
   EXPECT_EQ(open.result["expected"], true);
   EXPECT_NEAR(DrawerOpening(open, "closed"), 0.2, 0.005);
+}
+
+// A set_drawer event (docs/scenarios.md "events") opens the shut drawer
+// 20 cm once the robot has entered its first node: the push still shuts it.
+// That the event did open it shows in what the robot perceived before the
+// push: marker 7 on the drawer's front, 20 cm nearer than the shut front.
+TEST(Drawer, ADrawerOpenedByAnEventDuringTheRunIsPushedShut) {
+  const Ran ran = RunTask("drawer", "close_drawer.flow.yaml", "close_opened_by_event", 0);
+  EXPECT_EQ(ran.result["result"], "success");
+  EXPECT_EQ(ran.result["goal"], "pass") << ran.result["goal_checks"].dump(2);
+  EXPECT_EQ(ran.result["expected"], true);
+  ASSERT_EQ(ran.result["events"].size(), 1u);
+  EXPECT_EQ(ran.result["events"][0]["ok"], true);
+  EXPECT_EQ(ran.result["events"][0]["action"], "set_drawer cabinet.drawer_1 to 0.2 m");
+  EXPECT_LT(DrawerOpening(ran, "closed"), 0.005);
+  // The cabinet's front is at x = 1.05 - 0.25 = 0.80 in W, the robot at the
+  // origin facing +x: the opened drawer's front stands at 0.60.
+  const json& push = Transition(ran, "close");
+  std::optional<double> marker_x;
+  for (const json& marker : push["details"]["perception"]["markers"]) {
+    if (marker["id"] == 7) marker_x = marker["position"][0].get<double>();
+  }
+  ASSERT_TRUE(marker_x.has_value()) << push["details"]["perception"]["markers"].dump();
+  EXPECT_NEAR(*marker_x, 0.60, 0.02);
+}
+
+// The push's effect (docs/procedures.md "manipulate", step 5): recorded
+// by `roboflow demo` as where the drawer's marker 7 ended, shut, relative to
+// the marker card m3 (the committed action is that recording with `verify:
+// true` switched on). Replayed, the push passes the check from 20 and 30 cm
+// (above); the near miss `close_reopened`: every move is reached, but the
+// drawer is pulled 10 cm open again while the hand backs off, and the check
+// sees it: failure, failed_check effect, and the goal (ground truth) agrees.
+TEST(Drawer, TheRecordedPushEffectCatchesADrawerLeftOpen) {
+  const fs::path folder = testing::FreshFolder("scratch_tasks", "push_effect");
+  for (const char* file : {"close_drawer.demo.yaml", "close_demo.scenario.yaml"})
+    fs::copy_file(kScenarios / "drawer" / file, folder / file);
+  const DemoReport demo = RecordDemo({folder / "close_drawer.demo.yaml", std::nullopt});
+  ASSERT_EQ(demo.exit_code, 0) << demo.diagnostics.FormatAll();
+  const actions::ActionLoadResult recorded =
+      actions::LoadAction(folder / "actions" / "push_drawer.action.yaml");
+  const actions::ActionLoadResult committed =
+      actions::LoadAction(kScenarios / "drawer" / "actions" / "push_drawer.action.yaml");
+  ASSERT_TRUE(recorded.action && committed.action) << recorded.diagnostics.FormatAll();
+  ASSERT_TRUE(recorded.action->effect);
+  EXPECT_EQ(recorded.action->effect->object_marker, 7);
+  EXPECT_EQ(recorded.action->effect->relative_to, "m3");
+  EXPECT_EQ(recorded.action->effect->position, committed.action->effect->position);
+  EXPECT_FALSE(recorded.action->verify);
+  EXPECT_TRUE(committed.action->verify);
+
+  const Ran reopened = RunTask("drawer", "close_drawer.flow.yaml", "close_reopened", 0);
+  EXPECT_EQ(reopened.result["result"], "failure");
+  EXPECT_EQ(reopened.result["goal"], "fail");
+  EXPECT_EQ(reopened.result["expected"], true);
+  const json& push = Transition(reopened, "close");
+  EXPECT_EQ(push["output"], "failure");
+  EXPECT_EQ(push["details"]["failed_check"], "effect");
+  for (const json& move : push["details"]["moves"]) EXPECT_EQ(move["outcome"], "reached") << move.dump();
+  EXPECT_THAT(push["details"]["reason"].get<std::string>(), HasSubstr("effect: marker 7 is 0.10"));
+  EXPECT_NEAR(DrawerOpening(reopened, "closed"), 0.1, 0.005);
 }
 
 }  // namespace

@@ -39,6 +39,10 @@ inline constexpr double kQuaternionNormTolerance = 0.01;
 // scatter (a released block lands a little differently) while a block that
 // fell beside a 22 cm box is many tolerances off.
 inline constexpr double kEffectTolerance = 0.03;
+// The same for a moved marker (a drawer's front after a push): a marker's
+// pose is found to a few millimetres, so 1 cm is room for the replay and
+// still catches a drawer left a few centimetres open.
+inline constexpr double kMarkerEffectTolerance = 0.01;
 
 // The PR2's arms and gripper states (core/pr2.h), as in the files.
 using core::pr2::Arm;
@@ -76,12 +80,22 @@ struct Step {
 
 // The demonstration's end relation (docs/actions.md `effect`): where the
 // demonstration left the object it moved, relative to the landmark it moved
-// it to, as `roboflow demo` perceived it after the last step.
+// it to, as `roboflow demo` perceived it after the last step. For a pick and
+// place the object is the grasped one and the target where it was released;
+// for a push the object is what moved with the hand (a landmark, or a
+// marker no step is relative to, such as a drawer's front) and the target a
+// landmark that stayed, or the object itself where it stood when the action
+// began (`relative_to` = `object`).
 struct Effect {
-  std::string object;                // a dims landmark: the moved object
-  std::string relative_to;           // a landmark: the target
-  std::array<double, 3> position{};  // p_LO: the object's box centre in the target's frame L, m
+  std::string object;                // a landmark: the moved object ("" when object_marker)
+  std::optional<int> object_marker;  // `object: {marker: ID}`: a marker that is no landmark
+  std::string relative_to;           // a landmark: the target (= object: its pose at the start)
+  std::array<double, 3> position{};  // p_LO: the object's centre (box or marker) in the target's frame L, m
   core::SourceLocation location;
+
+  bool relative_to_start() const { return !object_marker && object == relative_to; }
+  // How messages name the object: the landmark, or "marker ID".
+  std::string ObjectLabel() const;
 };
 
 struct Action {

@@ -74,14 +74,18 @@ std::optional<size_t> NearestAlike(const std::vector<perception::PerceivedObject
 // Where a fresh perceived frame puts an action's effect target and moved
 // object. The target is the landmark effect.relative_to found again: a
 // marker by id, a dims landmark as the alike object nearest to X_BL_before
-// (its frame when the action began). The moved object is the alike object
-// (effect.object's dims) nearest to where the effect says it should be.
+// (its frame when the action began); for an effect relative to the object's
+// own start it is X_BL_before itself. The moved object is the alike object
+// (effect.object's dims), or the marker of its id, nearest to where the
+// effect says it should be.
 struct EffectSighting {
   bool target_found = false;
   bool target_is_marker = false;
   size_t target = 0;  // index into objects or markers
   Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
-  std::optional<size_t> object;                    // index into objects
+  bool target_is_start = false;  // relative_to the object itself: X_BL is its frame at the start
+  std::optional<size_t> object;  // index into objects, or into markers when object_is_marker
+  bool object_is_marker = false;
   Eigen::Vector3d p_LO = Eigen::Vector3d::Zero();  // the moved object's centre in the target's frame
   double distance = 0.0;                           // m, from the effect's position (when object)
 };
@@ -94,10 +98,13 @@ EffectSighting SightEffect(const perception::Perception& perception, const actio
 
 // Phase 5, effect, for actions with `verify: true` after their steps
 // succeeded: one fresh frame; the moved object must be within
-// actions::kEffectTolerance of the effect's position relative to the target,
-// and alike in dims within `threshold`. Else output::kFailure with
+// EffectTolerance of the effect's position relative to the target, and
+// alike in dims within `threshold`. Else output::kFailure with
 // failed_check::kEffect. `X_BL_before`: the landmarks as phase 1 found them.
 // Details: effect.
+// actions::kEffectTolerance for a perceived object, kMarkerEffectTolerance
+// for a marker.
+double EffectTolerance(const actions::Action& action, const actions::Effect& effect);
 std::string CheckEffect(SimRobot& robot, const actions::Action& action, double threshold,
                         const LandmarkFrames& X_BL_before, nlohmann::json& details);
 

@@ -2,6 +2,10 @@ roboflow_action: 1
 name: push_drawer
 arm: right
 similarity: 0.075
+# Switched on by hand after recording (docs/actions.md `verify`): the push
+# must leave the drawer's marker 7 where the demonstration left it, shut.
+verify: true
+effect: {object: {marker: 7}, relative_to: m3, position: [0.1502, 0.1016, -0.0866]}
 landmarks:
   m3: {marker: 3}
 steps:
