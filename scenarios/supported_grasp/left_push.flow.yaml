@@ -4,10 +4,13 @@ description: "Recorded from push.demo.yaml by roboflow demo."
 main: main
 graphs:
   main:
-    start: look_down
+    start: clear_left
     nodes:
+      clear_left:
+        manipulate: {action: left_clear}
+        outputs: {success: look_down, not_found: failed, unreachable: failed, failure: failed}
       look_down:
-        look_at: {pan: 0.0, tilt: 0.9}
+        look_at: {pan: 0.5, tilt: 0.9}
         next: push_left
       push_left:
         manipulate: {action: bottle_push}
