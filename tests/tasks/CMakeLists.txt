@@ -19,3 +19,10 @@ roboflow_add_test(search_and_pick_e2e_test
   SOURCES search_and_pick_e2e_test.cc
   DEPS roboflow::run
   TIMEOUT 600)
+
+# The paper's Fig. 8(c) supported grasp (scenarios/supported_grasp): no push,
+# one push, two pushes, out of both arms' reach.
+roboflow_add_test(supported_grasp_e2e_test
+  SOURCES supported_grasp_e2e_test.cc
+  DEPS roboflow::run
+  TIMEOUT 600)

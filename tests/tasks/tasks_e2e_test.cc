@@ -2,8 +2,8 @@
 // run costs seconds): the adaptive grasp takes the side when it can and the
 // top when the side is blocked by a fixed object, and fails (the cup not
 // held) when the cup is out of reach; three cups end as one upright stack;
-// other objects go into the box (object_types); the right pick holds a bottle
-// (supported_grasp).
+// other objects go into the box (object_types). The supported grasp
+// (Fig. 8(c)) has its own file, supported_grasp_e2e_test.cc.
 // Every outcome is checked against the goal's ground truth and the trace's
 // reason, so that a pass for the wrong world would show.
 
@@ -124,33 +124,6 @@ TEST(ObjectTypes, ASpongeMeshEndsInTheBoxAndATallBlockSlipsOutOnTheRim) {
   const json& inside = GoalCheck(tall, "inside [tall, bin]");
   EXPECT_EQ(inside["pass"], false);
   EXPECT_THAT(inside["reason"].get<std::string>(), HasSubstr("in bin's frame"));
-}
-
-// The paper's Fig. 8(c) (scenarios/supported_grasp): within the right arm's
-// reach the right pick holds the bottle upright, no push; out of both arms'
-// reach pick and push are unreachable and the bottle, untouched and upright,
-// is not held: the near miss, where `upright` alone would pass.
-TEST(SupportedGrasp, TheRightPickHoldsTheBottleAndOutOfReachItIsNotHeld) {
-  const Ran no_push = RunTask("supported_grasp", "supported_grasp.flow.yaml", "no_push", 0);
-  EXPECT_EQ(no_push.result["result"], "success");
-  EXPECT_EQ(no_push.result["goal"], "pass");
-  EXPECT_EQ(no_push.result["edges"]["main/pick_right.success"], 1);
-  EXPECT_EQ(no_push.result["edges"].count("main/push_left.success"), 0u) << no_push.result["edges"];
-  EXPECT_EQ(GoalCheck(no_push, "held bottle")["pass"], true);
-  EXPECT_EQ(GoalCheck(no_push, "upright bottle")["pass"], true);
-
-  const Ran far = RunTask("supported_grasp", "supported_grasp.flow.yaml", "out_of_reach", 0);
-  EXPECT_EQ(far.result["result"], "failure");
-  EXPECT_EQ(far.result["goal"], "fail");
-  EXPECT_EQ(far.result["expected"], true);
-  EXPECT_EQ(Transition(far, "pick_right")["output"], "unreachable");
-  EXPECT_EQ(Transition(far, "push_left")["output"], "unreachable");
-  EXPECT_THAT(Transition(far, "push_left")["details"]["reason"].get<std::string>(),
-              HasSubstr("out of the left arm's reach"));
-  EXPECT_EQ(GoalCheck(far, "upright bottle")["pass"], true);
-  const json& held = GoalCheck(far, "held bottle");
-  EXPECT_EQ(held["pass"], false);
-  EXPECT_THAT(held["reason"].get<std::string>(), HasSubstr("touches table_1"));
 }
 
 // How far the drawer is open at the end, as the goal check measured it
