@@ -80,13 +80,15 @@ entries:
   - program: object_types/object_types.flow.yaml
     scenarios: [object_types/larger_blocks.scenario.yaml]
     seeds: [1, 2]
-  # The paper's Fig. 8(c), partial: the right pick, else the left push, in a
-  # loop; the 0-push and out-of-reach scenarios only (1 and 2 pushes do not
-  # work yet, scenarios/supported_grasp/README.md). Two seeds each.
+  # The paper's Fig. 8(c): the right pick, else the left push, in a loop:
+  # out of both arms' reach, 0, 1 and 2 pushes. Two seeds each (the bottle's
+  # place is randomized; supported_grasp.suite.yaml runs seeds 0-3).
   - program: supported_grasp/supported_grasp.flow.yaml
     scenarios:
       - supported_grasp/out_of_reach.scenario.yaml
       - supported_grasp/no_push.scenario.yaml
+      - supported_grasp/one_push.scenario.yaml
+      - supported_grasp/two_pushes.scenario.yaml
     seeds: 2
   # The paper's Fig. 7(a) trash clean-up over two tables, a trash can beside
   # each: the bottle that must stay (the pictures contract runs this one: the

@@ -31,7 +31,7 @@ using Ran = testing::TaskRun;
 using testing::GoalCheck;
 using testing::Transition;
 
-// Seed 0, as the default suite runs these scenarios (with seed 1).
+// Seed 0, one of the two seeds the default suite runs these scenarios with.
 Ran RunSupportedGrasp(const std::string& scenario) {
   return testing::RunTaskJob(kTask / "supported_grasp.flow.yaml", kTask / (scenario + ".scenario.yaml"), 0,
                              "scratch_supported_grasp", scenario);
