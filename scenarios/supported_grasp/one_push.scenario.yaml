@@ -1,7 +1,7 @@
 roboflow_scenario: 1
 name: one_push
 description: >
-  The bottle 50 cm left of the robot's centre line (+-1 cm), beyond the right arm's reach (the pick is unreachable left of about 46 cm): one left push moves it about 10 cm to the right, where the right pick holds it. Goal: the bottle held and upright.
+  The bottle 50 cm left of the robot's centre line (+-1 cm), beyond the right arm's reach (the pick is unreachable left of about 47 cm): one left push moves it about 10 cm to the right, where the right pick holds it. Goal: the bottle held and upright.
 seed: 90
 robot:
   base: [0.0, 0.0, 0.0]

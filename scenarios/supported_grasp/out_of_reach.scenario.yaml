@@ -1,7 +1,7 @@
 roboflow_scenario: 1
 name: out_of_reach
 description: >
-  The bottle at the far edge, 1.0 m ahead and 30 cm to the left: the right pick is unreachable (its first pose missed by 5 cm), so is the left push (14 cm): the program fails; the bottle stands where it was, not held.
+  The bottle at the far edge, 1.0 m ahead and 30 cm to the left: the right pick is unreachable (its first pose missed by 5 cm), so is the left push (its first pose missed by 5.8-7.5 cm): the program fails; the bottle stands where it was, not held.
 seed: 90
 robot:
   base: [0.0, 0.0, 0.0]
