@@ -1,0 +1,22 @@
+roboflow: 1
+name: open_drawer_wide
+description: >
+  open_drawer twice: one pull opens the top drawer 12-16 cm, too little to
+  see or reach a block on its floor past the front; the second pull takes
+  it to about 23-25 cm (scenarios/drawer/README.md, "A block into and out
+  of the drawer").
+main: main
+imports:
+  - open_drawer.flow.yaml
+graphs:
+  main:
+    start: open
+    nodes:
+      open:
+        call: open_drawer
+        outputs: {success: open_more, failure: failed}
+      open_more:
+        call: open_drawer
+        outputs: {success: done, failure: failed}
+      done: success
+      failed: failure
