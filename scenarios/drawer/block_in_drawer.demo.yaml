@@ -9,7 +9,7 @@ steps:
   - node: look
     # Steeper than the pull's look: the block on the top and the drawer's
     # marker at the start, the drawer's floor past its front at the end.
-    look_at: {pan: 0.0, tilt: 0.95}
+    look_at: {pan: 0.0, tilt: 1.0}
   - node: put_in
     demonstrate:
       action: block_into_drawer
@@ -26,11 +26,11 @@ steps:
         # Over the gap between the drawer's front and the carcass, 17 cm in
         # from the front's face (relative to the drawer, seen through marker
         # 7, so wherever the two pulls left it), then pitched 1.3 rad down to
-        # bring the block to 5 cm above the front's middle (about 10 cm over
+        # bring the block to 8 cm above the front's middle (about 13 cm over
         # the drawer's floor), let go, and straight up.
         - {relative_to: cabinet.drawer_1, position: [-0.17, 0.0, 0.16], rpy: [0, 0.4, 3.14159265], gripper: closed}
-        - {relative_to: cabinet.drawer_1, position: [-0.17, 0.0, 0.05], rpy: [0, 1.3, 3.14159265], gripper: closed}
-        - {relative_to: cabinet.drawer_1, position: [-0.17, 0.0, 0.05], rpy: [0, 1.3, 3.14159265], gripper: open}
+        - {relative_to: cabinet.drawer_1, position: [-0.17, 0.0, 0.08], rpy: [0, 1.3, 3.14159265], gripper: closed}
+        - {relative_to: cabinet.drawer_1, position: [-0.17, 0.0, 0.08], rpy: [0, 1.3, 3.14159265], gripper: open}
         - {relative_to: cabinet.drawer_1, position: [-0.17, 0.0, 0.25], rpy: [0, 1.3, 3.14159265], gripper: open}
         # Back and to the right, above the drawer's front: out of the view of
         # the cabinet top's marker card that close_drawer looks for, and a
