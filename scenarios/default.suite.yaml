@@ -131,3 +131,15 @@ entries:
       - drawer/close_fully_open.scenario.yaml
       - drawer/close_no_card.scenario.yaml
     seeds: [1]
+  # The paper's Fig. 6, a block into the drawer: open_drawer_wide (open_drawer
+  # twice), the block from the cabinet top into the drawer, close_drawer; no
+  # block (the drawer shut again before the failure); the drawer's marker
+  # hidden (inside fails, as it should). Seed 1: seeds 0-5 met the expect in
+  # 22 of 24 runs, both misses the second pull (scenarios/drawer/README.md).
+  - program: drawer/block_in_drawer.flow.yaml
+    scenarios:
+      - drawer/in_demo.scenario.yaml
+      - drawer/in_block_moved.scenario.yaml
+      - drawer/in_no_block.scenario.yaml
+      - drawer/in_marker_hidden.scenario.yaml
+    seeds: [1]
