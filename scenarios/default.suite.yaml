@@ -134,8 +134,9 @@ entries:
   # The paper's Fig. 6, a block into the drawer: open_drawer_wide (open_drawer
   # twice), the block from the cabinet top into the drawer, close_drawer; no
   # block (the drawer shut again before the failure); the drawer's marker
-  # hidden (inside fails, as it should). Seed 1: seeds 0-5 met the expect in
-  # 22 of 24 runs, both misses the second pull (scenarios/drawer/README.md).
+  # hidden (inside fails, as it should). Seed 1: seeds 0-11 met the expect
+  # in 47 of 48 runs, the miss a push obstructed at its first move
+  # (scenarios/drawer/README.md).
   - program: drawer/block_in_drawer.flow.yaml
     scenarios:
       - drawer/in_demo.scenario.yaml

@@ -9,7 +9,7 @@ steps:
   - node: look
     # Steeper than the pull's look: the block on the top and the drawer's
     # marker at the start, the drawer's floor past its front at the end.
-    look_at: {pan: 0.0, tilt: 1.0}
+    look_at: {pan: -0.2, tilt: 1.0}
   - node: put_in
     demonstrate:
       action: block_into_drawer

@@ -16,7 +16,7 @@ graphs:
         call: open_drawer_wide
         outputs: {success: look, failure: failed}
       look:
-        look_at: {pan: 0.0, tilt: 1.0}
+        look_at: {pan: -0.2, tilt: 1.0}
         next: put_in
       put_in:
         manipulate: {action: block_into_drawer}

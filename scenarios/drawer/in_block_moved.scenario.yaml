@@ -6,7 +6,7 @@ description: >
   put the perceived drawer.
 seed: 0
 robot:
-  base: [-0.05, 0.0, 0.0]
+  base: [-0.05, 0.0, 0.2]
   torso: 0.1
   arms: untucked
   head: [0.0, 0.6]

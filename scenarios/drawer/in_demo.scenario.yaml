@@ -5,10 +5,11 @@ description: >
   drawer task with its top drawer shut, marker 7 on its front, marker card 3
   on its top and a 5 cm block near the top's front edge, where the right arm
   reaches it with a side grasp. The robot stands 5 cm further back than in
-  open_drawer's scenes, so that a second pull still reaches the handle.
+  open_drawer's scenes and turned 0.2 rad to its left (the right shoulder
+  forward), so that a second pull still reaches the handle.
 seed: 0
 robot:
-  base: [-0.05, 0.0, 0.0]
+  base: [-0.05, 0.0, 0.2]
   torso: 0.1
   arms: untucked
   head: [0.0, 0.6]

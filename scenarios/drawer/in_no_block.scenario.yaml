@@ -5,7 +5,7 @@ description: >
   block (not_found), and the program shuts the drawer before it fails.
 seed: 0
 robot:
-  base: [-0.05, 0.0, 0.0]
+  base: [-0.05, 0.0, 0.2]
   torso: 0.1
   arms: untucked
   head: [0.0, 0.6]
