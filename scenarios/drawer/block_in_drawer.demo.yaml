@@ -3,12 +3,12 @@ name: block_in_drawer
 scenario: in_demo.scenario.yaml
 steps:
   # Pull the top drawer open twice (open_drawer_wide calls open_drawer twice):
-  # about 25 cm.
+  # about 23.5 cm.
   - node: open
     call: {program: open_drawer_wide.flow.yaml}
   - node: look
-    # Steeper than the pull's look: the block on the top and the drawer's
-    # marker at the start, the drawer's floor past its front at the end.
+    # Straight at the cabinet from the base turned 0.2 rad, steeper than the
+    # pull's look: the block on the top and the drawer's marker in one frame.
     look_at: {pan: -0.2, tilt: 1.0}
   - node: put_in
     demonstrate:
@@ -16,7 +16,7 @@ steps:
       arm: right
       # The block on the cabinet top is out of a top grasp's reach from here
       # (roboflow reach: the right arm reaches the top only with a side
-      # grasp, in a 10 cm band behind its front edge); the hand comes at it
+      # grasp, in a 14 cm band behind its front edge); the hand comes at it
       # from in front, pitched 0.4 rad down so that the forearm stays clear
       # of the open drawer's front below it, and lifts it 5.5 cm.
       poses:

@@ -2,9 +2,8 @@ roboflow: 1
 name: open_drawer_wide
 description: >
   open_drawer twice: one pull opens the top drawer 12-16 cm, too little to
-  see or reach a block on its floor past the front; the second pull takes
-  it to about 23-25 cm (scenarios/drawer/README.md, "A block into and out
-  of the drawer").
+  lower a held block past its front; the second pull takes it to about
+  23.5 cm (scenarios/drawer/README.md, "A block into the drawer").
 main: main
 imports:
   - open_drawer.flow.yaml
