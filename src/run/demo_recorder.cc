@@ -223,7 +223,12 @@ class Recorder {
     lang::CallParams params;
     params.target = import.program.name;
     instance.params = params;
-    imports_.push_back(std::move(import));
+    // A program called twice (open the drawer, then open it further) is
+    // imported once; both calls name it.
+    const bool imported =
+        std::any_of(imports_.begin(), imports_.end(),
+                    [&](const authoring::ProgramImport& other) { return other.path == import.path; });
+    if (!imported) imports_.push_back(std::move(import));
   }
 
   // Runs a called program's operations on the recorder's simulation with the

@@ -400,5 +400,36 @@ TEST(DemoRecorder, AMissingDemonstrationIsBadInput) {
   EXPECT_THAT(report.diagnostics.FormatAll(), StartsWith((dir / "missing.demo.yaml").string()));
 }
 
+// A program the teacher calls twice (open the drawer, then open it
+// further) is imported once by the recorded program, and both call nodes
+// name it; before, the second import made the default program invalid
+// ("two imports are named ...").
+TEST_F(DemoRecorderTest, AProgramCalledTwiceIsImportedOnce) {
+  dir_.Write(
+      "look_down.flow.yaml",
+      "roboflow: 1\nname: look_down\nmain: main\ngraphs:\n  main:\n    start: look\n    nodes:\n"
+      "      look:\n        look_at: {pan: 0.0, tilt: 0.9}\n        next: done\n      done: success\n");
+  const fs::path demo = dir_.Write("twice.demo.yaml",
+                                   "roboflow_demo: 1\nname: twice\nscenario: demo.scenario.yaml\nsteps:\n"
+                                   "  - call: {program: look_down.flow.yaml}\n"
+                                   "  - call: {program: look_down.flow.yaml}\n");
+  const DemoReport report = RecordDemo({demo, std::nullopt});
+  ASSERT_EQ(report.exit_code, core::kExitOk) << report.diagnostics.FormatAll();
+  const lang::LoadResult program = lang::LoadProgram(dir_ / "twice.flow.yaml");
+  ASSERT_TRUE(program.program) << program.diagnostics.FormatAll();
+  std::ifstream in(dir_ / "twice.flow.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t imports = 0;
+  for (size_t at = text.find("look_down.flow.yaml"); at != std::string::npos;
+       at = text.find("look_down.flow.yaml", at + 1))
+    ++imports;
+  EXPECT_EQ(imports, 1u) << text;
+  size_t calls = 0;
+  for (size_t at = text.find("call: look_down"); at != std::string::npos;
+       at = text.find("call: look_down", at + 1))
+    ++calls;
+  EXPECT_EQ(calls, 2u) << text;
+}
+
 }  // namespace
 }  // namespace roboflow::run
