@@ -127,7 +127,7 @@ std::vector<ArmContact> ArmController::ForeignContacts(const mjModel* model, con
     if (arm_geom_[contact.geom2] >= kind && !robot_geom_[contact.geom1]) return contact.geom1;
     return -1;
   };
-  for (int c = 0; c < data->ncon; ++c) {
+  for (int c = 0; c < data->ncon && contact_rule_ == ContactRule::kHandMayHandle; ++c) {
     const int other = other_of(data->contact[c], 2);
     if (other < 0) continue;
     const int weld = model->body_weldid[model->geom_bodyid[other]];
@@ -151,7 +151,7 @@ std::vector<ArmContact> ArmController::ForeignContacts(const mjModel* model, con
       pairs.push_back(key);
       const char* link_name = mj_id2name(model, mjOBJ_BODY, link);
       contacts.push_back({link_name != nullptr ? link_name : fmt::format("body {}", link),
-                          GeomOwnerName(model, other), force[0]});
+                          GeomOwnerName(model, other), force[0], weld != 0});
     } else {
       contacts[static_cast<size_t>(at - pairs.begin())].force += force[0];
     }
@@ -337,7 +337,10 @@ void ArmController::Update(const mjModel* /*model*/, mjData* data) {
       foreign_contact_since_ = -1.0;
     } else {
       if (foreign_contact_since_ < 0.0) foreign_contact_since_ = now;
-      if (now - foreign_contact_since_ >= options_.contact_time) {
+      const bool object_touched = contact_rule_ == ContactRule::kTouchNothing &&
+                                  std::any_of(contacts.begin(), contacts.end(),
+                                              [](const ArmContact& contact) { return contact.movable; });
+      if (object_touched || now - foreign_contact_since_ >= options_.contact_time) {
         Finish(data, ObstructionCause::kContact, worst_lag_joint, worst_lag, std::move(contacts));
         Command(data);
         return;

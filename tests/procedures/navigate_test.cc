@@ -6,7 +6,10 @@
 
 #include <cmath>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "roboflow/world/changes.h"
 
 #include "sim_scene.h"
 
@@ -98,6 +101,63 @@ TEST_F(NavigateTest, ArmsTuckedForTheDriveGoBackToWhereTheyWere) {
     EXPECT_NEAR(left_after[k], left[k], 0.05) << "left joint " << k;
   }
   EXPECT_NEAR(Base(robot)[0], -0.4, 0.05);
+}
+
+// Arriving at a table with a 22 cm bottle 15 cm from its edge in front of
+// the robot (issue 13 item 8: the left arm, swinging straight from tucked to
+// its clear pose, swept it off while every stage was "reached"): the untuck
+// keeps the arms out of the space over the table, planning around it, and
+// the bottle stands where it stood (ground truth).
+TEST_F(NavigateTest, TheUntuckOnArrivalKeepsTheArmsOutOfTheSpaceOverTheTable) {
+  ASSERT_NO_FATAL_FAILURE(scene_.Parse(R"(roboflow_scenario: 1
+name: arrival
+robot: {base: [-1.0, 0.0, 0.0], torso: 0.2, arms: untucked}
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 0.8, 0.74]}
+  objects:
+    - {type: bottle, name: bottle, surface: table_1, at: [-0.15, 0.0], radius: 0.035, height: 0.22}
+)"));
+  SimRobot robot(*scene_.world);
+  Navigation navigation(robot, Locations(scene_.scenario));
+  const auto before = *world::GetObjectPose(*scene_.world, robot.data(), "bottle");
+  json details = json::object();
+  ASSERT_EQ(navigation.Navigate(0.0, 0.0, 0.0, details), "success") << details.dump(2);
+  int planned = 0;
+  for (const json& stage : details["untuck"]) {
+    EXPECT_EQ(stage["outcome"], "reached") << stage;
+    if (stage["path"] == "planned") ++planned;
+  }
+  EXPECT_GE(planned, 1) << details["untuck"].dump(2);
+  const auto after = *world::GetObjectPose(*scene_.world, robot.data(), "bottle");
+  EXPECT_LT(std::hypot(after.p_W[0] - before.p_W[0], after.p_W[1] - before.p_W[1]), 0.005);
+  const Eigen::Quaterniond q(after.q_W[0], after.q_W[1], after.q_W[2], after.q_W[3]);
+  EXPECT_GT((q * Eigen::Vector3d::UnitZ()).z(), std::cos(0.05));  // upright
+}
+
+// A post (a free block) standing on the floor where the left hand swings
+// to its clear pose: nothing the robot knows (no furniture, no map entry
+// the arms keep out of) says it is there, so the untuck goes straight and
+// the hand hits it. Tucking and untucking touch nothing: the touch is an
+// obstruction at once, and the navigation a failure that names it, although
+// the base arrived (before, the hand "handled" a free body it touched and
+// the stage was reached).
+TEST_F(NavigateTest, AnUntuckThatTouchesAnObjectFailsAndNamesIt) {
+  ASSERT_NO_FATAL_FAILURE(scene_.Parse(R"(roboflow_scenario: 1
+name: post
+robot: {base: [-1.0, 0.0, 0.0], torso: 0.2, arms: untucked}
+world:
+  objects:
+    - {type: block, name: post, pos: [0.6, 0.0, 0.0], size: [0.08, 0.08, 0.95]}
+)"));
+  SimRobot robot(*scene_.world);
+  Navigation navigation(robot, Locations(scene_.scenario));
+  json details = json::object();
+  EXPECT_EQ(navigation.Navigate(0.0, 0.0, 0.0, details), "failure") << details.dump(2);
+  EXPECT_EQ(details["failed_check"], "untuck");
+  EXPECT_EQ(details["navigation"]["outcome"], "success") << details["navigation"].dump(2);
+  EXPECT_THAT(details["reason"].get<std::string>(),
+              ::testing::MatchesRegex("the left arm was obstructed untucking \\(l_[a-z_]+ touches post .*"));
 }
 
 }  // namespace

@@ -84,7 +84,8 @@ std::string_view ObstructionCauseName(ObstructionCause cause);  // "stalled", "c
 struct ArmContact {
   std::string link;
   std::string other;
-  double force = 0.0;  // N
+  double force = 0.0;    // N
+  bool movable = false;  // `other` is not welded to the world (an object, not furniture)
 };
 
 struct MotionReport {
@@ -120,9 +121,22 @@ std::string DescribeObstruction(const MotionReport& report);
 // odometry), and the contact sensing of the arm's links. Reached or
 // obstructed as MotionOptions says; an obstructed arm holds where it is and
 // stops pushing. Register it with the Stepper; it runs every step.
+// What an arm's links may touch during a move. While manipulating, the
+// hand handles things (grasps, holds, pushes): whatever it touches that is
+// not welded to the world may touch any arm link. While tucking or
+// untucking nothing is being handled: a contact of the arm, hand included,
+// with an object (anything not welded to the world), however brief,
+// obstructs the move at once (a swept bottle must not go unnoticed);
+// furniture is judged as always (MotionOptions::contact_time).
+enum class ContactRule { kHandMayHandle, kTouchNothing };
+
 class ArmController : public Controller {
  public:
   ArmController(const mjModel* model, ArmLayout arm, MotionOptions options = {});
+
+  // For the moves started from now on; kHandMayHandle until set.
+  void set_contact_rule(ContactRule rule) { contact_rule_ = rule; }
+  ContactRule contact_rule() const { return contact_rule_; }
 
   // Starts a move from the arm's current joints to `goal`, now (data->time),
   // lasting `duration` s, or longer when a joint would have to move faster
@@ -181,6 +195,7 @@ class ArmController : public Controller {
   const mjModel* model_;
   ArmLayout arm_;
   MotionOptions options_;
+  ContactRule contact_rule_ = ContactRule::kHandMayHandle;
   // Forward kinematics: the joints (qpos addresses) on the tool body's chain
   // to the world, copied from the live state into a scratch mjData.
   std::vector<int> chain_qpos_;
