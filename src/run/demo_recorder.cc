@@ -783,16 +783,11 @@ class Recorder {
           where);
     };
     if (moved == nullptr && !effect.object_marker) {
-      // A hand that only moved (no closed step) was not meant to move
-      // anything; a push that moved nothing is worth a word.
-      const bool closes =
-          std::any_of(action.steps.begin(), action.steps.end(),
-                      [](const actions::Step& step) { return step.gripper == actions::Gripper::kClosed; });
-      if (closes) {
-        warn(fmt::format("nothing it perceives moved more than {} m", kPushedM));
-      } else {
-        log["effect"] = entry;
-      }
+      // Nothing moved: a hand moved or held out of the way, not a push of
+      // anything the robot perceives. The log says so; the action has no
+      // effect to verify.
+      entry["none"] = fmt::format("nothing it perceives moved more than {} m", kPushedM);
+      log["effect"] = entry;
       return;
     }
     Eigen::Isometry3d X_BL_start = moved != nullptr ? moved->X_BL : Eigen::Isometry3d::Identity();

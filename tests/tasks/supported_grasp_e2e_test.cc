@@ -116,9 +116,14 @@ TEST(SupportedGrasp, TwoPushesBringTheBottleIntoTheRightArmsReach) {
     EXPECT_GT(PerceivedBottleY(picks[i]) - PerceivedBottleY(picks[i + 1]), 0.07) << i;
   }
   // Every step of both pushes reached its pose: the bottle slid, it did
-  // not stop the hand.
+  // not stop the hand. And each push passed its effect check (verify): the
+  // bottle, upright (alike in dims), ended within 3 cm of where the
+  // demonstration's push left it relative to where it stood.
   for (const json& push : TransitionsThrough(ran, "push_left")) {
     for (const json& move : push["details"]["moves"]) EXPECT_EQ(move["outcome"], "reached") << move;
+    ASSERT_TRUE(push["details"].contains("effect")) << push["details"].dump();
+    EXPECT_EQ(push["details"]["effect"]["relative_to"], "bottle");
+    EXPECT_LE(push["details"]["effect"]["distance"].get<double>(), 0.03);
   }
 }
 
