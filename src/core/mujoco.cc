@@ -1,5 +1,7 @@
 #include "roboflow/core/mujoco.h"
 
+#include "roboflow/core/data_pages.h"
+
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -102,18 +104,27 @@ void ReleaseZeroPages(void* begin, std::size_t bytes) {
 
 }  // namespace
 
+void ReleaseZeroConstraintPages(const mjModel* model, mjData* data) {
+  const auto rows = static_cast<std::size_t>(model->njmax);
+  const auto dofs = static_cast<std::size_t>(model->nv);
+  ReleaseZeroPages(data->efc_AR, sizeof(mjtNum) * rows * rows);
+  ReleaseZeroPages(data->efc_AR_colind, sizeof(int) * rows * rows);
+  ReleaseZeroPages(data->efc_J, sizeof(mjtNum) * rows * dofs);
+  ReleaseZeroPages(data->efc_JT, sizeof(mjtNum) * rows * dofs);
+  ReleaseZeroPages(data->efc_J_colind, sizeof(int) * rows * dofs);
+  ReleaseZeroPages(data->efc_JT_colind, sizeof(int) * rows * dofs);
+}
+
 DataPtr MakeData(const mjModel* model) {
   InstallMujocoHandlers();
   mjData* data = mj_makeData(model);
   if (data == nullptr) throw MujocoError("mj_makeData failed (out of memory?)");
-  // efc_AR is njmax x njmax numbers (over 32 MB in a four-cup scene, and a
-  // run holds ~10 mjData: the simulation's, the planners' and IK's scratch,
-  // the pictures' snapshot). MuJoCo writes at most its first nefc x nefc
-  // numbers (nefc: the constraint rows in use, a small fraction of the
-  // scene's bound njmax), but mj_makeData zeroes the whole arena, making
-  // every page resident. Released, the pages read back as the zeros they
-  // held and cost no memory until something writes them.
-  ReleaseZeroPages(data->efc_AR, sizeof(mjtNum) * static_cast<std::size_t>(model->njmax) * model->njmax);
+  // A run holds ~10 mjData (the simulation's, the planners' and IK's
+  // scratch, the pictures' snapshot), and mj_makeData zeroes each whole
+  // arena, making every page resident, though most of it is the constraint
+  // arrays sized by the scene's bound njmax, of which MuJoCo writes only the
+  // rows in use (data_pages.h).
+  ReleaseZeroConstraintPages(model, data);
   return DataPtr(data);
 }
 

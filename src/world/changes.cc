@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "roboflow/core/data_pages.h"
 #include "roboflow/core/mujoco.h"
 #include "roboflow/world/mjcf.h"
 #include "roboflow/world/placement.h"
@@ -76,8 +77,13 @@ constexpr double kRobotOverlap = 0.005;  // m
 std::string RobotLinkInside(const ComposedWorld& world, const mjData* state, int body) {
   if (world.robot_body_count == 0) return "";
   const mjModel* m = world.model.get();
+  // Only what kinematics and collision read: mj_copyData would copy (and
+  // make resident) the whole arena, njmax-sized constraint arrays included.
   core::DataPtr scratch = core::MakeData(m);
-  mjData* data = mj_copyData(scratch.get(), m, state);
+  mjData* data = scratch.get();
+  mju_copy(data->qpos, state->qpos, m->nq);
+  mju_copy(data->mocap_pos, state->mocap_pos, 3 * m->nmocap);
+  mju_copy(data->mocap_quat, state->mocap_quat, 4 * m->nmocap);
   mj_kinematics(m, data);
   mj_collision(m, data);
   double deepest = -kRobotOverlap;
@@ -102,6 +108,9 @@ std::string RobotLinkInside(const ComposedWorld& world, const mjData* state, int
 void ResetToInitialState(const ComposedWorld& world, mjData* data) {
   const mjModel* m = world.model.get();
   mj_resetData(m, data);
+  // mj_resetData zeroes the whole arena; the constraint arrays need not be
+  // resident until MuJoCo writes them (core/data_pages.h).
+  core::ReleaseZeroConstraintPages(m, data);
   for (int i = 0; i < m->nq && static_cast<size_t>(i) < world.initial_qpos.size(); ++i) {
     data->qpos[i] = world.initial_qpos[static_cast<size_t>(i)];
   }

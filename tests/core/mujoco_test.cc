@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "roboflow/core/data_pages.h"
 #include "roboflow/core/version.h"
 #include "roboflow/test_support/mujoco_warnings.h"
 
@@ -33,27 +34,85 @@ TEST(MujocoTest, LoadsFromMemoryAndSteps) {
   EXPECT_FALSE(DescribeDataWarnings(data.get()).has_value());
 }
 
-// efc_AR (njmax x njmax numbers) is not resident after MakeData, still
-// reads as mj_makeData's zeros, and the simulation steps as before.
-TEST(MujocoTest, MakeDataLeavesTheSolverMatrixOutOfMemory) {
-  const std::string xml =
-      std::string(kFallingBox)
-          .replace(std::string(kFallingBox).find("<worldbody>"), 11, "<size njmax=\"1500\"/><worldbody>");
-  ModelPtr model = LoadModelFromXml(xml);
-  ASSERT_EQ(model->njmax, 1500);
-  DataPtr data = MakeData(model.get());
+// Pages of [begin, begin + bytes) that are resident (whole pages only).
+std::size_t ResidentPages(const void* array, std::size_t bytes, std::size_t* pages = nullptr) {
   const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-  const std::size_t bytes = sizeof(mjtNum) * 1500 * 1500;  // 18 MB
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data->efc_AR) + page - 1) / page * page;
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data->efc_AR) + bytes) / page * page;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(array) + page - 1) / page * page;
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(array) + bytes) / page * page;
   std::vector<unsigned char> resident((end - begin) / page);
-  ASSERT_EQ(::mincore(reinterpret_cast<void*>(begin), end - begin, resident.data()), 0);
-  std::size_t resident_pages = 0;
-  for (unsigned char flags : resident) resident_pages += flags & 1;
-  EXPECT_EQ(resident_pages, 0u) << "of " << resident.size();
-  for (std::size_t i = 0; i < std::size_t{1500} * 1500; ++i) ASSERT_EQ(data->efc_AR[i], 0.0) << i;
+  EXPECT_EQ(::mincore(reinterpret_cast<void*>(begin), end - begin, resident.data()), 0);
+  if (pages != nullptr) *pages = resident.size();
+  std::size_t count = 0;
+  for (unsigned char flags : resident) count += flags & 1;
+  return count;
+}
+
+// The njmax-sized constraint arrays of `data` that have resident pages, by
+// MuJoCo's names.
+std::string ResidentConstraintArrays(const mjModel& model, const mjData& data) {
+  const auto rows = static_cast<std::size_t>(model.njmax);
+  const auto dofs = static_cast<std::size_t>(model.nv);
+  std::string resident;
+  auto check = [&](const char* name, const void* array, std::size_t bytes) {
+    std::size_t pages = 0;
+    if (ResidentPages(array, bytes, &pages) > 0) resident += std::string(" ") + name;
+    EXPECT_GT(pages, 0u) << name;
+  };
+  check("efc_AR", data.efc_AR, sizeof(mjtNum) * rows * rows);
+  check("efc_AR_colind", data.efc_AR_colind, sizeof(int) * rows * rows);
+  check("efc_J", data.efc_J, sizeof(mjtNum) * rows * dofs);
+  check("efc_JT", data.efc_JT, sizeof(mjtNum) * rows * dofs);
+  check("efc_J_colind", data.efc_J_colind, sizeof(int) * rows * dofs);
+  check("efc_JT_colind", data.efc_JT_colind, sizeof(int) * rows * dofs);
+  return resident;
+}
+
+ModelPtr FallingBoxWithRows(int njmax) {
+  std::string xml = kFallingBox;
+  xml.replace(xml.find("<worldbody>"), 11, "<size njmax=\"" + std::to_string(njmax) + "\"/><worldbody>");
+  ModelPtr model = LoadModelFromXml(xml);
+  EXPECT_EQ(model->njmax, njmax);
+  return model;
+}
+
+// The constraint arrays (efc_AR and its column indices, njmax x njmax; the
+// Jacobians, njmax x nv) are not resident after MakeData, still read as
+// mj_makeData's zeros, and the simulation steps as before.
+TEST(MujocoTest, MakeDataLeavesTheConstraintArraysOutOfMemory) {
+  ModelPtr model = FallingBoxWithRows(1500);  // efc_AR 18 MB, efc_AR_colind 9 MB
+  DataPtr data = MakeData(model.get());
+  EXPECT_EQ(ResidentConstraintArrays(*model, *data), "");
   for (int i = 0; i < 500; ++i) mj_step(model.get(), data.get());
   EXPECT_NEAR(data->qpos[2], 0.05, 2e-3);
+  // A box resting on a plane: 4 contacts, a few dozen rows of 1500.
+  EXPECT_LT(ResidentPages(data->efc_AR, sizeof(mjtNum) * 1500 * 1500), 8u);
+  // (Reading maps the pages, so last.) Past the rows in use, the zeros.
+  for (std::size_t i = 0; i < std::size_t{1500} * 1500; ++i) {
+    if (i >= static_cast<std::size_t>(data->nefc) * data->nefc) {
+      ASSERT_EQ(data->efc_AR[i], 0.0) << i;
+    }
+    ASSERT_EQ(data->efc_AR_colind[i], 0) << i;
+  }
+}
+
+// mj_resetData zeroes the arena again (touching every page); released, the
+// arrays are out of memory again and the run after the reset is the same
+// bit for bit as on a data fresh from mj_makeData.
+TEST(MujocoTest, ReleasedAfterAResetTheRunIsTheSame) {
+  ModelPtr model = FallingBoxWithRows(1500);
+  DataPtr fresh(mj_makeData(model.get()));
+  DataPtr reset = MakeData(model.get());
+  for (int i = 0; i < 300; ++i) mj_step(model.get(), reset.get());
+  mj_resetData(model.get(), reset.get());
+  EXPECT_NE(ResidentConstraintArrays(*model, *reset), "");
+  ReleaseZeroConstraintPages(model.get(), reset.get());
+  EXPECT_EQ(ResidentConstraintArrays(*model, *reset), "");
+  for (int i = 0; i < 500; ++i) {
+    mj_step(model.get(), fresh.get());
+    mj_step(model.get(), reset.get());
+  }
+  for (int i = 0; i < model->nq; ++i) EXPECT_EQ(reset->qpos[i], fresh->qpos[i]) << i;
+  for (int i = 0; i < model->nv; ++i) EXPECT_EQ(reset->qacc_warmstart[i], fresh->qacc_warmstart[i]) << i;
 }
 
 TEST(MujocoTest, InMemoryIncludesResolve) {

@@ -5,6 +5,15 @@
 
 #include "roboflow/render/state_snapshot.h"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "roboflow/core/mujoco.h"
@@ -127,6 +136,61 @@ TEST_F(StateSnapshotTest, PicturesFromASnapshotAreThoseOfTheCurrentState) {
   EXPECT_EQ(from_snapshot.depth.metres, from_current.depth.metres);
 }
 
+// The snapshot copies only mj_forward's inputs, not the arena: what it
+// computes from them is what mj_copyData + mj_forward gives, bit for bit.
+TEST_F(StateSnapshotTest, TheCopyComputesWhatAWholeCopyWould) {
+  Step(data_.get(), 150);
+  ASSERT_GT(data_->ncon, 0);
+  core::DataPtr whole = core::MakeData(model_.get());
+  mj_copyData(whole.get(), model_.get(), data_.get());
+  mj_forward(model_.get(), whole.get());
+  StateSnapshot snapshot(*model_);
+  const mjData& copy = snapshot.Capture(*data_);
+  const mjModel* m = model_.get();
+  auto same = [](const mjtNum* a, const mjtNum* b, int n) {
+    return std::memcmp(a, b, sizeof(mjtNum) * n) == 0;
+  };
+  EXPECT_TRUE(same(copy.qpos, whole->qpos, m->nq));
+  EXPECT_TRUE(same(copy.xpos, whole->xpos, 3 * m->nbody));
+  EXPECT_TRUE(same(copy.xquat, whole->xquat, 4 * m->nbody));
+  EXPECT_TRUE(same(copy.xmat, whole->xmat, 9 * m->nbody));
+  EXPECT_TRUE(same(copy.geom_xpos, whole->geom_xpos, 3 * m->ngeom));
+  EXPECT_TRUE(same(copy.geom_xmat, whole->geom_xmat, 9 * m->ngeom));
+  EXPECT_TRUE(same(copy.cam_xpos, whole->cam_xpos, 3 * m->ncam));
+  EXPECT_TRUE(same(copy.cam_xmat, whole->cam_xmat, 9 * m->ncam));
+  EXPECT_TRUE(same(copy.light_xpos, whole->light_xpos, 3 * m->nlight));
+  ASSERT_EQ(copy.ncon, whole->ncon);
+  ASSERT_EQ(copy.nefc, whole->nefc);
+  EXPECT_TRUE(same(copy.qacc, whole->qacc, m->nv));
+  EXPECT_TRUE(same(copy.efc_force, whole->efc_force, copy.nefc));
+  EXPECT_EQ(copy.time, whole->time);
+}
+
+// With a scene-sized njmax the constraint arrays are most of an mjData;
+// capturing leaves the copy's unused rows out of memory (mj_copyData wrote
+// them all).
+TEST_F(StateSnapshotTest, CaptureLeavesTheUnusedConstraintRowsOutOfMemory) {
+  std::string xml = kPileXml;
+  xml.replace(xml.find("<worldbody>"), 11, "<size njmax=\"1500\"/><worldbody>");
+  core::ModelPtr model = core::LoadModelFromXml(xml);
+  core::DataPtr live = core::MakeData(model.get());
+  for (int i = 0; i < 150; ++i) mj_step(model.get(), live.get());
+  StateSnapshot snapshot(*model);
+  const mjData& copy = snapshot.Capture(*live);
+  ASSERT_GT(copy.nefc, 0);
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const std::size_t bytes = sizeof(mjtNum) * 1500 * 1500;  // 18 MB
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(copy.efc_AR) + page - 1) / page * page;
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(copy.efc_AR) + bytes) / page * page;
+  std::vector<unsigned char> resident((end - begin) / page);
+  ASSERT_EQ(::mincore(reinterpret_cast<void*>(begin), end - begin, resident.data()), 0);
+  std::size_t resident_pages = 0;
+  for (unsigned char flags : resident) resident_pages += flags & 1;
+  // The solver writes nefc x nefc numbers (nefc is a few dozen here).
+  const std::size_t written = sizeof(mjtNum) * copy.nefc * copy.nefc / page + 2;
+  EXPECT_LE(resident_pages, written) << "of " << resident.size();
+}
+
 TEST_F(StateSnapshotTest, DataOfAnotherModelIsARenderError) {
   core::ModelPtr other =
       core::LoadModelFromXml(R"(<mujoco><worldbody><geom size="1"/></worldbody></mujoco>)");
@@ -137,8 +201,10 @@ TEST_F(StateSnapshotTest, DataOfAnotherModelIsARenderError) {
     FAIL() << "expected a RenderError";
   } catch (const RenderError& error) {
     EXPECT_STREQ(error.what(),
-                 "cannot take a snapshot of the simulation to draw it: MuJoCo error: dest and src data "
-                 "buffers have different size");
+                 fmt::format("cannot take a snapshot of the simulation to draw it: the data belongs to "
+                             "another model (its arena is {} bytes, this model's {})",
+                             other_data->nbuffer, data_->nbuffer)
+                     .c_str());
   }
 }
 
