@@ -1,15 +1,20 @@
 #include "roboflow/traceviz/video.h"
 
 #include <cmath>
+#include <filesystem>
 #include <optional>
+#include <string>
 #include <system_error>
 #include <utility>
+#include <vector>
+
+#include <dlfcn.h>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
+#include "mp4_module.h"
 #include "roboflow/traceviz/overlay.h"
 
 namespace roboflow::traceviz {
@@ -17,19 +22,58 @@ namespace {
 
 constexpr double kTimeTolerance_s = 1e-6;
 
-int FourCc(const std::string& code) { return cv::VideoWriter::fourcc(code[0], code[1], code[2], code[3]); }
+// The MP4 writer module (mp4_module.h), loaded on the first MP4 a process
+// asks for: beside the running executable, else where the build put it.
+struct Mp4Module {
+  decltype(&roboflow_mp4_open) open = nullptr;
+  decltype(&roboflow_mp4_write_bgr) write = nullptr;
+  decltype(&roboflow_mp4_close) close = nullptr;
+  std::string error;  // why it could not be loaded, when it could not
+};
 
-// Opens an FFmpeg MP4 writer, hardware acceleration off: a VA-API device
-// would load GPU drivers into a process that renders with OSMesa.
-bool OpenMp4(cv::VideoWriter& writer, const std::filesystem::path& path, const std::string& fourcc,
-             double fps, int width, int height) {
-  const std::vector<int> params = {cv::VIDEOWRITER_PROP_HW_ACCELERATION, cv::VIDEO_ACCELERATION_NONE,
-                                   cv::VIDEOWRITER_PROP_IS_COLOR, 1};
-  try {
-    return writer.open(path.string(), cv::CAP_FFMPEG, FourCc(fourcc), fps, cv::Size(width, height), params);
-  } catch (const cv::Exception&) {
-    return false;
-  }
+const Mp4Module& LoadMp4Module() {
+  static const Mp4Module module = [] {
+    Mp4Module loaded;
+    std::vector<std::filesystem::path> candidates;
+    std::error_code error;
+    const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (!error) candidates.push_back(executable.parent_path() / "libroboflow_mp4.so");
+    candidates.emplace_back(ROBOFLOW_MP4_MODULE);
+    for (const std::filesystem::path& path : candidates) {
+      void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (handle == nullptr) {
+        const char* reason = ::dlerror();
+        loaded.error +=
+            fmt::format("{}{}", loaded.error.empty() ? "" : "; ", reason ? reason : path.string());
+        continue;
+      }
+      loaded.open = reinterpret_cast<decltype(&roboflow_mp4_open)>(::dlsym(handle, "roboflow_mp4_open"));
+      loaded.write =
+          reinterpret_cast<decltype(&roboflow_mp4_write_bgr)>(::dlsym(handle, "roboflow_mp4_write_bgr"));
+      loaded.close = reinterpret_cast<decltype(&roboflow_mp4_close)>(::dlsym(handle, "roboflow_mp4_close"));
+      if (loaded.open != nullptr && loaded.write != nullptr && loaded.close != nullptr) {
+        loaded.error.clear();
+        return loaded;
+      }
+      loaded.error += fmt::format("{}{} lacks the roboflow_mp4_* functions", loaded.error.empty() ? "" : "; ",
+                                  path.string());
+      loaded.open = nullptr;
+    }
+    return loaded;
+  }();
+  return module;
+}
+
+// An FFmpeg MP4 writer through the module, or null when it cannot open one.
+void* OpenMp4(const std::filesystem::path& path, const std::string& fourcc, double fps, int width,
+              int height) {
+  const Mp4Module& module = LoadMp4Module();
+  if (module.open == nullptr) return nullptr;
+  return module.open(path.c_str(), fourcc.c_str(), fps, width, height);
+}
+
+void CloseMp4(void* writer) {
+  if (writer != nullptr) LoadMp4Module().close(writer);
 }
 
 }  // namespace
@@ -97,6 +141,7 @@ class TraceVideoWriter::Impl {
         // Nothing to report to from a destructor; Close() is the checked path.
       }
     }
+    CloseMp4(mp4_);
   }
 
   void Push(const render::RgbImage& frame, double sim_time) {
@@ -155,7 +200,8 @@ class TraceVideoWriter::Impl {
     if (gif_) {
       gif_->Close();
     } else {
-      mp4_.release();
+      CloseMp4(mp4_);
+      mp4_ = nullptr;
       std::error_code error;
       const auto bytes = std::filesystem::file_size(path_, error);
       if (error || bytes == 0) {
@@ -178,7 +224,8 @@ class TraceVideoWriter::Impl {
       stored_width_ = width_ + (width_ % 2);
       stored_height_ = height_ + (height_ % 2);
       for (const std::string& code : options_.mp4_fourccs) {
-        if (OpenMp4(mp4_, path_, code, fps_, stored_width_, stored_height_)) {
+        mp4_ = OpenMp4(path_, code, fps_, stored_width_, stored_height_);
+        if (mp4_ != nullptr) {
           codec_ = code;
           return;
         }
@@ -186,10 +233,11 @@ class TraceVideoWriter::Impl {
       std::error_code ignored;
       std::filesystem::remove(path_, ignored);
       if (options_.format == VideoFormat::kMp4) {
-        throw TraceImageError(
-            fmt::format("cannot open an MP4 writer for {} with codecs {} (OpenCV's FFmpeg "
-                        "backend); use format gif or auto",
-                        path_.string(), fmt::join(options_.mp4_fourccs, ", ")));
+        throw TraceImageError(fmt::format(
+            "cannot open an MP4 writer for {} with codecs {} (OpenCV's FFmpeg "
+            "backend{}); use format gif or auto",
+            path_.string(), fmt::join(options_.mp4_fourccs, ", "),
+            LoadMp4Module().error.empty() ? "" : ", which could not be loaded: " + LoadMp4Module().error));
       }
     }
     path_ = std::filesystem::path(stem_).replace_extension(".gif");
@@ -215,7 +263,10 @@ class TraceVideoWriter::Impl {
     } else {
       cv::Mat bgr(stored_height_, stored_width_, CV_8UC3, cv::Scalar(0, 0, 0));
       cv::cvtColor(held_.AsMat(), bgr(cv::Rect(0, 0, width_, height_)), cv::COLOR_RGB2BGR);
-      mp4_.write(bgr);
+      if (LoadMp4Module().write(mp4_, bgr.data, stored_width_, stored_height_) == 0) {
+        throw TraceImageError(
+            fmt::format("the MP4 writer failed on frame {} of {}", written_, path_.string()));
+      }
     }
     ++written_;
     ++next_sample_;
@@ -226,7 +277,7 @@ class TraceVideoWriter::Impl {
   double fps_ = 0.0;
   std::filesystem::path path_;
   std::string codec_;
-  cv::VideoWriter mp4_;
+  void* mp4_ = nullptr;  // an MP4 writer of the module, or null
   std::optional<GifWriter> gif_;
   int gif_delay_cs_ = 0;
   int width_ = 0;
@@ -263,11 +314,12 @@ int TraceVideoWriter::frames_written() const { return impl_ ? impl_->frames_writ
 bool Mp4Available(const std::string& fourcc, const std::filesystem::path& scratch_dir) {
   if (fourcc.size() != 4) return false;
   const std::filesystem::path probe = scratch_dir / fmt::format("mp4_probe_{}.mp4", fourcc);
-  cv::VideoWriter writer;
-  const bool ok = OpenMp4(writer, probe, fourcc, 10.0, 16, 16);
+  void* writer = OpenMp4(probe, fourcc, 10.0, 16, 16);
+  const bool ok = writer != nullptr;
   if (ok) {
-    writer.write(cv::Mat(16, 16, CV_8UC3, cv::Scalar(0, 0, 0)));
-    writer.release();
+    const std::vector<unsigned char> black(16 * 16 * 3, 0);
+    LoadMp4Module().write(writer, black.data(), 16, 16);
+    CloseMp4(writer);
   }
   std::error_code ignored;
   std::filesystem::remove(probe, ignored);
