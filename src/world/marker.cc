@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 #include <opencv2/aruco.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "roboflow/render/png.h"
@@ -42,12 +41,6 @@ std::string EncodePng(const cv::Mat& image) {
   cv::Mat pixels = image.isContinuous() ? image : image.clone();
   if (pixels.channels() == 3) cv::cvtColor(image, pixels, cv::COLOR_BGR2RGB);
   return render::EncodePng(pixels.ptr<std::uint8_t>(), pixels.cols, pixels.rows, pixels.channels());
-}
-
-cv::Mat DecodeImage(const std::string& bytes) {
-  const std::vector<unsigned char> buffer(bytes.begin(), bytes.end());
-  if (buffer.empty()) return {};
-  return cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
 }
 
 std::vector<int> DetectMarkerIds(const cv::Mat& image) {
