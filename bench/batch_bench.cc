@@ -11,8 +11,9 @@
 // baseline_fixed_ms_per_job = (batch time x workers - the jobs' own
 // wall_time) / jobs: worker-slot time per job beyond the job itself
 // (process start-up and exit, the coordinator's start, planning, records
-// and report, amortised), and max_rss_mb / baseline_max_rss_mb: the largest
-// max_rss_mb of any job. ROBOFLOW_BENCH_SUITE=PATH runs another suite
+// and report, amortised), max_rss_mb / baseline_max_rss_mb: the largest
+// max_rss_mb of any job, and median_rss_mb / baseline_median_rss_mb: the
+// median over the jobs. ROBOFLOW_BENCH_SUITE=PATH runs another suite
 // instead; ROBOFLOW_BENCH_SHARD=K/N runs only that shard of it (`batch
 // --shard`, a documented subset when the whole suite is too slow); with
 // ROBOFLOW_BENCH_KEEP=DIR the batch folders stay in
@@ -47,6 +48,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -152,8 +154,16 @@ struct SuiteRun {
   int jobs = 0;
   double job_seconds = 0.0;  // sum of the records' wall_time
   double max_rss_mb = 0.0;
+  std::vector<double> rss_mb;  // every job's max_rss_mb
   int exit_code = 0;
 };
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
 
 const char* NonEmptyEnv(const char* name) {
   const char* value = std::getenv(name);
@@ -181,6 +191,7 @@ SuiteRun RunSuite(const std::string& binary, const fs::path& suite, const fs::pa
     ++run.jobs;
     run.job_seconds += record.value("wall_time", 0.0);
     run.max_rss_mb = std::max(run.max_rss_mb, record.value("max_rss_mb", 0.0));
+    run.rss_mb.push_back(record.value("max_rss_mb", 0.0));
   }
   return run;
 }
@@ -216,6 +227,7 @@ void BM_DefaultSuite(benchmark::State& state) {
       total->jobs += one->jobs;
       total->job_seconds += one->job_seconds;
       total->max_rss_mb = std::max(total->max_rss_mb, one->max_rss_mb);
+      total->rss_mb.insert(total->rss_mb.end(), one->rss_mb.begin(), one->rss_mb.end());
     }
     ++runs;
   }
@@ -234,6 +246,8 @@ void BM_DefaultSuite(benchmark::State& state) {
   state.counters["baseline_job_s_per_job"] = baseline.job_seconds / baseline.jobs;
   state.counters["max_rss_mb"] = current.max_rss_mb;
   state.counters["baseline_max_rss_mb"] = baseline.max_rss_mb;
+  state.counters["median_rss_mb"] = Median(current.rss_mb);
+  state.counters["baseline_median_rss_mb"] = Median(baseline.rss_mb);
 }
 
 BENCHMARK(BM_DefaultSuite)

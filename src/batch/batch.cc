@@ -7,6 +7,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -174,11 +175,15 @@ class Coordinator {
     RunPending(pending);
 
     WriteOutputs(out_, manifest_, jobs_, records_);
+    std::vector<std::pair<std::string, double>> memory;
     for (const Job& job : jobs_) {
       auto found = records_.find(job.id);
       if (found == records_.end()) continue;
       (RecordFailed(found->second) ? summary_.failed : summary_.ok)++;
+      const auto rss = found->second.find("max_rss_mb");
+      if (rss != found->second.end() && rss->is_number()) memory.emplace_back(job.id, rss->get<double>());
     }
+    summary_.memory = PeakMemoryOf(memory);
     summary_.exit_code = summary_.failed > 0 ? core::kExitCheckFailed : core::kExitOk;
     return summary_;
   }
@@ -466,6 +471,24 @@ void ProgressPrinter::Finish() {
   line_open_ = false;
 }
 
+std::optional<PeakMemory> PeakMemoryOf(const std::vector<std::pair<std::string, double>>& jobs) {
+  if (jobs.empty()) return std::nullopt;
+  PeakMemory memory;
+  memory.jobs = static_cast<int>(jobs.size());
+  std::vector<double> values;
+  for (const auto& [job, mb] : jobs) {
+    values.push_back(mb);
+    if (memory.max_job.empty() || mb > memory.max_mb) {
+      memory.max_mb = mb;
+      memory.max_job = job;
+    }
+  }
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  memory.median_mb = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return memory;
+}
+
 std::string SummaryLine(const BatchSummary& summary, const fs::path& out) {
   std::string line = fmt::format(
       "batch {}: {} jobs, {} ok, {} failed ({} run now, {} done before, {} recovered); results in {}",
@@ -475,6 +498,10 @@ std::string SummaryLine(const BatchSummary& summary, const fs::path& out) {
     line += fmt::format("; {} records of jobs no longer in the suite ignored", summary.stale);
   if (summary.retried > 0)
     line += fmt::format("; {} crash/timeout/error jobs run again (--retry-failed)", summary.retried);
+  if (summary.memory) {
+    line += fmt::format("; workers' peak memory (max_rss_mb) median {:.1f} MB, largest {:.1f} MB (job {})",
+                        summary.memory->median_mb, summary.memory->max_mb, summary.memory->max_job);
+  }
   return line;
 }
 

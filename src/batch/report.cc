@@ -13,6 +13,7 @@
 
 #include "durable.h"
 #include "report_parts.h"
+#include "roboflow/batch/batch.h"
 #include "roboflow/batch/rates.h"
 #include "roboflow/interpreter/trace.h"
 #include "roboflow/lang/parser.h"
@@ -223,6 +224,16 @@ class ReportWriter {
          << Rate(rates.ok, rates.recorded) << "</td><td>" << Rate(rates.success, rates.recorded)
          << "</td><td>" << Rate(rates.goal_pass, rates.recorded) << "</td><td>"
          << Rate(rates.as_expected, rates.with_expectation) << "</td></tr>\n</table>\n";
+    std::vector<std::pair<std::string, double>> memory;
+    for (const Job& job : input_.jobs) {
+      const RunRecord* record = RecordOf(job);
+      if (record != nullptr && record->max_rss_mb) memory.emplace_back(job.id, *record->max_rss_mb);
+    }
+    if (const std::optional<PeakMemory> peak = PeakMemoryOf(memory)) {
+      out_ << "<p id=\"memory\">Workers' peak resident memory (<code>max_rss_mb</code>) over " << peak->jobs
+           << " jobs: median " << fmt::format("{:.1f}", peak->median_mb) << " MB, largest "
+           << fmt::format("{:.1f}", peak->max_mb) << " MB (job " << HtmlEscape(peak->max_job) << ").</p>\n";
+    }
     out_ << "<p>Rates are k/n with a 95 % Wilson interval. Sections: <a href=\"#charts\">charts</a>, "
             "<a href=\"#programs\">program graphs</a>, <a href=\"#failures\">failed jobs</a>, "
             "<a href=\"#missing\">missing jobs</a>, <a href=\"#jobs\">all jobs</a>.</p>\n";

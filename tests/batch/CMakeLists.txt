@@ -8,7 +8,7 @@ target_link_libraries(batch_test_worker PRIVATE roboflow::core roboflow::lang ro
 # The library's parts, in process.
 roboflow_add_test(batch_test
   SOURCES job_test.cc slurm_test.cc record_test.cc report_test.cc process_test.cc output_test.cc compare_test.cc merge_test.cc
-    report_images_test.cc
+    report_images_test.cc peak_memory_test.cc
   DEPS roboflow::batch roboflow::core nlohmann_json::nlohmann_json opencv_imgcodecs opencv_core
   TIMEOUT 120)
 # report_images_test.cc tests the report's internal thumbnail function.

@@ -211,9 +211,12 @@ TEST(BatchCommandTest, RunsEveryJobAndWritesEveryOutput) {
   EXPECT_THAT(ran.err,
               HasSubstr(" ok result=success goal=pass expected=true: programs/pick_block.flow.yaml on "
                         "scenarios/a.scenario.yaml seed 5 similarity 0.05 ("));
-  EXPECT_EQ(lines.back(),
-            "batch small: 8 jobs, 8 ok, 0 failed (8 run now, 0 done before, 0 recovered); results "
-            "in out");
+  // The workers' peak memory: the test worker's few MB.
+  EXPECT_THAT(
+      lines.back(),
+      ::testing::MatchesRegex("batch small: 8 jobs, 8 ok, 0 failed \\(8 run now, 0 done before, 0 "
+                              "recovered\\); results in out; workers' peak memory \\(max_rss_mb\\) "
+                              "median [0-9]+\\.[0-9] MB, largest [0-9]+\\.[0-9] MB \\(job [0-9a-f]{12}\\)"));
   EXPECT_EQ(ran.out, "");
 }
 
@@ -303,9 +306,10 @@ TEST(BatchCommandTest, RerunSkipsFinishedJobsAndRunsOnlyChangedOnes) {
 
   Ran again = Roboflow(dir, {"batch", "suite.suite.yaml", "--out", "out"}, kQuick);
   EXPECT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(again.err,
-            "batch small: 8 jobs, 8 ok, 0 failed (0 run now, 8 done before, 0 recovered); results in "
-            "out\n");
+  EXPECT_THAT(again.err,
+              ::testing::StartsWith("batch small: 8 jobs, 8 ok, 0 failed (0 run now, 8 done before, 0 "
+                                    "recovered); results in out; workers' peak memory (max_rss_mb) median "));
+  EXPECT_EQ(Lines(again.err).size(), 1u) << again.err;
   EXPECT_EQ(ReadText(dir / "out/results.jsonl"), results);
 
   // A changed scenario file gives its jobs new ids: only they run again.
@@ -314,7 +318,7 @@ TEST(BatchCommandTest, RerunSkipsFinishedJobsAndRunsOnlyChangedOnes) {
   EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_THAT(again.err,
               HasSubstr("8 jobs, 8 ok, 0 failed (2 run now, 6 done before, 0 recovered); results in "
-                        "out; 2 records of jobs no longer in the suite ignored\n"));
+                        "out; 2 records of jobs no longer in the suite ignored; workers' peak memory"));
   EXPECT_EQ(Records(dir / "out").size(), 10u);
   EXPECT_EQ(testing::ParseCsv(ReadText(dir / "out/summary.csv")).size(), 9u);
 }

@@ -110,6 +110,7 @@ TEST(ReportHtmlTest, LinksImagesAndShowsGraphsRatesChartsAndLegend) {
     record["expected"] = !failed;
     record["sim_time"] = 10.0 + job.index;
     record["wall_time"] = 1.0 + 0.5 * job.index;
+    record["max_rss_mb"] = 140.0 + job.index;
     record["edges"] = failed ? Record{{"main/look.done", 1}, {"main/pick.failure", 1}}
                              : Record{{"main/look.done", 1}, {"main/pick.success", 1}};
     record["error"] = failed ? Record("pick <failed> & gave up") : Record(nullptr);
@@ -136,6 +137,10 @@ TEST(ReportHtmlTest, LinksImagesAndShowsGraphsRatesChartsAndLegend) {
               HasSubstr("6 of 8 jobs ended as expected; 1 unexpected, 0 crash/timeout/error, 1 without a "
                         "record"));
   EXPECT_THAT(html, HasSubstr("id=\"legend\""));
+  // The workers' peak memory over the 7 recorded jobs (140 + index MB).
+  EXPECT_THAT(html, HasSubstr("<p id=\"memory\">Workers' peak resident memory (<code>max_rss_mb</code>) over "
+                              "7 jobs: median 143.0 MB, largest 146.0 MB (job " +
+                              jobs[6].id + ").</p>"));
   // The failed job, escaped, with one embedded thumbnail of its last head
   // frame linked to the full image, its other frames and replay linked.
   EXPECT_THAT(html, HasSubstr("pick &lt;failed&gt; &amp; gave up"));

@@ -62,6 +62,18 @@ struct Progress {
 };
 using ProgressCallback = std::function<void(const Progress&)>;
 
+// The workers' peak resident memory over a set of recorded jobs (each
+// record's max_rss_mb, MB): the median, the largest and whose it is.
+struct PeakMemory {
+  int jobs = 0;  // records with a max_rss_mb
+  double median_mb = 0.0;
+  double max_mb = 0.0;
+  std::string max_job;  // the job id of the largest (the first, on a tie)
+};
+
+// nullopt when no job has a max_rss_mb. `jobs`: (job id, max_rss_mb).
+std::optional<PeakMemory> PeakMemoryOf(const std::vector<std::pair<std::string, double>>& jobs);
+
 struct BatchSummary {
   int exit_code = 0;  // core::ExitCode: 0 all ok, 1 a job failed, 2 folder in use, 3 bad input, 4 internal
   core::DiagnosticSink diagnostics;  // bad input files
@@ -76,6 +88,7 @@ struct BatchSummary {
   int failed = 0;                    // status not ok or expected false
   int stale = 0;                     // lines in results.jsonl for jobs no longer in the suite
   std::size_t repaired_bytes = 0;    // torn last line cut from results.jsonl
+  std::optional<PeakMemory> memory;  // over the shard's recorded jobs
   std::vector<std::string> warnings;
 };
 
