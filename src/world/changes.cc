@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "roboflow/core/data_pages.h"
 #include "roboflow/core/mujoco.h"
 #include "roboflow/world/mjcf.h"
 #include "roboflow/world/placement.h"
@@ -79,8 +80,13 @@ constexpr double kRobotOverlap = 0.005;  // m
 template <typename IsOther>
 std::string DeepestOverlap(const ComposedWorld& world, const mjData* state, int body, IsOther is_other) {
   const mjModel* m = world.model.get();
+  // Only what kinematics and collision read: mj_copyData would copy (and
+  // make resident) the whole arena, njmax-sized constraint arrays included.
   core::DataPtr scratch = core::MakeData(m);
-  mjData* data = mj_copyData(scratch.get(), m, state);
+  mjData* data = scratch.get();
+  mju_copy(data->qpos, state->qpos, m->nq);
+  mju_copy(data->mocap_pos, state->mocap_pos, 3 * m->nmocap);
+  mju_copy(data->mocap_quat, state->mocap_quat, 4 * m->nmocap);
   mj_kinematics(m, data);
   mj_collision(m, data);
   double deepest = -kRobotOverlap;
@@ -134,6 +140,9 @@ bool LiesInDrawer(const ComposedWorld& world, const mjData* data, const DrawerEn
 void ResetToInitialState(const ComposedWorld& world, mjData* data) {
   const mjModel* m = world.model.get();
   mj_resetData(m, data);
+  // mj_resetData zeroes the whole arena; the constraint arrays need not be
+  // resident until MuJoCo writes them (core/data_pages.h).
+  core::ReleaseZeroConstraintPages(m, data);
   for (int i = 0; i < m->nq && static_cast<size_t>(i) < world.initial_qpos.size(); ++i) {
     data->qpos[i] = world.initial_qpos[static_cast<size_t>(i)];
   }
