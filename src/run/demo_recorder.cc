@@ -648,13 +648,7 @@ class Recorder {
     const actions::Landmark* object = action.FindLandmark(effect.object);
     const actions::Landmark* target = action.FindLandmark(effect.relative_to);
     const core::SourceLocation& where = show.poses[*release_step].location;
-    auto warn = [&](const std::string& why) {
-      report_.diagnostics.Warning("demo",
-                                  fmt::format("no effect recorded for action '{}' (verify cannot be "
-                                              "used with it): {}",
-                                              action.name, why),
-                                  where);
-    };
+    auto warn = [&](const std::string& why) { WarnNoEffect(action, why, where); };
     if (object == nullptr || !object->dims || target == nullptr || effect.object == effect.relative_to) {
       warn(
           fmt::format("the grasp is relative to '{}' and the release to '{}': both must be landmarks, the "
@@ -669,13 +663,25 @@ class Recorder {
     const procedures::PerceptionResult after = sim_->robot().Perceive();
     const procedures::EffectSighting seen = procedures::SightEffect(
         after.perception, action, effect, action.similarity, X_BL_start, reached[*release_step].p);
-    json entry = {
-        {"object", effect.object}, {"relative_to", effect.relative_to}, {"perception", after.details}};
+    json entry = {{"perception", after.details}};
+    StoreEffect(action, effect, seen, where, std::move(entry), log);
+  }
+
+  // Stores what SightEffect measured after the last pose as the action's
+  // effect, with the log's entry; or, when the target or the moved object
+  // was not seen again, no effect and a warning that says which.
+  void StoreEffect(actions::Action& action, actions::Effect effect, const procedures::EffectSighting& seen,
+                   const core::SourceLocation& where, json entry, json& log) {
+    entry["object"] = effect.object_marker ? json{{"marker", *effect.object_marker}} : json(effect.object);
+    entry["relative_to"] = effect.relative_to;
     if (!seen.target_found || !seen.object) {
       log["effect"] = entry;
-      warn(seen.target_found
-               ? fmt::format("after the last pose no perceived object is like '{}'", effect.object)
-               : fmt::format("after the last pose '{}' is not in view", effect.relative_to));
+      const std::string why =
+          !seen.target_found ? fmt::format("after the last pose '{}' is not in view", effect.relative_to)
+          : effect.object_marker
+              ? fmt::format("after the last pose {} is not in view", effect.ObjectLabel())
+              : fmt::format("after the last pose no perceived object is like '{}'", effect.object);
+      WarnNoEffect(action, why, where);
       return;
     }
     effect.position = Rounded3(seen.p_LO, 4);
@@ -683,6 +689,15 @@ class Recorder {
     entry["position"] = effect.position;
     log["effect"] = entry;
     action.effect = effect;
+  }
+
+  void WarnNoEffect(const actions::Action& action, const std::string& why,
+                    const core::SourceLocation& where) {
+    report_.diagnostics.Warning(
+        "demo",
+        fmt::format("no effect recorded for action '{}' (verify cannot be used with it): {}", action.name,
+                    why),
+        where);
   }
 
   // The end relation of an action whose closes grasped nothing (a push, a
@@ -776,11 +791,7 @@ class Recorder {
     }
     auto warn = [&](const std::string& why) {
       log["effect"] = entry;
-      report_.diagnostics.Warning(
-          "demo",
-          fmt::format("no effect recorded for action '{}' (verify cannot be used with it): {}", action.name,
-                      why),
-          where);
+      WarnNoEffect(action, why, where);
     };
     if (moved == nullptr && !effect.object_marker) {
       // Nothing moved: a hand moved or held out of the way, not a push of
@@ -803,18 +814,7 @@ class Recorder {
     }
     const procedures::EffectSighting seen =
         procedures::SightEffect(p, action, effect, action.similarity, X_BL_start, near_B);
-    entry["object"] = effect.object_marker ? json{{"marker", *effect.object_marker}} : json(effect.object);
-    entry["relative_to"] = effect.relative_to;
-    if (!seen.target_found || !seen.object) {
-      warn(seen.target_found ? fmt::format("after the last pose {} is not found again", effect.ObjectLabel())
-                             : fmt::format("after the last pose '{}' is not in view", effect.relative_to));
-      return;
-    }
-    effect.position = Rounded3(seen.p_LO, 4);
-    effect.location = where;
-    entry["position"] = effect.position;
-    log["effect"] = entry;
-    action.effect = effect;
+    StoreEffect(action, effect, seen, where, std::move(entry), log);
   }
 
   // The teacher's name for a landmark: the scenario item (object or marker)

@@ -136,8 +136,9 @@ class ScenarioParser {
   // scenario (an error is reported when not).
   std::optional<bool> CheckDrawerName(const std::string& name, const SourceLocation& where);
   void CheckAttached(const std::string& marker, const Attached& attached);
-  // `furniture.part` names a drawer of this scenario; `role` starts the error.
-  void CheckDrawerPart(std::string_view role, const std::string& furniture, const std::string& part,
+  // Whether `furniture.part` names a drawer of this scenario (an error,
+  // started by `role`, when not).
+  bool CheckDrawerPart(std::string_view role, const std::string& furniture, const std::string& part,
                        const SourceLocation& where);
   // Unknown names in goal checks and move events are warnings: the run can
   // still go ahead (a check on an absent object simply does not hold).
@@ -1295,26 +1296,7 @@ const Object* ScenarioParser::FindAnyObject(const std::string& name) const {
 std::optional<bool> ScenarioParser::CheckDrawerName(const std::string& name, const SourceLocation& where) {
   const size_t dot = name.find('.');
   if (dot == std::string::npos) return std::nullopt;
-  const std::string cabinet = name.substr(0, dot), part = name.substr(dot + 1);
-  const Furniture* furniture = FindFurniture(scenario_, cabinet);
-  if (furniture == nullptr) {
-    sink_.Error("scenario",
-                fmt::format("'{}' names '{}', which is not a furniture item of this scenario", name, cabinet),
-                where);
-    return false;
-  }
-  const std::vector<std::string> parts = PartsOf(*furniture);
-  if (std::find(parts.begin(), parts.end(), part) == parts.end()) {
-    std::string list;
-    for (const std::string& p : parts) list += fmt::format("{}{}", list.empty() ? "" : ", ", p);
-    sink_.Error(
-        "scenario",
-        fmt::format("{} '{}' has no drawer '{}' ({})", FurnitureTypeName(furniture->type()), furniture->name,
-                    part, parts.empty() ? "it has no drawers" : "its drawers: " + list),
-        where);
-    return false;
-  }
-  return true;
+  return CheckDrawerPart(fmt::format("'{}'", name), name.substr(0, dot), name.substr(dot + 1), where);
 }
 
 void ScenarioParser::CheckSurface(const OnSurface& on) {
@@ -1489,7 +1471,7 @@ void ScenarioParser::CheckGoalCheck(const GoalCheck& check, const std::vector<So
   }
 }
 
-void ScenarioParser::CheckDrawerPart(std::string_view role, const std::string& furniture_name,
+bool ScenarioParser::CheckDrawerPart(std::string_view role, const std::string& furniture_name,
                                      const std::string& part, const SourceLocation& where) {
   const Furniture* furniture = FindFurniture(scenario_, furniture_name);
   if (furniture == nullptr) {
@@ -1497,7 +1479,7 @@ void ScenarioParser::CheckDrawerPart(std::string_view role, const std::string& f
         "scenario",
         fmt::format("{} names '{}', which is not a furniture item of this scenario", role, furniture_name),
         where);
-    return;
+    return false;
   }
   const std::vector<std::string> parts = PartsOf(*furniture);
   if (std::find(parts.begin(), parts.end(), part) == parts.end()) {
@@ -1508,7 +1490,9 @@ void ScenarioParser::CheckDrawerPart(std::string_view role, const std::string& f
         fmt::format("{} '{}' has no drawer '{}' ({})", FurnitureTypeName(furniture->type()), furniture->name,
                     part, parts.empty() ? "it has no drawers" : "its drawers: " + list),
         where);
+    return false;
   }
+  return true;
 }
 
 void ScenarioParser::CheckReferences() {
