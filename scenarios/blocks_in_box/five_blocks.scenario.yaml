@@ -1,12 +1,16 @@
 roboflow_scenario: 1
 name: five_blocks
 description: >
-  Five 5 cm red blocks in varied places and turns.
+  Five 5 cm red blocks in varied places and turns. The idle left arm starts
+  panned out to the left (shoulder pan 1.2 rad instead of the untucked 0.4):
+  untucked, its gripper sits beside the block at the table's near left
+  corner, where the right hand's approach pressed into it.
 seed: 50
 robot:
   base: [0.0, 0.0, 0.0]
   torso: 0.2
-  arms: untucked
+  # The untucked pose with the left shoulder pan at 1.2 rad (untucked: 0.4).
+  arms: {left: [1.2, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0], right: [-0.4, 1.0, 0.0, -2.05, 0.0, -0.1, 0.0]}
   head: [0.0, 0.0]
 world:
   furniture:

@@ -199,11 +199,10 @@ TEST_P(BlocksInBoxScenario, EndsAsItsExpectSays) {
   }
   // three_blocks: the straight joint-space approach to the first block
   // would press the right elbow on the table's edge; it is planned around
-  // (docs/control.md "Planned moves") and the first block goes into the box.
-  // The second put's detour swings the held block out of the fingers: the
-  // planner does not carry the held object along (docs/batch.md).
+  // (docs/control.md "Planned moves") and all three blocks go into the box
+  // (the goal's `inside` checks, above).
   if (std::string(c.scenario) == "three_blocks.scenario.yaml") {
-    EXPECT_EQ(run.result["edges"]["main/put_block.success"], 1) << run.result.dump(2);
+    EXPECT_EQ(run.result["edges"]["main/put_block.success"], 3) << run.result.dump(2);
     const json* first = nullptr;
     for (const json& line : trace)
       if (line["node"] == "put_block" && first == nullptr) first = &line;
@@ -211,8 +210,6 @@ TEST_P(BlocksInBoxScenario, EndsAsItsExpectSays) {
     const json& approach = (*first)["details"]["moves"][0];
     EXPECT_EQ(approach["path"]["status"], "planned") << approach.dump(2);
     EXPECT_EQ(approach["path"]["collision"]["other"], "table_1") << approach.dump(2);
-    EXPECT_THAT((*last)["details"]["reason"].get<std::string>(),
-                ::testing::StartsWith("step 4: the grasped object slipped ("));
   }
   // The grasp taught for a 5 cm block would bring the forearm within the
   // planner's clearance of the 15 cm one: known before any motion.
@@ -251,8 +248,8 @@ INSTANTIATE_TEST_SUITE_P(
     DefaultSuite, BlocksInBoxScenario,
     ::testing::Values(ScenarioCase{"blocks_in_box.flow.yaml", "zero_blocks.scenario.yaml", "success", "pass",
                                    "not_found", "landmarks_present"},
-                      ScenarioCase{"blocks_in_box.flow.yaml", "three_blocks.scenario.yaml", "failure", "fail",
-                                   "failure", "slip", false},
+                      ScenarioCase{"blocks_in_box.flow.yaml", "three_blocks.scenario.yaml", "success", "pass",
+                                   "not_found", "landmarks_present"},
                       ScenarioCase{"blocks_in_box.flow.yaml", "five_blocks.scenario.yaml", "success", "pass",
                                    "not_found", "landmarks_present"},
                       // The 15 cm block is no match for the 5 cm landmark: left on the table.
