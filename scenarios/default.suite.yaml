@@ -66,8 +66,8 @@ entries:
     seeds: 1
   # The paper's Sec. IV-B.2: the blocks-in-box program with its threshold
   # raised to 0.12 m takes other objects. Two seeds each to keep the suite
-  # short; larger_blocks seeds 1 and 2 only (seed 0 misses, docs/paper_tasks.md:
-  # the gripper closes on nothing beside the long block). The suite loader
+  # short; larger_blocks seeds 0-2 (seed 0 missed with the long block beside
+  # the box, docs/paper_tasks.md; it stands nearer the middle now). The suite loader
   # sorts an entry's scenarios, so the pictures contract runs eraser (not the
   # cheaper wide_blocks listed first) and, below, no_push.
   - program: object_types/object_types.flow.yaml
@@ -79,7 +79,7 @@ entries:
     seeds: 2
   - program: object_types/object_types.flow.yaml
     scenarios: [object_types/larger_blocks.scenario.yaml]
-    seeds: [1, 2]
+    seeds: 3
   # The paper's Fig. 8(c): the right pick, else the left push, in a loop:
   # out of both arms' reach, 0, 1 and 2 pushes. Two seeds each (the bottle's
   # place is randomized; supported_grasp.suite.yaml runs seeds 0-3).
