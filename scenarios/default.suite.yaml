@@ -30,12 +30,12 @@ entries:
       - stack_cups/three_cups.scenario.yaml
       - stack_cups/cup_added_mid_run.scenario.yaml
     seeds: 3
-  # Four cups: seeds 0 and 3 only. Seeds 1 and 2 miss (docs/paper_tasks.md):
-  # the last carry, from one end of the row to the stack at the other, finds
-  # no collision-free path; or perception splits the stack of three.
+  # Four cups: seeds 0 and 1 only (each ~50 s). With the row 11 cm apart
+  # seeds 0-6 pass; seed 7 misses (docs/paper_tasks.md: the last pick's
+  # forearm meets the stack of three beside it).
   - program: stack_cups/stack_cups.flow.yaml
     scenarios: [stack_cups/four_cups.scenario.yaml]
-    seeds: [0, 3]
+    seeds: [0, 1]
   # The paper's Fig. 7(d): side pick, else the top pick.
   - program: adaptive_grasp/adaptive_grasp.flow.yaml
     scenarios:
@@ -45,14 +45,14 @@ entries:
       - adaptive_grasp/out_of_reach.scenario.yaml
     seeds: 3
   # The paper's Fig. 8(b): call the stacking program, then put the stack into
-  # the box. Two seeds each to keep the suite short; three cups seeds 0 and 1
-  # only (seeds 2 and 3 miss, docs/paper_tasks.md).
+  # the box. Two seeds each to keep the suite short; three cups seeds 0-2
+  # (0-3 all pass since the row is 13 cm apart, docs/paper_tasks.md).
   - program: cups_in_box/put_cups_in_box.flow.yaml
     scenarios: [cups_in_box/one_cup.scenario.yaml, cups_in_box/two_cups.scenario.yaml]
     seeds: 2
   - program: cups_in_box/put_cups_in_box.flow.yaml
     scenarios: [cups_in_box/three_cups.scenario.yaml]
-    seeds: [0, 1]
+    seeds: 3
   # Navigation that recovers (issue 13): back off 30 cm and try again, at most
   # twice. One seed: nothing in these scenarios is randomized and navigation
   # does not use the camera whose noise the seed drives (seeds 0 and 1 give

@@ -1,7 +1,11 @@
 roboflow_scenario: 1
 name: four_cups
 description: >
-  Four cups: three puts end as one stack of four.
+  Four cups: three puts end as one stack of four. The row is 11 cm apart,
+  centred on the robot (y +-0.165 m, each cup +-1.5 cm), so that it spans no
+  more than three_cups' (+-0.18 m): at 12 cm (y +0.17 to -0.19) a cup drawn at
+  the right end, y -0.20, left the top grasp's IK no solution whose right
+  elbow clears the table (stack_cups README).
 seed: 0
 robot:
   base: [0.0, 0.0, 0.0]
@@ -12,10 +16,10 @@ world:
   furniture:
     - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
   objects:
-    - {type: cup, name: c1, surface: table_1, at: [-0.12, 0.17], radius: 0.035, height: 0.10, color: white}
-    - {type: cup, name: c2, surface: table_1, at: [-0.12, 0.05], radius: 0.035, height: 0.10, color: white}
-    - {type: cup, name: c3, surface: table_1, at: [-0.12, -0.07], radius: 0.035, height: 0.10, color: white}
-    - {type: cup, name: c4, surface: table_1, at: [-0.12, -0.19], radius: 0.035, height: 0.10, color: white}
+    - {type: cup, name: c1, surface: table_1, at: [-0.12, 0.165], radius: 0.035, height: 0.10, color: white}
+    - {type: cup, name: c2, surface: table_1, at: [-0.12, 0.055], radius: 0.035, height: 0.10, color: white}
+    - {type: cup, name: c3, surface: table_1, at: [-0.12, -0.055], radius: 0.035, height: 0.10, color: white}
+    - {type: cup, name: c4, surface: table_1, at: [-0.12, -0.165], radius: 0.035, height: 0.10, color: white}
 locations:
   table_1: [0.0, 0.0, 0.0]
 randomize:
