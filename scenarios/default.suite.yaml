@@ -46,7 +46,7 @@ entries:
     seeds: 3
   # The paper's Fig. 8(b): call the stacking program, then put the stack into
   # the box. Two seeds each to keep the suite short; three cups seeds 0-2
-  # (0-3 all pass since the row is 13 cm apart, docs/paper_tasks.md).
+  # (with the row 13 cm apart seeds 0-6 pass, 7 misses, docs/paper_tasks.md).
   - program: cups_in_box/put_cups_in_box.flow.yaml
     scenarios: [cups_in_box/one_cup.scenario.yaml, cups_in_box/two_cups.scenario.yaml]
     seeds: 2
