@@ -32,7 +32,7 @@ entries:
   - program: stack_cups/stack_cups.flow.yaml
     scenarios:
       - stack_cups/four_cups.scenario.yaml
-    seeds: [0, 3]
+    seeds: [0, 1]
   - program: adaptive_grasp/adaptive_grasp.flow.yaml
     scenarios:
       - adaptive_grasp/out_of_reach.scenario.yaml
@@ -48,7 +48,7 @@ entries:
   - program: cups_in_box/put_cups_in_box.flow.yaml
     scenarios:
       - cups_in_box/three_cups.scenario.yaml
-    seeds: [0, 1]
+    seeds: [0, 1, 2]
   - program: nav_retry/nav_retry.flow.yaml
     scenarios:
       - nav_retry/blocked_for_good.scenario.yaml
@@ -66,11 +66,13 @@ entries:
   - program: object_types/object_types.flow.yaml
     scenarios:
       - object_types/larger_blocks.scenario.yaml
-    seeds: [1, 2]
+    seeds: [0, 1, 2]
   - program: supported_grasp/supported_grasp.flow.yaml
     scenarios:
       - supported_grasp/no_push.scenario.yaml
+      - supported_grasp/one_push.scenario.yaml
       - supported_grasp/out_of_reach.scenario.yaml
+      - supported_grasp/two_pushes.scenario.yaml
     seeds: [0, 1]
   - program: trash_cleanup/trash_cleanup.flow.yaml
     scenarios:
@@ -98,6 +100,15 @@ entries:
     scenarios:
       - drawer/close_fully_open.scenario.yaml
       - drawer/close_no_card.scenario.yaml
+      - drawer/close_opened_by_event.scenario.yaml
+      - drawer/close_reopened.scenario.yaml
+    seeds: [1]
+  - program: drawer/block_in_drawer.flow.yaml
+    scenarios:
+      - drawer/in_block_moved.scenario.yaml
+      - drawer/in_demo.scenario.yaml
+      - drawer/in_marker_hidden.scenario.yaml
+      - drawer/in_no_block.scenario.yaml
     seeds: [1]
 batch:
   suite_file: /work/main/scenarios/default.suite.yaml
@@ -115,15 +126,15 @@ batch:
     - {job: "41800e7f3832", index: 9, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_out_of_view.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "284dfb11f036", index: 10, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_out_of_view.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "d9613cb92ade", index: 11, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/block_out_of_view.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "4a8db0d71733", index: 12, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "923964546d6f", index: 13, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "177cd8795381", index: 14, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "53a24a9ca389", index: 12, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "8d62f5d92425", index: 13, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "7ce24502830e", index: 14, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/five_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
     - {job: "9d1793157a8b", index: 15, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/one_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "677f581d7342", index: 16, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/one_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "3975618dde85", index: 17, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/one_block.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "36f08ae617ff", index: 18, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "da7f5b462069", index: 19, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "fec2c6f9f7ca", index: 20, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "7dbb3a44e582", index: 18, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "bcd98d7f558c", index: 19, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "e5a05d60e976", index: 20, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/three_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
     - {job: "4d2af139a085", index: 21, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/zero_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "34f8ac0fbba5", index: 22, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/zero_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "3dc553565837", index: 23, entry: 0, program: blocks_in_box/blocks_in_box.flow.yaml, scenario: blocks_in_box/zero_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
@@ -145,8 +156,8 @@ batch:
     - {job: "829ee6278ee7", index: 39, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/two_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "a79ceaf864e6", index: 40, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/two_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "09bc3cbe10d6", index: 41, entry: 3, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/two_cups.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "0bb566747e6b", index: 42, entry: 4, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/four_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "5f1ec47b77cf", index: 43, entry: 4, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/four_cups.scenario.yaml, seed: 3, sweep: {}, expect: true}
+    - {job: "772cc5006e4d", index: 42, entry: 4, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/four_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "194e00e321b8", index: 43, entry: 4, program: stack_cups/stack_cups.flow.yaml, scenario: stack_cups/four_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "e61901d75618", index: 44, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "dd2ae2340f1a", index: 45, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/out_of_reach.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "b70a123cbfde", index: 46, entry: 5, program: adaptive_grasp/adaptive_grasp.flow.yaml, scenario: adaptive_grasp/out_of_reach.scenario.yaml, seed: 2, sweep: {}, expect: true}
@@ -163,38 +174,50 @@ batch:
     - {job: "61cddb4752bd", index: 57, entry: 6, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/one_cup.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "50b0cfec25dd", index: 58, entry: 6, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/two_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
     - {job: "e694fa23b00e", index: 59, entry: 6, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/two_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "fce06a15e4e7", index: 60, entry: 7, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/three_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "4b4d9afb55e4", index: 61, entry: 7, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/three_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "55f647a01d78", index: 62, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/blocked_for_good.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "38b3f3cfd830", index: 63, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/blocked_then_cleared.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "2394e2fbe72d", index: 64, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/clear_path.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "29eeb75d48ad", index: 65, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/cleared_late.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "6c575e6ec2a1", index: 66, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/eraser.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "67fa32a0e514", index: 67, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/eraser.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "3b765c1db014", index: 68, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/sponge.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "503c5835ec03", index: 69, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/sponge.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "788f63ee3354", index: 70, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/tall_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "ddeadbef88ad", index: 71, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/tall_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "dae288757ecf", index: 72, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/wide_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "4cea21527694", index: 73, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/wide_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "808bb2236889", index: 74, entry: 10, program: object_types/object_types.flow.yaml, scenario: object_types/larger_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "240d176fcbbf", index: 75, entry: 10, program: object_types/object_types.flow.yaml, scenario: object_types/larger_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
-    - {job: "d910fdd3f7d0", index: 76, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/no_push.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "5770d635457f", index: 77, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/no_push.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "7e0ffc199a94", index: 78, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "164809009499", index: 79, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/out_of_reach.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "361fb982479f", index: 80, entry: 12, program: trash_cleanup/trash_cleanup.flow.yaml, scenario: trash_cleanup/bottle_only.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "dec3666deea0", index: 81, entry: 12, program: trash_cleanup/trash_cleanup.flow.yaml, scenario: trash_cleanup/cart_in_the_way.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "f1059a3df6ed", index: 82, entry: 12, program: trash_cleanup/trash_cleanup.flow.yaml, scenario: trash_cleanup/out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
-    - {job: "f9f05111fbec", index: 83, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/found_ahead.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "f038ea88b618", index: 84, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/found_left.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "8ef0fb5859e4", index: 85, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/found_right.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "789e5c739f44", index: 86, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/nowhere.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "e6a5576c0731", index: 87, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/second_place.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "686825c994b2", index: 88, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/closed.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "bb59f91a3b2b", index: 89, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/half_open.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "f53dc9edeff6", index: 90, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/marker_hidden.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "7939c626ed3e", index: 91, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/robot_shifted.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "1ed7e94f9e2e", index: 92, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/too_far.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "b2fd6072edc6", index: 93, entry: 15, program: drawer/close_drawer.flow.yaml, scenario: drawer/close_fully_open.scenario.yaml, seed: 1, sweep: {}, expect: true}
-    - {job: "8eb045e93c13", index: 94, entry: 15, program: drawer/close_drawer.flow.yaml, scenario: drawer/close_no_card.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "2e26d8ce17ea", index: 60, entry: 7, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/three_cups.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "81ab2127718b", index: 61, entry: 7, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/three_cups.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "24a8fdfbf309", index: 62, entry: 7, program: cups_in_box/put_cups_in_box.flow.yaml, scenario: cups_in_box/three_cups.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "55f647a01d78", index: 63, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/blocked_for_good.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "38b3f3cfd830", index: 64, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/blocked_then_cleared.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "2394e2fbe72d", index: 65, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/clear_path.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "29eeb75d48ad", index: 66, entry: 8, program: nav_retry/nav_retry.flow.yaml, scenario: nav_retry/cleared_late.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "6c575e6ec2a1", index: 67, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/eraser.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "67fa32a0e514", index: 68, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/eraser.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "3b765c1db014", index: 69, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/sponge.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "503c5835ec03", index: 70, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/sponge.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "788f63ee3354", index: 71, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/tall_block.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "ddeadbef88ad", index: 72, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/tall_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "dae288757ecf", index: 73, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/wide_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "4cea21527694", index: 74, entry: 9, program: object_types/object_types.flow.yaml, scenario: object_types/wide_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "ff96dda1deb0", index: 75, entry: 10, program: object_types/object_types.flow.yaml, scenario: object_types/larger_blocks.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "a11343ab56d0", index: 76, entry: 10, program: object_types/object_types.flow.yaml, scenario: object_types/larger_blocks.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "7ebd6abc8064", index: 77, entry: 10, program: object_types/object_types.flow.yaml, scenario: object_types/larger_blocks.scenario.yaml, seed: 2, sweep: {}, expect: true}
+    - {job: "55271f8eb01e", index: 78, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/no_push.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "b3ca562f8b7f", index: 79, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/no_push.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "b9702a9636bc", index: 80, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/one_push.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "9005791cd688", index: 81, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/one_push.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "4e5eeea81841", index: 82, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "c7ed2f56deff", index: 83, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/out_of_reach.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "7dc0640888d4", index: 84, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/two_pushes.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "a548d516bc10", index: 85, entry: 11, program: supported_grasp/supported_grasp.flow.yaml, scenario: supported_grasp/two_pushes.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "361fb982479f", index: 86, entry: 12, program: trash_cleanup/trash_cleanup.flow.yaml, scenario: trash_cleanup/bottle_only.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "dec3666deea0", index: 87, entry: 12, program: trash_cleanup/trash_cleanup.flow.yaml, scenario: trash_cleanup/cart_in_the_way.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "f1059a3df6ed", index: 88, entry: 12, program: trash_cleanup/trash_cleanup.flow.yaml, scenario: trash_cleanup/out_of_reach.scenario.yaml, seed: 0, sweep: {}, expect: true}
+    - {job: "f9f05111fbec", index: 89, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/found_ahead.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "f038ea88b618", index: 90, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/found_left.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "8ef0fb5859e4", index: 91, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/found_right.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "789e5c739f44", index: 92, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/nowhere.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "e6a5576c0731", index: 93, entry: 13, program: search_and_pick/search_and_pick.flow.yaml, scenario: search_and_pick/second_place.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "686825c994b2", index: 94, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/closed.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "bb59f91a3b2b", index: 95, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/half_open.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "f53dc9edeff6", index: 96, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/marker_hidden.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "7939c626ed3e", index: 97, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/robot_shifted.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "1ed7e94f9e2e", index: 98, entry: 14, program: drawer/open_drawer.flow.yaml, scenario: drawer/too_far.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "22950ab0c4ed", index: 99, entry: 15, program: drawer/close_drawer.flow.yaml, scenario: drawer/close_fully_open.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "397a79b7a78a", index: 100, entry: 15, program: drawer/close_drawer.flow.yaml, scenario: drawer/close_no_card.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "359f29a0597a", index: 101, entry: 15, program: drawer/close_drawer.flow.yaml, scenario: drawer/close_opened_by_event.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "1c6d2f24561a", index: 102, entry: 15, program: drawer/close_drawer.flow.yaml, scenario: drawer/close_reopened.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "915c1630364f", index: 103, entry: 16, program: drawer/block_in_drawer.flow.yaml, scenario: drawer/in_block_moved.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "36833525c2cd", index: 104, entry: 16, program: drawer/block_in_drawer.flow.yaml, scenario: drawer/in_demo.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "bab2cf280a2b", index: 105, entry: 16, program: drawer/block_in_drawer.flow.yaml, scenario: drawer/in_marker_hidden.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "2344a01d4297", index: 106, entry: 16, program: drawer/block_in_drawer.flow.yaml, scenario: drawer/in_no_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
