@@ -123,6 +123,9 @@ class ScenarioParser {
   std::optional<Event> ParseEvent(const YAML::Node& node);
   void ParseGoal(const YAML::Node& node);
   std::optional<GoalCheck> ParseGoalCheck(const YAML::Node& node);
+  // A drawer named `cabinet.drawer_N` (set_drawer events, drawer goals):
+  // the furniture and part; false, with an error at `node`, when not.
+  bool ReadDrawerName(const YAML::Node& node, std::string& furniture, std::string& part);
   void ParseExpect(const YAML::Node& node);
   void ParseLimits(const YAML::Node& node);
   void ParseCameras(const YAML::Node& node);
@@ -841,6 +844,20 @@ void ScenarioParser::ParseRandomize(const YAML::Node& node) {
 
 // ----------------------------------------------------------------- events
 
+bool ScenarioParser::ReadDrawerName(const YAML::Node& node, std::string& furniture, std::string& part) {
+  std::optional<std::string> text = yaml::ReadString(node, context_, "drawer");
+  if (!text) return false;
+  const size_t dot = text->find('.');
+  if (dot == std::string::npos || !yaml::IsIdentifier(text->substr(0, dot)) ||
+      !yaml::IsIdentifier(text->substr(dot + 1))) {
+    context_.Error(node, fmt::format("drawer must be 'cabinet.drawer_N', not '{}'", *text));
+    return false;
+  }
+  furniture = text->substr(0, dot);
+  part = text->substr(dot + 1);
+  return true;
+}
+
 void ScenarioParser::ParseEvents(const YAML::Node& node) {
   if (!node.IsSequence()) {
     context_.Error(node, "events must be a list");
@@ -937,18 +954,7 @@ std::optional<Event> ScenarioParser::ParseEvent(const YAML::Node& node) {
     drawer.drawer_location = context_.Where(*set_drawer);
     if (auto value = action.Required("drawer")) {
       drawer.drawer_location = context_.Where(*value);
-      std::optional<std::string> text = yaml::ReadString(*value, context_, "drawer");
-      const size_t dot = text ? text->find('.') : std::string::npos;
-      if (!text) {
-        ok = false;
-      } else if (dot == std::string::npos || !yaml::IsIdentifier(text->substr(0, dot)) ||
-                 !yaml::IsIdentifier(text->substr(dot + 1))) {
-        context_.Error(*value, fmt::format("drawer must be 'cabinet.drawer_N', not '{}'", *text));
-        ok = false;
-      } else {
-        drawer.furniture = text->substr(0, dot);
-        drawer.part = text->substr(dot + 1);
-      }
+      ok = ReadDrawerName(*value, drawer.furniture, drawer.part) && ok;
     } else {
       ok = false;
     }
@@ -1053,21 +1059,8 @@ std::optional<GoalCheck> ScenarioParser::ParseGoalCheck(const YAML::Node& node) 
   const YAML::Node value = *reader.Optional(kind);
   bool ok = true;
   if (kind == "drawer") {
-    std::optional<std::string> text = yaml::ReadString(value, context_, "drawer");
     DrawerCheck drawer;
-    if (text) {
-      const size_t dot = text->find('.');
-      if (dot == std::string::npos || !yaml::IsIdentifier(text->substr(0, dot)) ||
-          !yaml::IsIdentifier(text->substr(dot + 1))) {
-        context_.Error(value, fmt::format("drawer must be 'cabinet.drawer_N', not '{}'", *text));
-        ok = false;
-      } else {
-        drawer.furniture = text->substr(0, dot);
-        drawer.part = text->substr(dot + 1);
-      }
-    } else {
-      ok = false;
-    }
+    ok = ReadDrawerName(value, drawer.furniture, drawer.part) && ok;
     where[0] = context_.Where(value);
     if (auto state = reader.Required("state")) {
       if (auto text_state = detail::ReadChoice(*state, context_, "state", {"open", "closed"})) {
