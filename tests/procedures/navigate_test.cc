@@ -160,5 +160,92 @@ world:
               ::testing::MatchesRegex("the left arm was obstructed untucking \\(l_[a-z_]+ touches post .*"));
 }
 
+// Issue 13 item 7: after a navigate, a pick's first move jammed the arm on
+// the table ("obstructed (r_shoulder_lift_joint off by 0.231 rad)") although
+// the same tool target was reached from the scenario's own untucked start.
+// The cause: a tool target has many IK solutions (the upper arm rolled one
+// way or the other), which one the solver returns depends on its seed and
+// on the run's generator (random restarts), and for some of them the
+// straight joint path from the untucked pose swings the elbow down through
+// the table's near edge. Measured here with 24 random IK seeds for
+// blocks_in_box's first pick pose (from_afar's block): all 24 solved; 4
+// straight paths put r_elbow_flex_link on the table (66.7-72.0 N,
+// obstructed), 20 reached. Before the arm planner every move went straight;
+// now every move's straight path is checked against the furniture and
+// planned around (docs/control.md "Planned moves"). This drives the robot to
+// the table as go_and_put does, then sends the arm to one of those four
+// solutions: straight it jams (ground truth: the elbow against the table),
+// through SimRobot::MoveArm, as manipulate moves, it is planned around and
+// reaches the target with nothing touched.
+TEST_F(NavigateTest, AfterANavigateAnIkSolutionWhoseStraightPathHitsTheTableIsPlannedAround) {
+  ASSERT_NO_FATAL_FAILURE(scene_.Parse(R"(roboflow_scenario: 1
+name: from_afar
+robot: {base: [-1.2, 0.6, -0.5], torso: 0.2, arms: untucked}
+world:
+  furniture:
+    - {type: table, name: table_1, pos: [0.75, 0.0], size: [0.6, 1.2, 0.74]}
+  objects:
+    - {type: block, name: b1, surface: table_1, at: [-0.1, 0.05], yaw: 0.3, size: [0.05, 0.05, 0.05]}
+)"));
+  // The first pose of block_to_box over b1 (10 cm behind and 18 cm above
+  // it), as the IK solution the run's trace holds, and another solution of
+  // the same pose, its upper arm rolled the other way.
+  const control::ArmJoints usual{0.57182, 0.48404, 0.19267, -1.67989, 2.6566, -2.15439, -3.10182};
+  const control::ArmJoints rolled{0.047358, 0.281571, -0.810420, -1.644024, -2.570994, -2.124558, -2.115631};
+  const actions::Arm right = actions::Arm::kRight;
+  const mjModel* m = scene_.world->model.get();
+  const int tool_site = mj_name2id(m, mjOBJ_SITE, "r_gripper_tool_frame");
+  const int elbow = mj_name2id(m, mjOBJ_BODY, "r_elbow_flex_link");
+  ASSERT_GE(tool_site, 0);
+  ASSERT_GE(elbow, 0);
+  // Ground truth: is the elbow link in contact with a geom of table_1?
+  const auto elbow_on_table = [&](const mjData* d) {
+    for (int i = 0; i < d->ncon; ++i) {
+      const int b1 = m->geom_bodyid[d->contact[i].geom1];
+      const int b2 = m->geom_bodyid[d->contact[i].geom2];
+      const int other = b1 == elbow ? d->contact[i].geom2 : b2 == elbow ? d->contact[i].geom1 : -1;
+      if (other < 0) continue;
+      const char* name = mj_id2name(m, mjOBJ_GEOM, other);
+      if (name != nullptr && std::string_view(name).starts_with("table_1")) return true;
+    }
+    return false;
+  };
+  for (const bool planned : {false, true}) {
+    SCOPED_TRACE(planned ? "through MoveArm" : "straight");
+    SimRobot robot(*scene_.world);
+    Navigation navigation(robot, Locations(scene_.scenario));
+    json details = json::object();
+    ASSERT_EQ(navigation.Navigate(0.0, 0.0, 0.0, details), "success") << details.dump(2);
+    for (const json& stage : details["untuck"]) ASSERT_EQ(stage["outcome"], "reached") << stage;
+    control::IkSolver& solver = robot.Solver(right);
+    const control::Pose X_WB = robot.BasePose();
+    const control::Pose X_BT = X_WB.Inverse() * solver.ForwardKinematics(robot.data(), usual);
+    // Both are solutions of the pose.
+    const control::Pose X_BT_rolled = X_WB.Inverse() * solver.ForwardKinematics(robot.data(), rolled);
+    ASSERT_LT(
+        (control::ToIsometry(X_BT_rolled).translation() - control::ToIsometry(X_BT).translation()).norm(),
+        1e-3);
+    const auto before = *world::GetObjectPose(*scene_.world, robot.data(), "b1");
+    if (!planned) {
+      const control::MotionReport report = robot.MoveJoints(right, robot.ToolPoseInBase(right), X_BT, rolled);
+      EXPECT_EQ(report.outcome, control::MotionOutcome::kObstructed);
+      EXPECT_THAT(control::DescribeObstruction(report),
+                  ::testing::HasSubstr("r_elbow_flex_link touches table_1"));
+      EXPECT_TRUE(elbow_on_table(robot.data()));
+      continue;
+    }
+    const SkillResult moved = robot.MoveArm(right, X_BT, rolled);
+    ASSERT_TRUE(moved.ok) << moved.message << "\n" << moved.details.dump(2);
+    EXPECT_EQ(moved.details["path"]["status"], "planned") << moved.details["path"];
+    EXPECT_EQ(moved.details["path"]["collision"]["link"], "r_elbow_flex_link");
+    EXPECT_FALSE(elbow_on_table(robot.data()));
+    const Eigen::Vector3d p_WT(robot.data()->site_xpos + 3 * tool_site);
+    const Eigen::Vector3d p_WT_target = (control::ToIsometry(X_WB) * control::ToIsometry(X_BT)).translation();
+    EXPECT_LT((p_WT - p_WT_target).norm(), 0.01);
+    const auto after = *world::GetObjectPose(*scene_.world, robot.data(), "b1");
+    EXPECT_LT(std::hypot(after.p_W[0] - before.p_W[0], after.p_W[1] - before.p_W[1]), 0.002);
+  }
+}
+
 }  // namespace
 }  // namespace roboflow::procedures
