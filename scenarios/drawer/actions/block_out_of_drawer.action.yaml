@@ -2,37 +2,37 @@ roboflow_action: 1
 name: block_out_of_drawer
 arm: right
 similarity: 0.075
-effect: {object: b1, relative_to: m3, position: [0.102, 0.248, 0.0494]}
+effect: {object: b1, relative_to: m3, position: [0.101, 0.2494, 0.0495]}
 landmarks:
   m7: {marker: 7}
-  b1: {dims: [0.0494, 0.0494, 0.1024]}
+  b1: {dims: [0.0496, 0.0511, 0.1022]}
   m3: {marker: 3}
 steps:
   # pose 1 stored against landmark 'm7': relative_to names 'cabinet.drawer_1', perceived through its marker 7
-  - {frame: m7, position: [0.000579, -0.052696, 0.118928], orientation: [0.359655, -0.604429, 0.611557, 0.362371], gripper: open, joints: [-0.471908, 1.145496, -1.58409, -2.24857, 2.48943, -1.892707, -2.092991]}
+  - {frame: m7, position: [-0.001447, -0.05011, 0.119102], orientation: [0.365455, -0.604178, 0.61305, 0.354375], gripper: open, joints: [-0.472826, 1.130768, -1.578873, -2.24099, 2.507521, -1.888832, -2.084161]}
   # pose 2 stored against landmark 'm7': relative_to names 'cabinet.drawer_1', perceived through its marker 7
-  - {frame: m7, position: [0.001668, 0.147378, 0.099129], orientation: [0.128107, -0.691964, 0.697868, 0.133249], gripper: open, joints: [-0.416703, -0.272353, -1.416661, -2.159403, 4.679195, -1.68433, -1.195189]}
+  - {frame: m7, position: [0.002389, 0.149853, 0.098597], orientation: [0.133091, -0.688964, 0.701279, 0.125791], gripper: open, joints: [-0.397039, -0.130081, -1.304072, -2.152034, 4.617809, -1.858856, -1.225139]}
   # pose 3 stored against landmark 'b1': the nearest perceived landmark to the tool (0.028 m x-y), the one relative_to names
-  - {frame: b1, position: [-0.02798, 0.005112, 0.17829], orientation: [0.79186, 0.061163, 0.602238, -0.08078], gripper: open, joints: [-0.49627, -0.069237, -1.530029, -1.40459, 4.531113, -1.503194, -2.025375]}
+  - {frame: b1, position: [-0.027881, 0.004771, 0.178353], orientation: [0.791847, 0.061223, 0.602253, -0.080756], gripper: open, joints: [-0.483063, 0.027383, -1.389778, -1.386715, 4.410982, -1.617148, -2.069195]}
   # pose 4 stored against landmark 'b1': the nearest perceived landmark to the tool (0.001 m x-y), the one relative_to names
-  - {frame: b1, position: [0.000727, -0.000209, 0.034298], orientation: [0.7914, 0.060553, 0.602972, -0.080272], gripper: open, joints: [-0.459202, 0.144461, -1.662612, -1.253745, 4.366831, -1.301929, -2.084641]}
-  # pose 5 stored against landmark 'b1': the nearest perceived landmark to the tool (0.001 m x-y), the one relative_to names
-  - {frame: b1, position: [0.001363, -0.000311, 0.035694], orientation: [0.792026, 0.060998, 0.60211, -0.080233], gripper: closed, grasp: object, joints: [-0.459325, 0.142974, -1.660859, -1.253586, 4.366546, -1.302098, -2.084698]}
+  - {frame: b1, position: [0.000853, -0.000635, 0.034319], orientation: [0.791396, 0.060603, 0.602963, -0.080345], gripper: open, joints: [-0.454588, 0.16401, -1.627591, -1.231594, 4.344051, -1.320978, -2.109627]}
+  # pose 5 stored against landmark 'b1': the nearest perceived landmark to the tool (0.002 m x-y), the one relative_to names
+  - {frame: b1, position: [0.001463, -0.000671, 0.035733], orientation: [0.792026, 0.060999, 0.60211, -0.080236], gripper: closed, grasp: object, joints: [-0.454632, 0.162419, -1.625955, -1.231563, 4.343882, -1.32108, -2.109666]}
   # pose 6 stored against landmark 'b1': the nearest perceived landmark to the tool (0.001 m x-y), the one relative_to names
-  - {frame: b1, position: [0.001181, -0.000115, 0.315959], orientation: [0.792131, 0.060953, 0.602008, -0.079999], gripper: closed, joints: [-0.437772, -0.262956, -1.412962, -1.162637, 4.673842, -1.657526, -2.208619]}
+  - {frame: b1, position: [0.001376, -0.000508, 0.31601], orientation: [0.792135, 0.060928, 0.602002, -0.080028], gripper: closed, joints: [-0.428515, -0.24383, -1.382786, -1.140474, 4.640203, -1.678004, -2.226491]}
   # pose 7 stored against landmark 'm3': relative_to names 'cabinet', perceived through its marker 3
-  - {frame: m3, position: [0.103852, 0.251226, 0.124728], orientation: [0.003865, 0.592249, 0.002706, -0.805741], gripper: closed, joints: [-0.14953, -0.224869, -1.463902, -0.001808, 4.590899, -1.498389, -3.089132]}
+  - {frame: m3, position: [0.103879, 0.251196, 0.12472], orientation: [0.003837, 0.592253, 0.002681, -0.805739], gripper: closed, joints: [-0.149519, -0.224838, -1.429558, -0.001692, 4.556537, -1.49841, -3.089147]}
   # pose 8 stored against landmark 'm3': relative_to names 'cabinet', perceived through its marker 3
-  - {frame: m3, position: [0.099503, 0.250913, 0.085404], orientation: [0.00341, 0.600443, 0.00265, -0.799656], gripper: closed, joints: [-0.149135, -0.170736, -1.463718, -0.000802, 4.591056, -1.464561, -3.088347]}
+  - {frame: m3, position: [0.099536, 0.250865, 0.085396], orientation: [0.003395, 0.600453, 0.002633, -0.799648], gripper: closed, joints: [-0.149128, -0.170719, -1.429337, -0.00074, 4.556674, -1.464587, -3.088338]}
   # pose 9 stored against landmark 'm3': relative_to names 'cabinet', perceived through its marker 3
-  - {frame: m3, position: [0.099446, 0.250873, 0.086302], orientation: [0.003464, 0.599966, 0.002669, -0.800014], gripper: open, joints: [-0.149137, -0.171891, -1.46363, -0.000917, 4.590954, -1.464535, -3.088348]}
+  - {frame: m3, position: [0.099478, 0.250814, 0.0863], orientation: [0.003461, 0.599971, 0.002665, -0.800009], gripper: open, joints: [-0.14913, -0.171877, -1.429218, -0.000891, 4.556539, -1.464562, -3.088338]}
   # pose 10 stored against landmark 'm3': relative_to names 'cabinet', perceived through its marker 3
-  - {frame: m3, position: [0.105086, 0.251119, 0.136516], orientation: [0.004123, 0.588713, 0.002267, -0.808328], gripper: open, joints: [-0.149148, -0.240985, -1.463192, -0.001133, 4.590598, -1.505625, -3.089306]}
+  - {frame: m3, position: [0.105118, 0.251038, 0.13652], orientation: [0.004142, 0.588712, 0.002287, -0.808329], gripper: open, joints: [-0.149143, -0.240971, -1.428656, -0.001175, 4.556058, -1.505652, -3.089297]}
   # pose 11 stored against landmark 'm3': relative_to names 'cabinet', perceived through its marker 3
-  - {frame: m3, position: [0.197628, 0.251873, 0.146852], orientation: [0.003444, 0.477139, 0.002098, -0.878819], gripper: open, joints: [-0.596561, -0.241106, -1.437094, -1.18562, 4.473891, -1.388364, -2.321042]}
+  - {frame: m3, position: [0.197654, 0.251811, 0.146853], orientation: [0.003441, 0.477147, 0.002095, -0.878814], gripper: open, joints: [-0.594072, -0.221211, -1.402482, -1.186199, 4.443201, -1.412662, -2.327427]}
   # pose 12 stored against landmark 'm3': relative_to names 'cabinet', perceived through its marker 3
-  - {frame: m3, position: [0.346165, 0.403119, 0.094044], orientation: [0.003951, 0.244968, 0.001263, -0.969522], gripper: open, joints: [-1.111385, -0.138798, -1.54053, -2.000583, 3.820717, -1.138413, -1.786536]}
+  - {frame: m3, position: [0.34621, 0.403063, 0.094047], orientation: [0.003964, 0.244957, 0.001264, -0.969525], gripper: open, joints: [-1.110036, -0.102303, -1.507343, -2.000988, 3.817155, -1.16697, -1.825326]}
   # pose 13 stored against landmark 'm3': relative_to names 'cabinet', perceived through its marker 3
-  - {frame: m3, position: [0.34508, 0.402685, -0.136285], orientation: [0.004657, -0.002209, 0.00016, -0.999987], gripper: open, joints: [-1.188078, 0.598817, -1.880501, -1.75948, 2.382328, -0.92466, -1.392994]}
+  - {frame: m3, position: [0.345109, 0.402603, -0.136295], orientation: [0.004671, -0.002213, 0.00015, -0.999987], gripper: open, joints: [-1.198019, 0.63414, -1.846383, -1.757088, 2.380153, -0.893039, -1.43516]}
   # pose 14 stored against landmark 'm3': relative_to names 'cabinet', perceived through its marker 3
-  - {frame: m3, position: [0.545007, 0.404677, -0.136934], orientation: [0.004435, -0.002511, 0.000171, -0.999987], gripper: open, joints: [-1.575293, 0.735261, -2.254523, -2.171581, 2.179671, -1.074224, -1.562472]}
+  - {frame: m3, position: [0.545027, 0.404609, -0.13693], orientation: [0.004445, -0.002522, 0.000174, -0.999987], gripper: open, joints: [-1.605026, 0.771868, -2.23305, -2.165757, 2.187584, -1.026564, -1.601136]}

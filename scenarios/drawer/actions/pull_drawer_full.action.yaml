@@ -16,8 +16,8 @@ steps:
   # pose 5 stored against landmark 'm7': relative_to names 'cabinet.drawer_1', perceived through its marker 7
   - {frame: m7, position: [-0.002913, -0.094384, 0.221007], orientation: [0.711053, 0.00031, 0.703032, -0.012253], gripper: closed, joints: [0.711337, 1.388172, 0.691933, -1.694887, 2.367013, -0.347846, -0.9418]}
   # pose 6 stored against landmark 'm7': relative_to names 'cabinet.drawer_1', perceived through its marker 7
-  - {frame: m7, position: [-0.00848, -0.094231, 0.32197], orientation: [0.699256, 0.005683, 0.714821, -0.00624], gripper: closed, joints: [-0.650711, 1.350292, -1.501097, -1.805846, 1.925563, -1.099633, -0.275327]}
+  - {frame: m7, position: [-0.00838, -0.094235, 0.316896], orientation: [0.699452, 0.005695, 0.714629, -0.006225], gripper: closed, joints: [-0.638675, 1.348989, -1.476481, -1.799874, 1.930014, -1.087515, -0.276654]}
   # pose 7 stored against landmark 'm7': relative_to names 'cabinet.drawer_1', perceived through its marker 7
-  - {frame: m7, position: [-0.003904, -0.094297, 0.319713], orientation: [0.704659, 0.005418, 0.709495, -0.006498], gripper: open, joints: [-0.654065, 1.349664, -1.496178, -1.804963, 1.924793, -1.106539, -0.274925]}
+  - {frame: m7, position: [-0.003923, -0.094299, 0.314713], orientation: [0.704655, 0.005428, 0.7095, -0.006488], gripper: open, joints: [-0.641946, 1.348426, -1.471671, -1.799017, 1.92928, -1.094052, -0.276307]}
   # pose 8 stored against landmark 'm7': relative_to names 'cabinet.drawer_1', perceived through its marker 7
-  - {frame: m7, position: [0.027982, -0.089524, 0.386215], orientation: [0.737824, 0.009293, 0.674827, 0.011767], gripper: open, joints: [-0.874425, 1.364776, -1.850837, -1.880205, 1.804857, -1.322361, -0.265343]}
+  - {frame: m7, position: [0.027911, -0.08959, 0.386243], orientation: [0.737776, 0.009249, 0.674876, 0.011925], gripper: open, joints: [-0.874363, 1.364741, -1.851023, -1.879922, 1.8046, -1.322354, -0.265245]}
