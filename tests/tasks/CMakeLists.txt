@@ -34,3 +34,11 @@ roboflow_add_test(block_drawer_e2e_test
   SOURCES block_drawer_e2e_test.cc
   DEPS roboflow::run
   TIMEOUT 600)
+
+# The paper's Fig. 6 block out of a drawer (scenarios/drawer,
+# block_out_of_drawer): as taught, no block (the drawer shut again before the
+# failure), and the near miss with the drawer's marker hidden.
+roboflow_add_test(block_out_drawer_e2e_test
+  SOURCES block_out_drawer_e2e_test.cc
+  DEPS roboflow::run
+  TIMEOUT 600)
