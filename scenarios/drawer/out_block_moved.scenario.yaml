@@ -2,8 +2,8 @@ roboflow_scenario: 1
 name: out_block_moved
 description: >
   The block elsewhere in the drawer: 2 cm further in and 8 cm to the left
-  of where it was taught (at x 0.695 m, y +0.03 m with the drawer pulled
-  out). The take-out follows the perceived block.
+  of where it was taught (at x 0.705 m, y +0.03 m with the drawer pulled
+  out 0.29 m). The take-out follows the perceived block.
 seed: 0
 robot:
   base: [0.0, 0.0, 0.2]
