@@ -153,13 +153,15 @@ entries:
   # The paper's Fig. 6, a block out of the drawer: open_drawer_full (one pull
   # to 1.5 cm short of the slide's end), the 10 cm block from the drawer's
   # floor onto the cabinet top, close_drawer; the block moved in the drawer;
-  # no block (the drawer shut again before the failure); the drawer's marker
-  # hidden (resting_on fails, as it should). Seed 1: seeds 0-11 met the
-  # expect in 48 of 48 runs (scenarios/drawer/README.md).
+  # no block, and a block hidden behind the drawer's front (both: the drawer
+  # shut again before the failure); the drawer's marker hidden (resting_on
+  # fails, as it should). Seed 1: seeds 0-11 met the expect in 60 of 60 runs
+  # (scenarios/drawer/README.md).
   - program: drawer/block_out_of_drawer.flow.yaml
     scenarios:
       - drawer/out_demo.scenario.yaml
       - drawer/out_block_moved.scenario.yaml
       - drawer/out_no_block.scenario.yaml
+      - drawer/out_block_hidden.scenario.yaml
       - drawer/out_marker_hidden.scenario.yaml
     seeds: [1]
