@@ -225,6 +225,12 @@ ArmPlanner::ArmPlanner(const mjModel* model, ArmLayout arm, PlannerOptions optio
     if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE)
       copied_qpos_.push_back(m->jnt_qposadr[j]);
   }
+  // The copy only places bodies and finds contacts (mj_kinematics,
+  // mj_collision), never makes constraint rows: with room for one (a step
+  // would raise MuJoCo's warning) its mjData has no njmax x njmax arrays,
+  // which mj_makeData would zero, and so make resident, at the first plan of
+  // a run (82 MB for a moment in a four-cup scene; core/data_pages.h).
+  m->njmax = 1;
   scratch_ = core::MakeData(m);
 }
 

@@ -128,6 +128,13 @@ DataPtr MakeData(const mjModel* model) {
   return DataPtr(data);
 }
 
+CollisionScratch MakeCollisionScratch(const mjModel& model) {
+  CollisionScratch scratch{model, nullptr};
+  scratch.model.njmax = 1;
+  scratch.data = MakeData(&scratch.model);
+  return scratch;
+}
+
 std::optional<std::string> DescribeDataWarnings(const mjData* data) {
   std::string text;
   for (int i = 0; i < mjNWARNING; ++i) {

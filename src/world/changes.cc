@@ -79,11 +79,12 @@ constexpr double kRobotOverlap = 0.005;  // m
 // kRobotOverlap) in `state`, as "name (0.012 m deep)"; "" when none does.
 template <typename IsOther>
 std::string DeepestOverlap(const ComposedWorld& world, const mjData* state, int body, IsOther is_other) {
-  const mjModel* m = world.model.get();
   // Only what kinematics and collision read: mj_copyData would copy (and
-  // make resident) the whole arena, njmax-sized constraint arrays included.
-  core::DataPtr scratch = core::MakeData(m);
-  mjData* data = scratch.get();
+  // make resident) the whole arena, njmax-sized constraint arrays included,
+  // and a full mjData would zero them (core/data_pages.h).
+  core::CollisionScratch scratch = core::MakeCollisionScratch(*world.model);
+  const mjModel* m = &scratch.model;
+  mjData* data = scratch.data.get();
   mju_copy(data->qpos, state->qpos, m->nq);
   mju_copy(data->mocap_pos, state->mocap_pos, 3 * m->nmocap);
   mju_copy(data->mocap_quat, state->mocap_quat, 4 * m->nmocap);

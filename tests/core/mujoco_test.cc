@@ -4,7 +4,10 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstring>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -113,6 +116,74 @@ TEST(MujocoTest, ReleasedAfterAResetTheRunIsTheSame) {
   }
   for (int i = 0; i < model->nq; ++i) EXPECT_EQ(reset->qpos[i], fresh->qpos[i]) << i;
   for (int i = 0; i < model->nv; ++i) EXPECT_EQ(reset->qacc_warmstart[i], fresh->qacc_warmstart[i]) << i;
+}
+
+// Boxes resting on a plane and on each other, for contacts.
+constexpr const char* kBoxPile = R"(
+<mujoco>
+  <size njmax="1500"/>
+  <worldbody>
+    <geom type="plane" size="1 1 0.1"/>
+    <body pos="0 0 0.06"><freejoint/><geom type="box" size="0.05 0.05 0.05"/></body>
+    <body pos="0.02 0.01 0.17" euler="0 0 0.4"><freejoint/><geom type="box" size="0.05 0.04 0.05"/></body>
+    <body pos="0.3 0 0.2"><freejoint/><geom type="capsule" size="0.03 0.1"/></body>
+  </worldbody>
+</mujoco>)";
+
+// A scratch for kinematics and collisions has no constraint arrays (its
+// arena is smaller by them) and finds the same contacts, bit for bit, as a
+// full mjData at the same state.
+TEST(MujocoTest, CollisionScratchFindsTheContactsAFullDataFinds) {
+  ModelPtr model = LoadModelFromXml(kBoxPile);
+  DataPtr live = MakeData(model.get());
+  for (int i = 0; i < 400; ++i) mj_step(model.get(), live.get());
+  DataPtr full = MakeData(model.get());
+  CollisionScratch scratch = MakeCollisionScratch(*model);
+  EXPECT_EQ(scratch.model.njmax, 1);
+  EXPECT_EQ(scratch.model.nconmax, model->nconmax);
+  EXPECT_EQ(model->njmax, 1500);  // the original keeps its bound
+  // efc_AR and its column indices (njmax x njmax) are most of what is left out.
+  const std::size_t constraint_bytes = sizeof(mjtNum) * 1499 * 1499 + sizeof(int) * 1499 * 1499;
+  EXPECT_LT(static_cast<std::size_t>(scratch.data->nbuffer) + constraint_bytes,
+            static_cast<std::size_t>(full->nbuffer) + 1);
+  for (auto [m, d] : {std::pair<const mjModel*, mjData*>{model.get(), full.get()},
+                      std::pair<const mjModel*, mjData*>{&scratch.model, scratch.data.get()}}) {
+    mju_copy(d->qpos, live->qpos, m->nq);
+    mj_kinematics(m, d);
+    mj_collision(m, d);
+  }
+  ASSERT_GT(full->ncon, 4);
+  ASSERT_EQ(scratch.data->ncon, full->ncon);
+  for (int c = 0; c < full->ncon; ++c) {
+    const mjContact& a = full->contact[c];
+    const mjContact& b = scratch.data->contact[c];
+    EXPECT_EQ(a.geom1, b.geom1) << c;
+    EXPECT_EQ(a.geom2, b.geom2) << c;
+    EXPECT_EQ(a.dist, b.dist) << c;
+    EXPECT_EQ(std::memcmp(a.pos, b.pos, sizeof(a.pos)), 0) << c;
+    EXPECT_EQ(std::memcmp(a.frame, b.frame, sizeof(a.frame)), 0) << c;
+  }
+  EXPECT_EQ(std::memcmp(full->geom_xpos, scratch.data->geom_xpos, sizeof(mjtNum) * 3 * model->ngeom), 0);
+  EXPECT_FALSE(DescribeDataWarnings(scratch.data.get()).has_value());
+}
+
+// Stepped with its own model by mistake, the scratch makes no constraint
+// rows and raises MuJoCo's warning (a sim_error in a run), instead of
+// writing past its arrays or letting the boxes fall through the floor
+// silently (which MuJoCo 2.2.2 does with njmax 0).
+TEST(MujocoTest, ACollisionScratchSteppedMakesNoConstraintRows) {
+  test_support::AllowMujocoWarnings allowed;
+  ModelPtr model = LoadModelFromXml(kBoxPile);
+  CollisionScratch scratch = MakeCollisionScratch(*model);
+  for (int i = 0; i < 100; ++i) mj_step(&scratch.model, scratch.data.get());
+  EXPECT_GT(scratch.data->ncon, 0);
+  EXPECT_EQ(scratch.data->nefc, 0);
+  const std::optional<std::string> warnings = DescribeDataWarnings(scratch.data.get());
+  ASSERT_TRUE(warnings.has_value());
+  EXPECT_NE(warnings->find("constraint buffer full"), std::string::npos) << *warnings;
+  const std::vector<std::string> raised = TakeMujocoWarnings();
+  ASSERT_FALSE(raised.empty());
+  EXPECT_NE(raised.front().find("constraint buffer is full"), std::string::npos) << raised.front();
 }
 
 TEST(MujocoTest, InMemoryIncludesResolve) {
