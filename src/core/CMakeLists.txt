@@ -1,5 +1,5 @@
 roboflow_add_module(core
-  SOURCES diagnostics.cc exit_codes.cc files.cc mujoco.cc paths.cc pr2.cc random.cc version.cc
+  SOURCES diagnostics.cc exit_codes.cc files.cc heap.cc mujoco.cc paths.cc pr2.cc random.cc version.cc
   PUBLIC_DEPS mujoco::mujoco
   PRIVATE_DEPS fmt::fmt)
 target_compile_definitions(roboflow_core PRIVATE

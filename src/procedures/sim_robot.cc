@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
+#include "roboflow/core/heap.h"
 #include "roboflow/core/random.h"
 #include "roboflow/procedures/trace_json.h"
 
@@ -202,6 +203,9 @@ PerceptionResult SimRobot::Perceive() {
   last_perception_ = result;
   last_labels_.assign(p.objects.size(), "");
   ++perception_count_;
+  // What perception of a frame allocated (its point cloud, clusters and
+  // images; ~15 MB at 640x480) is free now (core/heap.h).
+  core::ReturnFreeHeapPages();
   return result;
 }
 
@@ -352,6 +356,8 @@ ArmMovePlan SimRobot::PlanArmMove(actions::Arm arm, const control::Pose& X_BT, c
       break;
     }
   }
+  // The planner's trees are gone (core/heap.h).
+  core::ReturnFreeHeapPages();
   const control::ArmPlan& plan = result.plan;
   result.found = plan.found() || plan.status == control::PlanStatus::kStartInCollision;
   if (plan.status != control::PlanStatus::kStraight || alternative > 0 || goal_collision) {

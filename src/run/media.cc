@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "roboflow/core/heap.h"
 #include "roboflow/render/image.h"
 #include "roboflow/render/state_snapshot.h"
 #include "roboflow/traceviz/contact_sheet.h"
@@ -121,6 +122,9 @@ class TraceMedia::Impl {
     tv::WriteTracePng(head, out_ / name);
     sheet_.Add(head, caption);
     files.push_back(name);
+    // The pictures' read-back, overlay and PNG buffers are free now
+    // (core/heap.h).
+    core::ReturnFreeHeapPages();
     return files;
   }
 
