@@ -112,7 +112,9 @@ RenderSettings RenderSettings::For(RenderPreset preset) {
   RenderSettings settings;
   if (preset == RenderPreset::kReport) {
     settings.multisamples = 4;
-    settings.shadow_map_size = 2048;
+    // 4 MB of GL texture; 2048 (16 MB, in every worker that draws trace
+    // images) gave only slightly sharper shadow edges (docs/rendering.md).
+    settings.shadow_map_size = 1024;
     settings.shadows = true;
     settings.reflections = true;
     settings.skybox = true;
