@@ -107,6 +107,23 @@ void ReleaseZeroPages(void* begin, std::size_t bytes) {
 void ReleaseZeroConstraintPages(const mjModel* model, mjData* data) {
   const auto rows = static_cast<std::size_t>(model->njmax);
   const auto dofs = static_cast<std::size_t>(model->nv);
+  // MuJoCo 2.2.2 lays the arena out in mjxmacro.h's order: from the contacts
+  // (nconmax) to efc_AR every array is a contact or constraint array (and
+  // efc_JT's nv row counts), zero after mj_makeData or mj_resetData, written
+  // only up to ncon and nefc. Whole pages of that span go at once, not only
+  // those inside each of its large arrays (in a four-cup scene the small
+  // ones and the contacts are another ~0.6 MB per mjData).
+  const auto* span_begin = reinterpret_cast<const char*>(data->contact);
+  const auto* span_end = reinterpret_cast<const char*>(data->efc_AR + rows * rows);
+  const auto* arena_end = static_cast<const char*>(data->buffer) + data->nbuffer;
+  if (span_begin < reinterpret_cast<const char*>(data->efc_type) &&
+      reinterpret_cast<const char*>(data->efc_type) < reinterpret_cast<const char*>(data->efc_AR) &&
+      span_end <= arena_end) {
+    ReleaseZeroPages(data->contact, static_cast<std::size_t>(span_end - span_begin));
+    ReleaseZeroPages(data->efc_vel, sizeof(mjtNum) * rows);
+    ReleaseZeroPages(data->efc_aref, sizeof(mjtNum) * rows);
+    return;
+  }
   ReleaseZeroPages(data->efc_AR, sizeof(mjtNum) * rows * rows);
   ReleaseZeroPages(data->efc_AR_colind, sizeof(int) * rows * rows);
   ReleaseZeroPages(data->efc_J, sizeof(mjtNum) * rows * dofs);

@@ -98,6 +98,32 @@ TEST(MujocoTest, MakeDataLeavesTheConstraintArraysOutOfMemory) {
   }
 }
 
+// The contacts and the small njmax-sized arrays between them and efc_AR go
+// too (whole pages of the span); a run on such data is the same bit for bit
+// as on data fresh from mj_makeData.
+TEST(MujocoTest, MakeDataLeavesTheContactsAndSmallConstraintArraysOutOfMemory) {
+  std::string xml = kFallingBox;
+  xml.replace(xml.find("<worldbody>"), 11, "<size njmax=\"1500\" nconmax=\"600\"/><worldbody>");
+  ModelPtr model = LoadModelFromXml(xml);
+  DataPtr data = MakeData(model.get());
+  std::size_t pages = 0;
+  EXPECT_EQ(ResidentPages(data->contact, sizeof(mjContact) * 600, &pages), 0u);
+  EXPECT_GT(pages, 50u);
+  // efc_pos, efc_margin, efc_frictionloss, efc_diagApprox, efc_KBIP, efc_D
+  // and efc_R follow each other: 10 numbers a row.
+  EXPECT_EQ(ResidentPages(data->efc_pos, sizeof(mjtNum) * 1500 * 10, &pages), 0u);
+  EXPECT_GT(pages, 20u);
+  EXPECT_EQ(ResidentPages(data->efc_vel, sizeof(mjtNum) * 1500, &pages), 0u);
+  DataPtr fresh(mj_makeData(model.get()));
+  for (int i = 0; i < 500; ++i) {
+    mj_step(model.get(), fresh.get());
+    mj_step(model.get(), data.get());
+  }
+  ASSERT_GT(data->ncon, 0);
+  for (int i = 0; i < model->nq; ++i) EXPECT_EQ(data->qpos[i], fresh->qpos[i]) << i;
+  for (int i = 0; i < model->nv; ++i) EXPECT_EQ(data->qacc_warmstart[i], fresh->qacc_warmstart[i]) << i;
+}
+
 // mj_resetData zeroes the arena again (touching every page); released, the
 // arrays are out of memory again and the run after the reset is the same
 // bit for bit as on a data fresh from mj_makeData.
