@@ -56,4 +56,23 @@ std::string EncodePng(const std::uint8_t* pixels, int width, int height, int cha
   return out;
 }
 
+DecodedPng DecodePngRgb(std::string_view bytes) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()) == 0) {
+    throw std::runtime_error(std::string("PNG decoding failed: ") + image.message);
+  }
+  image.format = PNG_FORMAT_RGB;
+  DecodedPng decoded;
+  decoded.width = static_cast<int>(image.width);
+  decoded.height = static_cast<int>(image.height);
+  decoded.rgb.resize(PNG_IMAGE_SIZE(image));
+  if (png_image_finish_read(&image, nullptr, decoded.rgb.data(), 0, nullptr) == 0) {
+    const std::string message = image.message;
+    png_image_free(&image);
+    throw std::runtime_error("PNG decoding failed: " + message);
+  }
+  return decoded;
+}
+
 }  // namespace roboflow::render

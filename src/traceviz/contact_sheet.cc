@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "drawing.h"
+#include "roboflow/render/png.h"
 #include "roboflow/render/render_error.h"
 
 namespace roboflow::traceviz {
@@ -102,7 +103,9 @@ void ContactSheet::Add(const render::RgbImage& frame, const FrameCaption& captio
   CheckImage(frame, fmt::format("contact sheet frame {}", added_).c_str());
   const int index = added_++;
   if (index % stride_ != 0) return;
-  tiles_.push_back({index, ResizeToFit(frame, cell_width_, cell_height_), caption});
+  const render::RgbImage thumb = ResizeToFit(frame, cell_width_, cell_height_);
+  tiles_.push_back({index, thumb.width, thumb.height,
+                    render::EncodePng(thumb.pixels.data(), thumb.width, thumb.height, 3), caption});
   while (static_cast<int>(tiles_.size()) > options_.max_tiles) {
     stride_ *= 2;
     std::erase_if(tiles_, [&](const Tile& tile) { return tile.index % stride_ != 0; });
@@ -131,9 +134,13 @@ render::RgbImage ContactSheet::Compose() const {
     const int row = static_cast<int>(i) / options_.columns;
     const int x = options_.gap + column * (cell_width_ + options_.gap);
     const int y = options_.gap + row * (cell_height_ + caption_h + options_.gap);
-    const int dx = (cell_width_ - tile.thumb.width) / 2;
-    const int dy = (cell_height_ - tile.thumb.height) / 2;
-    tile.thumb.AsMat().copyTo(canvas(cv::Rect(x + dx, y + dy, tile.thumb.width, tile.thumb.height)));
+    render::RgbImage thumb;
+    thumb.width = tile.width;
+    thumb.height = tile.height;
+    thumb.pixels = render::DecodePngRgb(tile.thumb_png).rgb;
+    const int dx = (cell_width_ - thumb.width) / 2;
+    const int dy = (cell_height_ - thumb.height) / 2;
+    thumb.AsMat().copyTo(canvas(cv::Rect(x + dx, y + dy, thumb.width, thumb.height)));
     const FrameCaption& c = tile.caption;
     const std::string first =
         internal::PrintableAscii(fmt::format("{:04d} {}/{}", tile.index, c.graph, c.node));

@@ -127,4 +127,24 @@ TEST(EncodePngTest, GivesOpenCvsBytesForRgbAndGray) {
   EXPECT_THROW(EncodePng(gray.ptr<std::uint8_t>(), 1, 1, 4), std::runtime_error);
 }
 
+// EncodePng's RGB pixels come back bit for bit (the contact sheet keeps its
+// thumbnails so); gray is expanded to RGB; bytes that are no PNG throw.
+TEST(DecodePngTest, GivesEncodePngsPixelsBack) {
+  cv::Mat rgb(37, 53, CV_8UC3);
+  cv::randu(rgb, 0, 256);
+  const DecodedPng decoded = DecodePngRgb(EncodePng(rgb.ptr<std::uint8_t>(), rgb.cols, rgb.rows, 3));
+  ASSERT_EQ(decoded.width, 53);
+  ASSERT_EQ(decoded.height, 37);
+  EXPECT_EQ(decoded.rgb, std::vector<std::uint8_t>(rgb.datastart, rgb.dataend));
+  const std::uint8_t gray[] = {0, 128, 255, 7};
+  const DecodedPng expanded = DecodePngRgb(EncodePng(gray, 2, 2, 1));
+  EXPECT_EQ(expanded.rgb, (std::vector<std::uint8_t>{0, 0, 0, 128, 128, 128, 255, 255, 255, 7, 7, 7}));
+  try {
+    DecodePngRgb("not a png");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("PNG decoding failed: "), std::string::npos) << error.what();
+  }
+}
+
 }  // namespace roboflow::render

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "roboflow/render/camera.h"
@@ -60,9 +61,14 @@ class ContactSheet {
   static int TileCaptionHeight(const ContactSheetOptions& options);
 
  private:
+  // Thumbnails are kept as PNG bytes (lossless, so the sheet is the same):
+  // up to max_tiles of 230 KB raw each stayed resident in a run's worker for
+  // the whole run (docs/batch.md "Lean workers, fourth pass").
   struct Tile {
     int index = 0;
-    render::RgbImage thumb;
+    int width = 0;
+    int height = 0;
+    std::string thumb_png;
     FrameCaption caption;
   };
 
