@@ -356,8 +356,6 @@ ArmMovePlan SimRobot::PlanArmMove(actions::Arm arm, const control::Pose& X_BT, c
       break;
     }
   }
-  // The planner's trees are gone (core/heap.h).
-  core::ReturnFreeHeapPages();
   const control::ArmPlan& plan = result.plan;
   result.found = plan.found() || plan.status == control::PlanStatus::kStartInCollision;
   if (plan.status != control::PlanStatus::kStraight || alternative > 0 || goal_collision) {
