@@ -3,6 +3,8 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <GL/osmesa.h>
 #include <fmt/format.h>
 
@@ -67,6 +69,13 @@ GlContext::GlContext() : thread_(std::this_thread::get_id()), pid_(getpid()) {
         "OSMesa; remove whatever links or loads libEGL (e.g. OpenCV highgui, GLFW) from the rendering "
         "binary");
   }
+  // llvmpipe rasterizes on LP_NUM_THREADS threads of its own, by default
+  // one per CPU. Unless the user chose a number, it rasterizes on the
+  // calling thread instead (0): a batch runs one worker process per core,
+  // so raster threads would only compete with the other workers, and each
+  // thread costs its own stack and malloc arena (docs/rendering.md). Pixels
+  // do not depend on it: every tile is rasterized by the same code.
+  ::setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   // RGBA colour, 24-bit depth, 8-bit stencil, no accumulation buffer: what
   // MuJoCo's renderer asks of a window. A compatibility context, because
   // MuJoCo 2.2 draws with fixed-function GL.

@@ -1,9 +1,11 @@
 #include "roboflow/render/gl_context.h"
 
 #include <dlfcn.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -103,6 +105,49 @@ TEST(GlContextTest, RenderingProcessLoadsNoEglAndNoHighgui) {
     osmesa = osmesa || line.find("libOSMesa") != std::string::npos;
   }
   EXPECT_TRUE(osmesa);
+}
+
+// Unless the environment says otherwise, llvmpipe rasterizes on the
+// rendering thread itself: rendering starts no raster thread (with
+// LP_NUM_THREADS unset Mesa would start one per CPU, "llvmpipe-N", each with
+// its own stack and malloc arena). A user's own setting is kept. The child's
+// exit code says how many raster threads the process has after creating the
+// context and drawing (Mesa's shader cache thread, "disk$0", is not one).
+int RasterThreads() {
+  int threads = 0;
+  for (const std::filesystem::directory_entry& task :
+       std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream comm(task.path() / "comm");
+    std::string name;
+    std::getline(comm, name);
+    if (name.starts_with("llvmpipe-")) ++threads;
+  }
+  return threads;
+}
+
+[[noreturn]] void RenderAndExitWithTheRasterThreads(const char* lp_num_threads) {
+  if (lp_num_threads == nullptr) {
+    ::unsetenv("LP_NUM_THREADS");
+  } else {
+    ::setenv("LP_NUM_THREADS", lp_num_threads, 1);
+  }
+  core::ModelPtr model =
+      core::LoadModelFromXml("<mujoco><worldbody><geom size='1 1 0.1' type='plane'/></worldbody></mujoco>");
+  core::DataPtr data = core::MakeData(model.get());
+  mj_forward(model.get(), data.get());
+  OffscreenRenderer renderer(*model);
+  renderer.Render(*data, DefaultFreeCamera{}, {64, 48});
+  // 10 + the raster threads when LP_NUM_THREADS is as asked for ("0" when
+  // it was unset), 99 when it is not.
+  const char* now = std::getenv("LP_NUM_THREADS");
+  const std::string expected = lp_num_threads == nullptr ? "0" : lp_num_threads;
+  std::_Exit(now != nullptr && expected == now ? 10 + RasterThreads() : 99);
+}
+
+TEST(GlContextDeathTest, RenderingStartsNoRasterThreadsUnlessTheUserAsksForThem) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(RenderAndExitWithTheRasterThreads(nullptr), ::testing::ExitedWithCode(10), "");
+  EXPECT_EXIT(RenderAndExitWithTheRasterThreads("2"), ::testing::ExitedWithCode(12), "");
 }
 
 }  // namespace

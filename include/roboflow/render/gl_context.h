@@ -19,8 +19,9 @@ namespace roboflow::render {
 //
 // Create it AFTER any fork(): a GL context does not survive into a child, so a
 // child that inherited one gets a RenderError instead of undefined behaviour.
-// Parallel rendering means several processes (with LP_NUM_THREADS=1 each),
-// not several threads.
+// Parallel rendering means several processes, not several threads; each
+// rasterizes on its rendering thread (LP_NUM_THREADS=0, set at creation
+// unless the environment sets it).
 //
 // No libEGL may be loaded in a rendering process: MuJoCo's GL loader prefers
 // EGL when it finds it and then fails under OSMesa ("gladLoadGL error").
