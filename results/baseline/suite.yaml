@@ -110,6 +110,14 @@ entries:
       - drawer/in_marker_hidden.scenario.yaml
       - drawer/in_no_block.scenario.yaml
     seeds: [1]
+  - program: drawer/block_out_of_drawer.flow.yaml
+    scenarios:
+      - drawer/out_block_hidden.scenario.yaml
+      - drawer/out_block_moved.scenario.yaml
+      - drawer/out_demo.scenario.yaml
+      - drawer/out_marker_hidden.scenario.yaml
+      - drawer/out_no_block.scenario.yaml
+    seeds: [1]
 batch:
   suite_file: /work/main/scenarios/default.suite.yaml
   shard: 1/1
@@ -221,3 +229,8 @@ batch:
     - {job: "36833525c2cd", index: 104, entry: 16, program: drawer/block_in_drawer.flow.yaml, scenario: drawer/in_demo.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "bab2cf280a2b", index: 105, entry: 16, program: drawer/block_in_drawer.flow.yaml, scenario: drawer/in_marker_hidden.scenario.yaml, seed: 1, sweep: {}, expect: true}
     - {job: "2344a01d4297", index: 106, entry: 16, program: drawer/block_in_drawer.flow.yaml, scenario: drawer/in_no_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "11de43bf1071", index: 107, entry: 17, program: drawer/block_out_of_drawer.flow.yaml, scenario: drawer/out_block_hidden.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "24c3a6308068", index: 108, entry: 17, program: drawer/block_out_of_drawer.flow.yaml, scenario: drawer/out_block_moved.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "9cb68a631876", index: 109, entry: 17, program: drawer/block_out_of_drawer.flow.yaml, scenario: drawer/out_demo.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "b735e0cf5afe", index: 110, entry: 17, program: drawer/block_out_of_drawer.flow.yaml, scenario: drawer/out_marker_hidden.scenario.yaml, seed: 1, sweep: {}, expect: true}
+    - {job: "318c6b48049a", index: 111, entry: 17, program: drawer/block_out_of_drawer.flow.yaml, scenario: drawer/out_no_block.scenario.yaml, seed: 1, sweep: {}, expect: true}
