@@ -29,11 +29,6 @@ long ResidentBytes() {
 // Blocks freed in the middle of the heap stay resident until
 // ReturnFreeHeapPages gives their pages back; live blocks keep their bytes.
 TEST(HeapTest, FreedMiddleOfTheHeapGoesBackAndLiveBlocksKeepTheirBytes) {
-#if defined(__SANITIZE_ADDRESS__)
-  // AddressSanitizer replaces malloc with its own allocator, which keeps
-  // freed blocks in quarantine; glibc's malloc_trim has no heap to trim.
-  GTEST_SKIP() << "malloc is AddressSanitizer's here, not glibc's";
-#endif
   constexpr std::size_t kBlock = 32 * 1024;  // below malloc's mmap threshold: heap blocks
   constexpr int kBlocks = 640;               // 20 MB
   std::vector<char*> blocks;
