@@ -32,21 +32,15 @@ using ::testing::HasSubstr;
 const fs::path kTask = fs::path(ROBOFLOW_SOURCE_DIR) / "scenarios" / "drawer";
 
 using Ran = testing::TaskRun;
+using testing::DrawerOpening;
 using testing::GoalCheck;
+using testing::MainSteps;
 using testing::Transition;
 
 // Seed 1, as the default suite runs these scenarios.
 Ran RunBlockOutOfDrawer(const std::string& scenario) {
   return testing::RunTaskJob(kTask / "block_out_of_drawer.flow.yaml", kTask / (scenario + ".scenario.yaml"),
                              1, "scratch_block_out_drawer", scenario);
-}
-
-// How far the drawer is open at the end, as the goal check measured it
-// (ground truth: the slide joint).
-double DrawerOpening(const Ran& ran) {
-  const std::string reason = GoalCheck(ran, "drawer cabinet.drawer_1 closed")["reason"];
-  EXPECT_THAT(reason, HasSubstr("cabinet.drawer_1 is open by "));
-  return std::stod(reason.substr(reason.find(" by ") + 4));
 }
 
 // The height of the block's bottom at the end, from the `resting_on` check's
@@ -58,20 +52,6 @@ double BlockBottom(const Ran& ran) {
   EXPECT_NE(at, std::string::npos) << reason;
   if (at == std::string::npos) return 0.0;
   return std::stod(reason.substr(at + marker.size()));
-}
-
-// The main graph's edges the run took, in order, without the look. A call's
-// edge is on the line of the callee's terminal, so this is where each call
-// returned and with what.
-std::vector<std::string> MainSteps(const Ran& ran) {
-  std::vector<std::string> steps;
-  for (const json& line : ran.trace) {
-    if (!line["edge"].is_string()) continue;
-    const std::string edge = line["edge"];
-    if (!edge.starts_with("main/") || edge == "main/look.done") continue;
-    steps.push_back(edge.substr(5));
-  }
-  return steps;
 }
 
 // How far the drawer was pulled out when the take-out began, from where that

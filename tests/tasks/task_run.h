@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -55,6 +56,29 @@ inline const nlohmann::json& GoalCheck(const TaskRun& ran, const std::string& ch
   static const nlohmann::json kNone;
   ADD_FAILURE() << "no goal check " << check << " in " << ran.result["goal_checks"];
   return kNone;
+}
+
+// How far cabinet.drawer_1 is open at the end, as the goal check
+// `{drawer: cabinet.drawer_1, state: closed}` measured it (ground truth: the
+// slide joint).
+inline double DrawerOpening(const TaskRun& ran) {
+  const std::string reason = GoalCheck(ran, "drawer cabinet.drawer_1 closed")["reason"];
+  EXPECT_THAT(reason, ::testing::HasSubstr("cabinet.drawer_1 is open by "));
+  return std::stod(reason.substr(reason.find(" by ") + 4));
+}
+
+// The main graph's edges the run took, in order, without the look
+// ("put_in.not_found"). A call's edge is on the line of the callee's
+// terminal, so this is where each call returned and with what.
+inline std::vector<std::string> MainSteps(const TaskRun& ran) {
+  std::vector<std::string> steps;
+  for (const nlohmann::json& line : ran.trace) {
+    if (!line["edge"].is_string()) continue;
+    const std::string edge = line["edge"];
+    if (!edge.starts_with("main/") || edge == "main/look.done") continue;
+    steps.push_back(edge.substr(5));
+  }
+  return steps;
 }
 
 }  // namespace roboflow::run::testing
