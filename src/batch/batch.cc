@@ -325,29 +325,47 @@ class Coordinator {
     while (next < pending.size() || pool.running() > 0) {
       FillSlots(pool, pending, next);
       const std::vector<ProcessExit> ended = pool.Wait(kTick);
+      // A worker ended by SIGTERM, SIGINT or SIGHUP was stopped from
+      // outside, not a crash of its job: a scheduler cancelling the task
+      // (scancel) signals every process of it, and the worker often dies
+      // before this process takes its own signal. The batch stops as if it
+      // had been signalled itself; the job is not recorded, a rerun runs it.
+      std::optional<int> stop_signal = pool.interrupted();
+      std::vector<int> stopped;
+      for (const ProcessExit& exit : ended) {
+        if (!exit.timed_out && exit.signal && IsTerminationSignal(*exit.signal)) {
+          stopped.push_back(exit.tag);
+          if (!stop_signal) stop_signal = *exit.signal;
+        }
+      }
       // The freed slots get their next jobs before the ended ones are made
       // durable: Finish waits ~15 fsyncs per job (~85 ms on this disk), time
       // in which a worker can already run. A kill in between leaves the
       // states a kill anywhere leaves (docs/batch.md "The output folder").
-      if (!ended.empty() && !pool.interrupted()) FillSlots(pool, pending, next);
-      for (const ProcessExit& exit : ended) Finish(*pending[static_cast<size_t>(exit.tag)], exit);
-      if (pool.interrupted()) Stop(pool, pending);
+      if (!ended.empty() && !stop_signal) FillSlots(pool, pending, next);
+      for (const ProcessExit& exit : ended) {
+        if (std::find(stopped.begin(), stopped.end(), exit.tag) == stopped.end())
+          Finish(*pending[static_cast<size_t>(exit.tag)], exit);
+      }
+      if (stop_signal) Stop(pool, pending, *stop_signal, stopped);
       if (ended.empty()) Report(nullptr, nullptr);
     }
   }
 
-  // A SIGTERM, SIGINT or SIGHUP: the workers still running are killed and
-  // their folders removed (they had not finished: a rerun runs them), what
-  // finished stays recorded.
-  [[noreturn]] void Stop(ProcessPool& pool, const std::vector<const Job*>& pending) {
-    const std::vector<int> running = pool.running_tags();
+  // A SIGTERM, SIGINT or SIGHUP (to this process, or one that ended the
+  // workers `stopped`): the workers still running are killed and their
+  // folders removed, as the stopped ones' are (they had not finished: a
+  // rerun runs them), what finished stays recorded.
+  [[noreturn]] void Stop(ProcessPool& pool, const std::vector<const Job*>& pending, int signal_number,
+                         const std::vector<int>& stopped) {
+    std::vector<int> running = pool.running_tags();
     pool.KillAll();
+    running.insert(running.end(), stopped.begin(), stopped.end());
     for (int tag : running) {
       const Job& job = *pending[static_cast<size_t>(tag)];
       fs::remove_all(TemporaryFolder(job));
       started_.erase(job.id);
     }
-    const int signal_number = *pool.interrupted();
     const char* name = sigabbrev_np(signal_number);
     throw Interrupted(signal_number,
                       fmt::format("interrupted by SIG{}: {} of {} jobs recorded in {}, {} stopped; run the "

@@ -7,10 +7,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <iterator>
 
 #include <fmt/format.h>
 
@@ -55,6 +58,11 @@ sigset_t WaitedSignals() {
 }
 
 }  // namespace
+
+bool IsTerminationSignal(int signal_number) {
+  return std::find(std::begin(kTerminationSignals), std::end(kTerminationSignals), signal_number) !=
+         std::end(kTerminationSignals);
+}
 
 ProcessPool::ProcessPool(std::optional<double> timeout_s) : timeout_s_(timeout_s) {
   const sigset_t block = WaitedSignals();

@@ -472,6 +472,50 @@ TEST(BatchCommandTest, TerminatedCoordinatorStopsItsWorkersAndARerunResumes) {
   ExpectCompleteOnce(dir / "out", jobs);
 }
 
+// A worker, not the coordinator, is sent SIGTERM mid-job, as `scancel`
+// signals every process of a Slurm task and the worker can die before the
+// coordinator takes its own signal: that is the batch being stopped, not a
+// crash of the job. The coordinator stops as if signalled itself (exit
+// 128 + 15, the same message), the job is not recorded (no "worker died
+// from SIGTERM" record that a compare would call a regression), its folder
+// is gone, and the rerun runs it and records every job once.
+TEST(BatchCommandTest, AWorkerTerminatedFromOutsideStopsTheBatchWithoutARecord) {
+  Scratch dir;
+  const auto suite = testing::WriteSuite(dir);
+  const std::vector<Job> jobs = PlannedJobs(suite);
+  std::filesystem::create_directories(dir / "pids");
+  const Environment environment = {{"ROBOFLOW_TEST_WORKER_SLEEP_MS", "300"},
+                                   {"ROBOFLOW_TEST_WORKER_PID_DIR", (dir / "pids").string()}};
+  const std::vector<std::string> command = {"batch", "suite.suite.yaml", "--out", "out", "--jobs", "2"};
+  std::filesystem::create_directories(dir / "out");
+  const pid_t pid = Spawn(dir, command, environment);
+  ASSERT_TRUE(testing::WaitForChange(
+      dir / "out", [&] { return Lines(ReadText(dir / "out/results.jsonl")).size() >= 2; }, pid));
+  // A worker that is running now: its pid file is there and it is alive.
+  pid_t worker = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "pids")) {
+    const pid_t candidate = std::stoi(entry.path().filename().string());
+    if (::kill(candidate, 0) == 0) worker = candidate;
+  }
+  ASSERT_GT(worker, 0) << "no worker running";
+  ::kill(worker, SIGTERM);
+  const Ran stopped = Finish(dir, pid);
+  EXPECT_EQ(stopped.exit_code, 128 + SIGTERM) << stopped.err;
+  EXPECT_THAT(stopped.err, HasSubstr("roboflow batch: interrupted by SIGTERM: "));
+  EXPECT_THAT(stopped.err, HasSubstr("run the same command again to run the rest\n"));
+  ExpectAllDead(dir / "pids");
+  EXPECT_THAT(TemporaryFolders(dir / "out"), ::testing::IsEmpty());
+  const std::vector<Record> records = Records(dir / "out");
+  EXPECT_LT(records.size(), jobs.size());
+  for (const Record& record : records) {
+    EXPECT_EQ(record["status"], "ok") << record.dump();
+    EXPECT_TRUE(record["error"].is_null()) << record.dump();
+  }
+  const Ran last = Roboflow(dir, command, environment);
+  EXPECT_EQ(last.exit_code, 0) << last.err;
+  ExpectCompleteOnce(dir / "out", jobs);
+}
+
 // results.jsonl cannot grow past 3000 bytes (RLIMIT_FSIZE, as a disk that
 // fills up): the batch stops with the error, the file holds only whole
 // records, and a rerun with room completes every job once (the job whose

@@ -41,6 +41,10 @@ struct ProcessSpec {
   std::optional<double> memory_limit_mb;
 };
 
+// SIGTERM, SIGINT or SIGHUP: what stops a batch (docs/batch.md), sent to
+// the coordinator or, by a scheduler cancelling a task, to every process.
+bool IsTerminationSignal(int signal_number);
+
 struct ProcessExit {
   int tag = 0;  // as given to Start
   std::optional<int> exit_code;
