@@ -484,20 +484,29 @@ TEST(BatchCommandTest, AWorkerTerminatedFromOutsideStopsTheBatchWithoutARecord) 
   const auto suite = testing::WriteSuite(dir);
   const std::vector<Job> jobs = PlannedJobs(suite);
   std::filesystem::create_directories(dir / "pids");
-  const Environment environment = {{"ROBOFLOW_TEST_WORKER_SLEEP_MS", "300"},
+  // Workers that take 2 s: the one found running below is still in its job
+  // when the signal reaches it.
+  const Environment environment = {{"ROBOFLOW_TEST_WORKER_SLEEP_MS", "2000"},
                                    {"ROBOFLOW_TEST_WORKER_PID_DIR", (dir / "pids").string()}};
   const std::vector<std::string> command = {"batch", "suite.suite.yaml", "--out", "out", "--jobs", "2"};
   std::filesystem::create_directories(dir / "out");
   const pid_t pid = Spawn(dir, command, environment);
-  ASSERT_TRUE(testing::WaitForChange(
-      dir / "out", [&] { return Lines(ReadText(dir / "out/results.jsonl")).size() >= 2; }, pid));
-  // A worker that is running now: its pid file is there and it is alive.
+  // A worker running now: its pid file is there and it is neither gone nor
+  // a zombie (kill(pid, 0) alone would take one that has just ended).
+  const auto running_worker = [&]() -> pid_t {
+    for (const auto& entry : std::filesystem::directory_iterator(dir / "pids")) {
+      const pid_t candidate = std::stoi(entry.path().filename().string());
+      const std::string stat = ReadText("/proc/" + std::to_string(candidate) + "/stat");
+      const std::size_t name_end = stat.rfind(')');
+      if (name_end != std::string::npos && name_end + 2 < stat.size() && stat[name_end + 2] != 'Z')
+        return candidate;
+    }
+    return 0;
+  };
   pid_t worker = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir / "pids")) {
-    const pid_t candidate = std::stoi(entry.path().filename().string());
-    if (::kill(candidate, 0) == 0) worker = candidate;
-  }
-  ASSERT_GT(worker, 0) << "no worker running";
+  ASSERT_TRUE(testing::WaitForChange(
+      dir / "pids", [&] { return (worker = running_worker()) > 0; }, pid))
+      << "no worker started";
   ::kill(worker, SIGTERM);
   const Ran stopped = Finish(dir, pid);
   EXPECT_EQ(stopped.exit_code, 128 + SIGTERM) << stopped.err;
